@@ -1,0 +1,41 @@
+// kicker mjcf: writes the MJCF generated from the table config.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "kicker/env/sim/mjcf_writer.h"
+#include "kicker/env/world/paths.h"
+
+namespace kicker::cli {
+
+int cmd_mjcf(int argc, char** argv) {
+  CliArgs args("mjcf", "Generate the MuJoCo model of the table from its config (the one source of truth).",
+               {{"table", "FILE", "table config", "configs/table.json"},
+                {"out", "FILE", "MJCF to write ('-' for stdout)", "assets/table.xml"}});
+  if (!args.parse(argc, argv)) {
+    std::cout << args.help();
+    return 0;
+  }
+  std::string xml = table_mjcf(TableConfig::load(data_path(args.str("table"))));
+  std::string out = args.str("out");
+  if (out == "-") {
+    std::cout << xml;
+    return 0;
+  }
+  std::filesystem::path file = out;
+  std::filesystem::path tmp = file;
+  tmp += ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    o << xml;
+    o.flush();
+    if (!o) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, file);
+  std::cout << "wrote " << file.string() << "\n";
+  return 0;
+}
+
+}  // namespace kicker::cli

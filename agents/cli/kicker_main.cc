@@ -1,0 +1,57 @@
+// kicker: the command line. `kicker <subcommand> --help` explains each.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "kicker/env/world/config_error.h"
+
+namespace {
+
+struct Subcommand {
+  const char* name;
+  int (*run)(int, char**);
+  const char* summary;
+};
+
+// the registry of subcommands
+constexpr Subcommand kCommands[] = {
+//    {"sim", kicker::cli::cmd_sim, "play a short simulated game; write a video and PNGs"},
+//    {"render", kicker::cli::cmd_render, "render the table from a camera into a PNG"},
+    {"mjcf", kicker::cli::cmd_mjcf, "generate assets/table.xml from configs/table.json"},
+};
+
+void usage(FILE* out) {
+  std::fprintf(out, "usage: kicker <command> [options]\n\ncommands:\n");
+  for (const Subcommand& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(out, "\n`kicker <command> --help` for the options of one command.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  for (const Subcommand& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) != 0) continue;
+    try {
+      return c.run(argc - 2, argv + 2);
+    } catch (const kicker::cli::UsageError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    } catch (const kicker::ConfigError& e) {
+      std::fprintf(stderr, "config error: %s\n", e.what());
+      return 3;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "kicker %s: %s\n", c.name, e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "kicker: unknown command '%s'\n\n", argv[1]);
+  usage(stderr);
+  return 2;
+}

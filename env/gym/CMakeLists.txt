@@ -1,0 +1,4 @@
+# env/gym: the Gymnasium-style environments.
+kicker_library(kicker_gym EXPORT gym
+  SOURCES rod_env.cc
+  PUBLIC_DEPS kicker_sim kicker_world)

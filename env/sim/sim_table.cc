@@ -1,0 +1,281 @@
+#include "kicker/env/sim/sim_table.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "kicker/env/world/config_error.h"
+
+namespace kicker {
+
+namespace {
+
+const char* team_name(Team t) { return t == Team::Robot ? "robot" : "opponent"; }
+
+int require_id(const mjModel* m, mjtObj type, const std::string& name, const std::string& file) {
+  int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw ConfigError(file + ": model has no " + std::string(mju_type2Str(type)) + " '" + name + "'");
+  return id;
+}
+
+RodState mirrored(const RodState& r) { return {-r.slide, -r.angle, -r.slide_velocity, -r.angle_velocity}; }
+
+}  // namespace
+
+const char* goal_event_name(GoalEvent g) {
+  switch (g) {
+    case GoalEvent::None: return "none";
+    case GoalEvent::RobotScored: return "robot_scored";
+    case GoalEvent::OpponentScored: return "opponent_scored";
+  }
+  return "?";
+}
+
+SimTable::SimTable(const SimConfig& config) : config_(config), opponent_(std::make_shared<HoldCentered>()) {
+  const std::string file = config_.model_file.string();
+  char error[1024] = "";
+  m_ = mj_loadXML(file.c_str(), nullptr, error, sizeof error);
+  if (!m_) throw ConfigError(file + ": cannot load MJCF: " + error);
+  d_ = mj_makeData(m_);
+  if (std::abs(m_->opt.timestep - config_.table.physics.timestep) > 1e-12)
+    throw ConfigError(file + ": timestep differs from the table config; regenerate with `kicker mjcf`");
+  substeps_ = config_.substeps();
+
+  int ball_joint = require_id(m_, mjOBJ_JOINT, "ball", file);
+  ball_qpos_ = m_->jnt_qposadr[ball_joint];
+  ball_dof_ = m_->jnt_dofadr[ball_joint];
+  goal_site_[0] = require_id(m_, mjOBJ_SITE, "goal_robot", file);
+  goal_site_[1] = require_id(m_, mjOBJ_SITE, "goal_opponent", file);
+  for (Team team : {Team::Robot, Team::Opponent}) {
+    for (int i = 0; i < kRodsPerTeam; ++i) {
+      RodRole role = static_cast<RodRole>(i);
+      std::string name = std::string(team_name(team)) + "_" + rod_role_name(role);
+      int k = axis_index(team, role);
+      int js = require_id(m_, mjOBJ_JOINT, name + "_slide", file);
+      int jh = require_id(m_, mjOBJ_JOINT, name + "_hinge", file);
+      AxisIds& a = ids_[k];
+      a.slide_qpos = m_->jnt_qposadr[js];
+      a.slide_dof = m_->jnt_dofadr[js];
+      a.hinge_qpos = m_->jnt_qposadr[jh];
+      a.hinge_dof = m_->jnt_dofadr[jh];
+      a.slide_act = require_id(m_, mjOBJ_ACTUATOR, name + "_slide", file);
+      a.hinge_act = require_id(m_, mjOBJ_ACTUATOR, name + "_hinge", file);
+      // the servo gains live in the model (gain kp, bias 0 −kp −kv)
+      slide_kp_[k] = m_->actuator_gainprm[a.slide_act * mjNGAIN];
+      slide_kv_[k] = -m_->actuator_biasprm[a.slide_act * mjNBIAS + 2];
+      hinge_kp_[k] = m_->actuator_gainprm[a.hinge_act * mjNGAIN];
+      hinge_kv_[k] = -m_->actuator_biasprm[a.hinge_act * mjNBIAS + 2];
+      if (!(slide_kp_[k] > 0) || !(hinge_kp_[k] > 0))
+        throw ConfigError(file + ": actuators of '" + name + "' need a positive gain");
+    }
+  }
+  reset(0);
+}
+
+SimTable::~SimTable() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+void SimTable::reset(std::uint64_t seed) {
+  mj_resetData(m_, d_);
+  s_ = SimState{};
+  s_.rng.seed(seed);
+  for (RodCommand& c : s_.commands) c = RodCommand{};
+  opponent_->reset(seed ^ 0x9e3779b97f4a7c15ULL);
+  place_ball({0, 0, config_.table.ball.radius});
+}
+
+void SimTable::place_ball(const Vec3& p, const Vec3& v, const Vec3& w) {
+  mjtNum* q = d_->qpos + ball_qpos_;
+  q[0] = p.x, q[1] = p.y, q[2] = p.z;
+  q[3] = 1, q[4] = 0, q[5] = 0, q[6] = 0;
+  mjtNum* qd = d_->qvel + ball_dof_;
+  qd[0] = v.x, qd[1] = v.y, qd[2] = v.z;
+  qd[3] = w.x, qd[4] = w.y, qd[5] = w.z;
+  s_.goal = GoalEvent::None;
+  mj_forward(m_, d_);
+  // the camera has seen the ball there for as long as its latency
+  s_.frames.clear();
+  for (int i = 0; i <= config_.camera.latency_cycles; ++i) capture_frame();
+}
+
+void SimTable::place_rod(Team team, RodRole role, double slide, double angle) {
+  int k = axis_index(team, role);
+  const AxisIds& a = ids_[k];
+  double travel = config_.table.rod_type(role).travel;
+  slide = std::clamp(slide, -travel, travel);
+  d_->qpos[a.slide_qpos] = slide;
+  d_->qpos[a.hinge_qpos] = angle;
+  d_->qvel[a.slide_dof] = 0;
+  d_->qvel[a.hinge_dof] = 0;
+  s_.axes[k].slide = {slide, 0};
+  s_.axes[k].hinge = {angle, 0};
+  s_.commands[k] = RodCommand{};
+  s_.commands[k].slide = slide;
+  s_.commands[k].angle = angle;
+  mj_forward(m_, d_);
+}
+
+double SimTable::time() const { return d_->time; }
+
+void SimTable::set_opponent(std::shared_ptr<OpponentPolicy> policy) {
+  opponent_ = policy ? std::move(policy) : std::make_shared<HoldCentered>();
+}
+
+RodState SimTable::rod_state(int k) const {
+  const AxisIds& a = ids_[k];
+  return {d_->qpos[a.slide_qpos], d_->qpos[a.hinge_qpos], d_->qvel[a.slide_dof], d_->qvel[a.hinge_dof]};
+}
+
+RodStates SimTable::rods(Team team) const {
+  RodStates out{};
+  for (int i = 0; i < kRodsPerTeam; ++i) out[i] = rod_state(axis_index(team, static_cast<RodRole>(i)));
+  return out;
+}
+
+BallState SimTable::ball() const {
+  const mjtNum* q = d_->qpos + ball_qpos_;
+  const mjtNum* v = d_->qvel + ball_dof_;
+  return {{q[0], q[1], q[2]}, {v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+}
+
+Observation SimTable::read() {
+  Observation o;
+  o.time = d_->time;
+  // the frame taken latency_cycles ago (the front of the buffer)
+  const CameraFrame& f = s_.frames.front();
+  o.ball = f.ball;
+  o.ball_time = f.time;
+  std::normal_distribution<double> slide_noise(0.0, 1.0);
+  o.rods = rods(Team::Robot);
+  if (config_.encoders.slide_noise > 0 || config_.encoders.angle_noise > 0) {
+    for (RodState& r : o.rods) {
+      r.slide += config_.encoders.slide_noise * slide_noise(s_.rng);
+      r.angle += config_.encoders.angle_noise * slide_noise(s_.rng);
+    }
+  }
+  return o;
+}
+
+Observation SimTable::opponent_view() const {
+  Observation o;
+  o.time = d_->time;
+  BallState b = ball();
+  o.ball = mirror(Vec2{b.position.x, b.position.y});
+  o.ball_time = d_->time;
+  o.rods = rods(Team::Opponent);
+  RodStates robot = rods(Team::Robot);
+  RodStates seen{};
+  for (int i = 0; i < kRodsPerTeam; ++i) seen[i] = mirrored(robot[i]);
+  o.opponent_rods = seen;
+  return o;
+}
+
+void SimTable::write(const RodCommands& commands) {
+  RodCommands opponent{};
+  for (int i = 0; i < kRodsPerTeam; ++i) opponent[i] = s_.commands[kRodsPerTeam + i];
+  opponent_->act(opponent_view(), opponent);
+  for (int i = 0; i < kRodsPerTeam; ++i) {
+    s_.commands[i] = commands[i];
+    s_.commands[kRodsPerTeam + i] = opponent[i];
+  }
+  for (int i = 0; i < substeps_; ++i) substep();
+  ++s_.cycle;
+  capture_frame();
+}
+
+void SimTable::substep() {
+  const TableConfig& t = config_.table;
+  const double dt = m_->opt.timestep;
+  for (int k = 0; k < 2 * kRodsPerTeam; ++k) {
+    const RodTypeConfig& rt = t.rods[k % kRodsPerTeam];
+    const RodCommand& c = s_.commands[k];
+    const AxisIds& a = ids_[k];
+    SimState::Axis& ax = s_.axes[k];
+    double slide_target = std::clamp(c.slide, -rt.travel, rt.travel);
+    ax.slide.step(slide_target, std::min(c.slide_speed, rt.slide_speed), std::min(c.slide_accel, rt.slide_accel),
+                  dt);
+    ax.hinge.step(c.angle, std::min(c.angle_speed, t.rotary.speed), std::min(c.angle_accel, t.rotary.accel), dt);
+    d_->ctrl[a.slide_act] = servo_control(ax.slide, slide_kp_[k], slide_kv_[k], d_->qpos[a.slide_qpos],
+                                          d_->qvel[a.slide_dof], std::min(c.force_limit, rt.slide_force_max));
+    d_->ctrl[a.hinge_act] = servo_control(ax.hinge, hinge_kp_[k], hinge_kv_[k], d_->qpos[a.hinge_qpos],
+                                          d_->qvel[a.hinge_dof], std::min(c.torque_limit, rt.torque_max));
+  }
+  mj_step(m_, d_);
+  check_goal();
+}
+
+void SimTable::check_goal() {
+  if (s_.goal != GoalEvent::None) return;
+  const mjtNum* p = d_->qpos + ball_qpos_;
+  for (int g = 0; g < 2; ++g) {
+    int id = goal_site_[g];
+    const mjtNum* c = d_->site_xpos + 3 * id;
+    const mjtNum* h = m_->site_size + 3 * id;
+    if (std::abs(p[0] - c[0]) <= h[0] && std::abs(p[1] - c[1]) <= h[1] && std::abs(p[2] - c[2]) <= h[2]) {
+      s_.goal = g == 0 ? GoalEvent::OpponentScored : GoalEvent::RobotScored;
+      return;
+    }
+  }
+}
+
+bool SimTable::ball_out_of_play() const {
+  const TableConfig& t = config_.table;
+  const mjtNum* p = d_->qpos + ball_qpos_;
+  double mx = t.field.length / 2 + t.field.goal_depth + t.field.wall_thickness + config_.out_of_play.margin;
+  double my = t.field.width / 2 + t.field.wall_thickness + config_.out_of_play.margin;
+  return std::abs(p[0]) > mx || std::abs(p[1]) > my || p[2] < config_.out_of_play.min_z ||
+         p[2] > config_.out_of_play.max_z || !std::isfinite(p[0] + p[1] + p[2]);
+}
+
+void SimTable::capture_frame() {
+  const TableConfig& t = config_.table;
+  CameraFrame f;
+  f.time = d_->time;
+  const mjtNum* p = d_->qpos + ball_qpos_;
+  // the camera sees the playing field only; a frame may be dropped
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> n(0.0, config_.camera.noise_sigma);
+  bool dropped = u(s_.rng) < config_.camera.drop_probability;
+  double nx = n(s_.rng), ny = n(s_.rng);
+  bool on_field = std::abs(p[0]) <= t.field.length / 2 && std::abs(p[1]) <= t.field.width / 2 && p[2] > -t.ball.radius;
+  if (!dropped && on_field) f.ball = Vec2{p[0] + nx, p[1] + ny};
+  s_.frames.push_back(f);
+  while (static_cast<int>(s_.frames.size()) > config_.camera.latency_cycles + 1) s_.frames.pop_front();
+}
+
+SimState SimTable::save() const {
+  SimState st = s_;
+  const int nq = m_->nq, nv = m_->nv, na = m_->na, nu = m_->nu;
+  st.mj.resize(1 + nq + nv + na + nu + nv);
+  double* o = st.mj.data();
+  *o++ = d_->time;
+  o = std::copy_n(d_->qpos, nq, o);
+  o = std::copy_n(d_->qvel, nv, o);
+  o = std::copy_n(d_->act, na, o);
+  o = std::copy_n(d_->ctrl, nu, o);
+  std::copy_n(d_->qacc_warmstart, nv, o);
+  return st;
+}
+
+void SimTable::restore(const SimState& st) {
+  const int nq = m_->nq, nv = m_->nv, na = m_->na, nu = m_->nu;
+  if (st.mj.size() != static_cast<std::size_t>(1 + nq + nv + na + nu + nv))
+    throw std::invalid_argument("SimTable::restore: state was saved from a different model");
+  const double* i = st.mj.data();
+  d_->time = *i++;
+  std::copy_n(i, nq, d_->qpos), i += nq;
+  std::copy_n(i, nv, d_->qvel), i += nv;
+  std::copy_n(i, na, d_->act), i += na;
+  std::copy_n(i, nu, d_->ctrl), i += nu;
+  std::copy_n(i, nv, d_->qacc_warmstart);
+  s_ = st;
+  s_.mj.clear();
+  mj_forward(m_, d_);
+}
+
+}  // namespace kicker

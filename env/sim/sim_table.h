@@ -1,0 +1,130 @@
+// SimTable: the MuJoCo table as a Body. The robot writes its four rod
+// commands; write() lets the opponent policy command its rods, then advances
+// the physics by one control period (20 ms in substeps), with the drive model
+// on every axis. read() gives the robot's sensing: the camera's ball position
+// (noise, latency, dropped frames) and its own encoders.
+//
+// Constant model vs changing data, as in MuJoCo: the model is loaded once;
+// everything that changes (MuJoCo state, drive references, sensor buffers,
+// random generator) is saved and restored as a whole by save()/restore().
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "kicker/env/sim/motor_model.h"
+#include "kicker/env/sim/sim_config.h"
+#include "kicker/env/world/body.h"
+#include "kicker/env/world/opponent_policy.h"
+
+struct mjModel_;
+struct mjData_;
+
+namespace kicker {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+};
+
+// the true ball, in the world frame
+struct BallState {
+  Vec3 position, velocity, angular_velocity;
+};
+
+enum class GoalEvent { None, RobotScored, OpponentScored };
+const char* goal_event_name(GoalEvent g);
+
+// a camera frame as the robot will read it
+struct CameraFrame {
+  double time = 0;
+  std::optional<Vec2> ball;
+};
+
+// everything about the simulation that changes; restore() makes the
+// simulation continue bit for bit as it did after save()
+struct SimState {
+  std::vector<double> mj;  // time, qpos, qvel, act, ctrl, qacc_warmstart
+  struct Axis {
+    TrapezoidProfile slide, hinge;
+  };
+  std::array<Axis, 2 * kRodsPerTeam> axes{};
+  std::array<RodCommand, 2 * kRodsPerTeam> commands{};
+  std::deque<CameraFrame> frames;
+  std::mt19937_64 rng;
+  GoalEvent goal = GoalEvent::None;
+  std::int64_t cycle = 0;
+};
+
+class SimTable final : public Body {
+ public:
+  explicit SimTable(const SimConfig& config);
+  ~SimTable() override;
+  SimTable(const SimTable&) = delete;
+  SimTable& operator=(const SimTable&) = delete;
+
+  // the start of an episode: rods centred and vertical, ball at rest at the
+  // centre, sensor buffers cleared, randomness from `seed`
+  void reset(std::uint64_t seed);
+  // put the ball somewhere (world frame); clears a goal event
+  void place_ball(const Vec3& position, const Vec3& velocity = {}, const Vec3& angular_velocity = {});
+  // put a rod at a slide and angle at rest (its drive holds it there)
+  void place_rod(Team team, RodRole role, double slide, double angle);
+
+  // Body: the robot's view, the robot's commands (advances one cycle)
+  Observation read() override;
+  void write(const RodCommands& commands) override;
+  double time() const override;
+
+  // the opponent's rods are played by this policy (default: HoldCentered)
+  void set_opponent(std::shared_ptr<OpponentPolicy> policy);
+  // what the opponent sees, in its own frame: true ball, both teams' rods
+  Observation opponent_view() const;
+
+  // ground truth
+  BallState ball() const;
+  RodStates rods(Team team) const;  // in the team's own frame
+  GoalEvent goal() const { return s_.goal; }
+  bool ball_out_of_play() const;
+  std::int64_t cycle() const { return s_.cycle; }
+
+  SimState save() const;
+  void restore(const SimState& state);
+
+  // one physics substep with the current commands (benchmarks)
+  void substep();
+  int substeps_per_cycle() const { return substeps_; }
+
+  const SimConfig& config() const { return config_; }
+  const TableConfig& table() const { return config_.table; }
+  const mjModel_* model() const { return m_; }
+  mjData_* data() { return d_; }
+
+ private:
+  struct AxisIds {
+    int slide_qpos, slide_dof, hinge_qpos, hinge_dof, slide_act, hinge_act;
+  };
+  int axis_index(Team team, RodRole role) const {
+    return static_cast<int>(team) * kRodsPerTeam + static_cast<int>(role);
+  }
+  void capture_frame();
+  void check_goal();
+  RodState rod_state(int axis) const;
+
+  SimConfig config_;
+  mjModel_* m_ = nullptr;
+  mjData_* d_ = nullptr;
+  int substeps_ = 0;
+  int ball_qpos_ = 0, ball_dof_ = 0;
+  int goal_site_[2] = {0, 0};  // [0] robot's own goal, [1] opponent's goal
+  std::array<AxisIds, 2 * kRodsPerTeam> ids_{};
+  std::array<double, 2 * kRodsPerTeam> slide_kp_{}, slide_kv_{}, hinge_kp_{}, hinge_kv_{};
+  std::shared_ptr<OpponentPolicy> opponent_;
+  SimState s_;  // the changing part outside MuJoCo (s_.mj unused here)
+};
+
+}  // namespace kicker

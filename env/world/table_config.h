@@ -1,0 +1,96 @@
+// TableConfig: the constant description of the table (SPEC §1), loaded from
+// configs/table.json. SI units. Robot-frame geometry only: the opponent's
+// rods are the mirror image (x → −x, y → −y) of the robot's.
+#pragma once
+
+#include <array>
+#include <filesystem>
+
+namespace kicker {
+
+// the four rods of one team, ordered from its own goal (thesis Fig. 2.5)
+enum class RodRole { Goalkeeper = 0, Defender = 1, Midfield = 2, Attacker = 3 };
+inline constexpr int kRodsPerTeam = 4;
+const char* rod_role_name(RodRole role);  // "goalkeeper", ...
+
+enum class Team { Robot = 0, Opponent = 1 };
+
+struct RodTypeConfig {
+  double x = 0;                // rod axis x in the team's own frame (m)
+  int figures = 1;             // figures on the rod
+  double spacing = 0;          // distance between neighbouring figures (m)
+  double travel = 0;           // slide range is [−travel, +travel] (m)
+  double rod_mass = 0;         // the bar without figures (kg)
+  double slide_speed = 0;      // motor limits (m/s, m/s²)
+  double slide_accel = 0;
+  double slide_force_max = 0;  // hardware force limit of the slide drive (N)
+  double torque_max = 0;       // hardware torque limit of the rotary drive (N m)
+};
+
+struct TableConfig {
+  struct Field {
+    double length, width;          // playing field (m)
+    double goal_width, goal_depth, goal_height;
+    double wall_height, wall_thickness;
+  } field{};
+  struct Contact {
+    std::array<double, 3> friction;  // sliding, torsional, rolling
+    std::array<double, 2> solref;    // timeconst, dampratio
+  };
+  struct Surface : Contact {
+    double thickness;
+    std::array<double, 4> rgba;
+  } surface{};
+  Contact walls{};
+  struct Ball : Contact {
+    double radius, mass;
+  } ball{};
+  struct Rod {
+    double axis_height, radius, length;
+  } rod{};
+  struct Figure {
+    double mass;
+    double foot_clearance;  // gap between a vertical foot and the surface (m)
+    double top_offset;      // the leg starts this far below the rod axis (m)
+    double thickness;       // leg size along x (m)
+    double width;           // leg size along y (m)
+    std::array<double, 2> solref;
+  } figure{};
+  std::array<RodTypeConfig, kRodsPerTeam> rods{};  // by RodRole
+  struct Rotary {
+    double speed, accel;  // rad/s, rad/s²
+  } rotary{};
+  struct Servo {
+    double slide_bandwidth_hz, hinge_bandwidth_hz, damping_ratio;
+    double slide_armature, hinge_armature;  // kg, kg m²
+    double slide_damping, hinge_damping;    // N s/m, N m s/rad
+  } servo{};
+  struct Bands {
+    double kickable;    // |dx| ≤ kickable: kick-able band
+    double lock_outer;  // kickable < |dx| ≤ lock_outer: lock bands
+  } bands{};
+  struct Regions {
+    double width;  // y-region width, five regions centred on y = 0
+  } regions{};
+  struct SpeedClasses {
+    double still, slow, medium;  // upper bounds (m/s)
+  } speed_classes{};
+  struct Physics {
+    double timestep, gravity;
+  } physics{};
+  struct Cameras {
+    int below_width, below_height;
+    double below_distance;      // under-table camera below the surface (m)
+    double top_height, top_back;
+    int offscreen_width, offscreen_height;
+  } cameras{};
+
+  const RodTypeConfig& rod_type(RodRole r) const { return rods[static_cast<int>(r)]; }
+  // length of a leg from the rod axis to the foot (m)
+  double leg_length() const { return rod.axis_height - figure.foot_clearance; }
+
+  // loads and validates; throws ConfigError naming the file and key
+  static TableConfig load(const std::filesystem::path& file);
+};
+
+}  // namespace kicker

@@ -1,0 +1,1 @@
+# hardware/: the real table (CAN, drives, camera, runner) — later issues.
