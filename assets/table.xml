@@ -2,7 +2,7 @@
      change the config and regenerate (a test fails when they disagree). -->
 <mujoco model="kicker_table">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="Euler" gravity="0 0 -9.81"/>
+  <option timestep="0.002" integrator="Euler" cone="elliptic" impratio="50" gravity="0 0 -9.81"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
     <quality shadowsize="0"/>
@@ -21,7 +21,9 @@
     <geom name="surface" class="world" type="plane" pos="0 0 0" size="0.72 0.36 0.005" condim="6" friction="0.5 0.01 0.0003" solref="0.004 1" rgba="0.25 0.55 0.3 0.35"/>
     <site name="centre_line" type="box" pos="0 0 0.0005" size="0.002 0.34 0.0005" rgba="1 1 1 0.6"/>
     <geom name="wall_right" class="world" type="plane" pos="0 -0.34 0.05" zaxis="0 1 0" size="0.7 0.05 0.01"/>
+    <site name="wall_right_visual" type="box" pos="0 -0.35 0.05" size="0.62 0.01 0.05" rgba="0.45 0.3 0.18 1"/>
     <geom name="wall_left" class="world" type="plane" pos="0 0.34 0.05" zaxis="0 -1 0" size="0.7 0.05 0.01"/>
+    <site name="wall_left_visual" type="box" pos="0 0.35 0.05" size="0.62 0.01 0.05" rgba="0.45 0.3 0.18 1"/>
     <geom name="end_robot_right" class="world" type="box" pos="-0.61 -0.22 0.05" size="0.01 0.12 0.05"/>
     <geom name="end_robot_left" class="world" type="box" pos="-0.61 0.22 0.05" size="0.01 0.12 0.05"/>
     <geom name="crossbar_robot" class="world" type="box" pos="-0.61 0 0.085" size="0.01 0.1 0.015"/>

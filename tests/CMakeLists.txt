@@ -1,1 +1,25 @@
+# GoogleTest suite, mirroring the source folders: one executable per
+# *_test.cc, one CTest label per folder. Files named *_slow_test.cc are
+# statistical or long runs and get the label `slow` (excluded by default:
+# scripts/test runs `ctest -LE slow`).
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+foreach(folder world sim gym opponents)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${folder}_${name})
+    add_executable(${target} ${src})
+    target_compile_options(${target} PRIVATE ${KICKER_WARNINGS})
+    target_link_libraries(${target} PRIVATE kicker_gym kicker_sim kicker_opponents kicker_world GTest::gtest_main)
+    target_compile_definitions(${target} PRIVATE KICKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    set(labels ${folder})
+    if(name MATCHES "_slow_test$")
+      list(APPEND labels slow)
+    endif()
+    gtest_discover_tests(${target} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  endforeach()
+endforeach()
+
+add_subdirectory(install)

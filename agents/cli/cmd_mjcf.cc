@@ -13,13 +13,13 @@ namespace kicker::cli {
 int cmd_mjcf(int argc, char** argv) {
   CliArgs args("mjcf", "Generate the MuJoCo model of the table from its config (the one source of truth).",
                {{"table", "FILE", "table config", "configs/table.json"},
-                {"out", "FILE", "MJCF to write ('-' for stdout)", "assets/table.xml"}});
+                {"out", "FILE", "MJCF to write ('-' for stdout; default: assets/table.xml of the data directory)", ""}});
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
     return 0;
   }
   std::string xml = table_mjcf(TableConfig::load(data_path(args.str("table"))));
-  std::string out = args.str("out");
+  std::string out = args.flag("out") ? args.str("out") : (data_dir() / "assets/table.xml").string();
   if (out == "-") {
     std::cout << xml;
     return 0;

@@ -5,7 +5,7 @@ namespace kicker::cli {
 
 // each takes the arguments after the subcommand name and returns the exit code
 int cmd_mjcf(int argc, char** argv);
-//int cmd_sim(int argc, char** argv);
-//int cmd_render(int argc, char** argv);
+int cmd_sim(int argc, char** argv);
+int cmd_render(int argc, char** argv);
 
 }  // namespace kicker::cli

@@ -18,8 +18,8 @@ struct Subcommand {
 
 // the registry of subcommands
 constexpr Subcommand kCommands[] = {
-//    {"sim", kicker::cli::cmd_sim, "play a short simulated game; write a video and PNGs"},
-//    {"render", kicker::cli::cmd_render, "render the table from a camera into a PNG"},
+    {"sim", kicker::cli::cmd_sim, "play a short simulated game; write a video and PNGs"},
+    {"render", kicker::cli::cmd_render, "render the table from a camera into a PNG"},
     {"mjcf", kicker::cli::cmd_mjcf, "generate assets/table.xml from configs/table.json"},
 };
 

@@ -224,6 +224,11 @@ StepResult RodEnv::step(const std::vector<double>& action) {
     c.force_limit = a[3] * rt.slide_force_max;
     c.torque_limit = a[3] * rt.torque_max;
   }
+  return step(cmd);
+}
+
+StepResult RodEnv::step(const RodCommands& cmd) {
+  Impl& e = *impl_;
   e.sim.write(cmd);
   Observation o = e.sim.read();
 

@@ -97,6 +97,9 @@ class RodEnv {
   // a seed restarts the random stream; without one the stream continues
   ResetResult reset(std::optional<std::uint64_t> seed = {}, const ResetOptions& options = {});
   StepResult step(const std::vector<double>& action);
+  // the same step with the four rod commands given directly (the action
+  // controllers of env/actions and scripted players use this)
+  StepResult step(const RodCommands& commands);
 
   const Box& observation_space() const;
   const Box& action_space() const;

@@ -104,7 +104,7 @@ std::string table_mjcf(const TableConfig& t) {
   // The ball is condim 3 and the surface condim 6: only ball–surface
   // contacts carry rolling friction (the max rule of MuJoCo's contact mixing).
   o << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
-  o << "  <option timestep=\"" << num(t.physics.timestep) << "\" integrator=\"Euler\" gravity=\""
+  o << "  <option timestep=\"" << num(t.physics.timestep) << "\" integrator=\"Euler\" cone=\"elliptic\" impratio=\"" << num(t.physics.impratio) << "\" gravity=\""
     << nums(0.0, 0.0, -t.physics.gravity) << "\"/>\n";
   o << "  <visual>\n    <global offwidth=\"" << t.cameras.offscreen_width << "\" offheight=\""
     << t.cameras.offscreen_height << "\"/>\n    <quality shadowsize=\"0\"/>\n  </visual>\n";
@@ -140,6 +140,8 @@ std::string table_mjcf(const TableConfig& t) {
     std::string n = s > 0 ? "wall_left" : "wall_right";
     o << "    <geom name=\"" << n << "\" class=\"world\" type=\"plane\" pos=\"" << nums(0.0, s * W / 2, wh / 2)
       << "\" zaxis=\"" << nums(0.0, -s * 1.0, 0.0) << "\" size=\"" << nums(L / 2 + gd, wh / 2, 0.01) << "\"/>\n";
+    o << "    <site name=\"" << n << "_visual\" type=\"box\" pos=\"" << nums(0.0, s * (W / 2 + wt / 2), wh / 2)
+      << "\" size=\"" << nums(L / 2 + wt, wt / 2, wh / 2) << "\" rgba=\"0.45 0.3 0.18 1\"/>\n";
   }
   // end walls beside the goal mouths, crossbars above them, and goal boxes
   for (int e : {-1, 1}) {

@@ -112,6 +112,7 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   JsonConfig::Node ph = root.at("physics");
   t.physics.timestep = ph.number("timestep", 1e-5, 0.01);
   t.physics.gravity = ph.number("gravity", 0.0, 100.0);
+  t.physics.impratio = ph.number("impratio", 1.0, 1000.0);
 
   JsonConfig::Node cam = root.at("cameras");
   t.cameras.below_width = cam.integer("below_width", 16, 4096);

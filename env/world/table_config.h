@@ -77,6 +77,7 @@ struct TableConfig {
   } speed_classes{};
   struct Physics {
     double timestep, gravity;
+    double impratio;  // friction-to-normal impedance ratio (elliptic cones)
   } physics{};
   struct Cameras {
     int below_width, below_height;

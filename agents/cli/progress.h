@@ -1,0 +1,24 @@
+// Progress: a one-line progress bar on stderr with rate and ETA, redrawn at
+// most every 0.2 s; plain lines instead when stderr is not a terminal.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace kicker::cli {
+
+class Progress {
+ public:
+  Progress(std::string label, double total, std::string unit);
+  void update(double done);
+  void finish();
+
+ private:
+  void draw(bool final);
+  std::string label_, unit_;
+  double total_, done_ = 0;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace kicker::cli

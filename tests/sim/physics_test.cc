@@ -1,0 +1,193 @@
+// The table's physics, each property a test that can fail (issue 2 §6).
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kicker/env/sim/sim_table.h"
+#include "sim_fixture.h"
+
+namespace kicker {
+namespace {
+
+using test::clear_the_field;
+using test::figures_up;
+using test::quiet_sim_config;
+using test::rolling_spin;
+
+double speed_xy(const BallState& b) { return std::hypot(b.velocity.x, b.velocity.y); }
+
+// Rolling resistance comes from the surface's rolling friction μr (condim 6):
+// a rolling sphere (I = 2/5 m r²) decelerates at a = μr g / (1.4 r).
+TEST(Physics, RollingBallDeceleratesAtTheCalibratedRate) {
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  clear_the_field(sim);
+  const double r = t.ball.radius;
+  sim.place_ball({-0.45, 0.25, r}, {1.0, 0, 0}, rolling_spin(1.0, 0, r));
+  for (int i = 0; i < 5; ++i) sim.write(figures_up());  // settle contact
+  double v0 = sim.ball().velocity.x, t0 = sim.time();
+  for (int i = 0; i < 40; ++i) sim.write(figures_up());
+  double v1 = sim.ball().velocity.x, t1 = sim.time();
+  double measured = (v0 - v1) / (t1 - t0);
+  double mu_r = std::max(t.ball.friction[2], t.surface.friction[2]);
+  double expected = mu_r * t.physics.gravity / (1.4 * r);
+  EXPECT_NEAR(measured, expected, 0.25 * expected) << "v0=" << v0 << " v1=" << v1;
+  // "a 1 m/s ball rolls several metres"
+  EXPECT_GT(1.0 / (2 * measured), 2.0);
+}
+
+TEST(Physics, BallReboundsFromTheEndWallWithPlausibleRestitution) {
+  SimTable sim(quiet_sim_config());
+  const double r = sim.table().ball.radius;
+  clear_the_field(sim);
+  // beside the goal mouth, towards the opponent's end wall
+  sim.place_ball({0.45, 0.2, r}, {1.0, 0, 0}, rolling_spin(1.0, 0, r));
+  double v_in = 0, v_out = 0;
+  for (int i = 0; i < 60; ++i) {
+    BallState before = sim.ball();
+    sim.write(figures_up());
+    BallState b = sim.ball();
+    if (before.velocity.x > 0 && b.velocity.x <= 0 && v_in == 0) v_in = before.velocity.x;
+    if (v_in > 0) v_out = std::max(v_out, -b.velocity.x);
+    if (v_in > 0 && b.position.x < 0.5) break;
+  }
+  ASSERT_GT(v_in, 0.8) << "the ball never reached the wall";
+  double e = v_out / v_in;
+  EXPECT_GT(e, 0.2);
+  EXPECT_LT(e, 0.9);
+  EXPECT_LT(sim.ball().position.x, 0.6) << "the ball went through the wall";
+}
+
+TEST(Physics, AFigureSwungAtFullSpeedKicksARestingBallAtLeast3MetresPerSecond) {
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  const RodRole role = RodRole::Midfield;
+  const int mid = static_cast<int>(role);
+  double x = rod_x(t, Team::Robot, role), y = figure_y(t, role, 2, 0.0);
+  RodCommands cmd{};
+  cmd[mid].angle = -1.2;  // wound up behind the rod
+  sim.place_rod(Team::Robot, role, 0, -1.2);
+  sim.place_ball({x + 0.01, y, t.ball.radius});
+  sim.write(cmd);
+  cmd[mid].angle = 1.2;  // full-speed swing forward
+  double best = 0;
+  for (int i = 0; i < 6; ++i) {
+    sim.write(cmd);
+    best = std::max(best, sim.ball().velocity.x);
+  }
+  EXPECT_GE(best, 3.0);
+}
+
+// Lock (thesis §3.1): a forward-tilted figure lowered onto a ball in the
+// positive lock band, with a low torque limit, presses it onto the surface.
+TEST(Physics, AFigureTiltedForwardPinsABallInThePositiveLockBandForOneSecond) {
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  const RodRole role = RodRole::Defender;
+  const int def = static_cast<int>(role);
+  double x = rod_x(t, Team::Robot, role), y = figure_y(t, role, 1, 0.0);
+  sim.place_rod(Team::Robot, role, 0, 1.2);  // pre-turned, foot raised in front
+  sim.place_ball({x + 0.03, y, t.ball.radius});
+  RodCommands cmd{};
+  cmd[def].angle = 0.6;  // past the contact angle: the ball stops the figure
+  cmd[def].angle_speed = 5;
+  cmd[def].torque_limit = 0.1;
+  for (int i = 0; i < 40; ++i) sim.write(cmd);  // lower and settle (0.8 s)
+  BallState start = sim.ball();
+  double max_speed = 0;
+  for (int i = 0; i < 50; ++i) {  // 1 s
+    sim.write(cmd);
+    max_speed = std::max(max_speed, speed_xy(sim.ball()));
+  }
+  BallState end = sim.ball();
+  double dx = end.position.x - x;
+  EXPECT_EQ(band_of(t, dx), Band::PositiveLock) << "dx=" << dx;
+  EXPECT_LT(std::hypot(end.position.x - start.position.x, end.position.y - start.position.y), 0.003);
+  EXPECT_LT(max_speed, t.speed_classes.still);
+  // the ball, not the drive, holds the figure up: it rests above its target
+  EXPECT_GT(sim.rods(Team::Robot)[def].angle, cmd[def].angle + 0.02);
+  EXPECT_NEAR(end.position.z, t.ball.radius, 0.002) << "pressed onto the surface, not lifted";
+}
+
+TEST(Physics, GoalsAreDetectedAtBothEnds) {
+  for (double dir : {1.0, -1.0}) {
+    SimTable sim(quiet_sim_config());
+    const double r = sim.table().ball.radius;
+    clear_the_field(sim);
+    sim.place_ball({dir * 0.4, 0.03, r}, {dir * 1.5, 0, 0}, rolling_spin(dir * 1.5, 0, r));
+    for (int i = 0; i < 50 && sim.goal() == GoalEvent::None; ++i) sim.write(figures_up());
+    EXPECT_EQ(sim.goal(), dir > 0 ? GoalEvent::RobotScored : GoalEvent::OpponentScored);
+  }
+}
+
+TEST(Physics, ABallBesideTheGoalMouthIsNoGoal) {
+  SimTable sim(quiet_sim_config());
+  const double r = sim.table().ball.radius;
+  clear_the_field(sim);
+  sim.place_ball({0.4, 0.2, r}, {1.5, 0, 0}, rolling_spin(1.5, 0, r));
+  for (int i = 0; i < 50; ++i) sim.write(figures_up());
+  EXPECT_EQ(sim.goal(), GoalEvent::None);
+  EXPECT_FALSE(sim.ball_out_of_play());
+}
+
+TEST(Physics, SlideNeverLeavesItsTravel) {
+  // joint limits are soft constraints: allow half a millimetre
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  RodCommands cmd{};
+  for (int k = 0; k < 150; ++k) {
+    if (k % 7 == 0)
+      for (int i = 0; i < kRodsPerTeam; ++i) {
+        cmd[i].slide = u(rng) * t.rods[i].travel;  // up to 3× beyond the travel
+        cmd[i].angle = u(rng);
+      }
+    sim.write(cmd);
+    RodStates rods = sim.rods(Team::Robot);
+    for (int i = 0; i < kRodsPerTeam; ++i)
+      ASSERT_LE(std::abs(rods[i].slide), t.rods[i].travel + 5e-4) << "rod " << i << " at cycle " << k;
+  }
+}
+
+TEST(Physics, DriveForceNeverExceedsTheCommandedTorqueLimit) {
+  SimTable sim(quiet_sim_config());
+  const int att = static_cast<int>(RodRole::Attacker);
+  RodCommands cmd{};
+  cmd[att].angle = 3.0;
+  cmd[att].torque_limit = 0.05;
+  int act = mj_name2id(sim.model(), mjOBJ_ACTUATOR, "robot_attacker_hinge");
+  ASSERT_GE(act, 0);
+  for (int k = 0; k < 20; ++k) {
+    sim.write(cmd);
+    EXPECT_LE(std::abs(sim.data()->actuator_force[act]), 0.05 + 1e-9);
+  }
+  // with so little torque the rod turns slowly: well short of its target
+  EXPECT_LT(sim.rods(Team::Robot)[att].angle, 3.0);
+}
+
+TEST(Physics, FiguresCollideWithTheBallOnly) {
+  SimTable sim(quiet_sim_config());
+  const mjModel* m = sim.model();
+  int ball = mj_name2id(m, mjOBJ_GEOM, "ball");
+  auto collide = [&](int a, int b) {
+    return (m->geom_contype[a] & m->geom_conaffinity[b]) || (m->geom_contype[b] & m->geom_conaffinity[a]);
+  };
+  int figures = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (g == ball) continue;
+    EXPECT_TRUE(collide(g, ball)) << mj_id2name(m, mjOBJ_GEOM, g);
+    for (int h = g + 1; h < m->ngeom; ++h)
+      if (h != ball) {
+        EXPECT_FALSE(collide(g, h)) << mj_id2name(m, mjOBJ_GEOM, g) << " / " << mj_id2name(m, mjOBJ_GEOM, h);
+      }
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (name && std::string(name).find("_figure") != std::string::npos) ++figures;
+  }
+  EXPECT_EQ(figures, 2 * (1 + 2 + 5 + 3));
+}
+
+}  // namespace
+}  // namespace kicker
