@@ -14,9 +14,10 @@
 //   overhead = t(RodEnv cycle) / (substeps_per_cycle × t(raw mj_step)),
 // target ≤ 1.15.
 //
-// The usual Google Benchmark flags apply (--benchmark_filter,
-// --benchmark_min_time, --benchmark_repetitions, --benchmark_out=file.json);
-// with repetitions the summary uses the median.
+// By default each benchmark runs 5 × 0.4 s, repetitions randomly interleaved,
+// and the summary uses the medians (about 15 s in all). The usual Google
+// Benchmark flags apply and override these defaults (--benchmark_filter,
+// --benchmark_min_time, --benchmark_repetitions=1, --benchmark_out=file.json).
 
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -26,6 +27,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -39,7 +41,15 @@
 
 namespace {
 
-constexpr double kMinTime = 1.0;  // s per benchmark; the default run takes ~10 s
+// the defaults, before any flags given on the command line (later flags win):
+// 5 repetitions of 0.4 s each, randomly interleaved so that a change of the
+// machine's load hits all benchmarks alike, and the medians shown; about 15 s
+const char* const kDefaultFlags[] = {
+    "--benchmark_repetitions=5",
+    "--benchmark_enable_random_interleaving=true",
+    "--benchmark_min_time=0.4",
+    "--benchmark_display_aggregates_only=true",
+};
 
 // filled in by the benchmarks, read by the summary
 struct Facts {
@@ -205,10 +215,10 @@ void BM_RodEnvStep(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_RawMjStep)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime)->UseRealTime();
-BENCHMARK(BM_RawMjStepRolling)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime)->UseRealTime();
-BENCHMARK(BM_SimTableSubstep)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime)->UseRealTime();
-BENCHMARK(BM_RodEnvStep)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime)->UseRealTime();
+BENCHMARK(BM_RawMjStep)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_RawMjStepRolling)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_SimTableSubstep)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_RodEnvStep)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // the console output as usual, and the wall time per iteration of each
 // benchmark kept for the summary (the median when there are repetitions)
@@ -264,7 +274,7 @@ void print_summary(const RecordingReporter& rep) {
   const double period = g_facts.control_period;
   const int n = g_facts.substeps_per_cycle;
 
-  std::printf("\nSummary (wall time, this run)\n");
+  std::printf("\nSummary (wall time, this run; medians when repeated)\n");
   std::printf("  %-34s %14s %10s\n", "", "per second", "RTF");
   std::printf("  %-34s %14s %10s\n", "raw mj_step (steps/s)", rate(raw).c_str(), rtf(raw, dt).c_str());
   std::printf("  %-34s %14s %10s\n", "raw mj_step, ball rolling (steps/s)", rate(rolling).c_str(),
@@ -292,6 +302,13 @@ void print_summary(const RecordingReporter& rep) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::vector<char*> args{argv[0]};
+  std::vector<std::string> defaults(std::begin(kDefaultFlags), std::end(kDefaultFlags));
+  for (std::string& f : defaults) args.push_back(f.data());
+  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  argc = static_cast<int>(args.size()) - 1;
+  argv = args.data();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RecordingReporter reporter(isatty(fileno(stdout)) ? benchmark::ConsoleReporter::OO_Defaults

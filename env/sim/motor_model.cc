@@ -18,10 +18,11 @@ void TrapezoidProfile::step(double target, double vmax, double amax, double dt) 
   // at amax (the velocity computed for the middle of the step), capped at vmax
   double brake = std::sqrt(std::max(0.0, 2 * amax * std::abs(e) + 0.25 * dv_max * dv_max)) - 0.5 * dv_max;
   double v_des = std::copysign(std::min(vmax, brake), e);
+  const double v_before = velocity;
   velocity += std::clamp(v_des - velocity, -dv_max, dv_max);
   double next = position + velocity * dt;
-  // do not step across the target at a speed we could have braked from
-  if ((target - next) * e < 0 && std::abs(velocity) <= dv_max * 2) {
+  // do not step across the target when we can stop there within one step
+  if ((target - next) * e < 0 && std::abs(v_before) <= dv_max) {
     position = target;
     velocity = 0;
     return;

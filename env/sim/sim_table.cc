@@ -250,32 +250,23 @@ void SimTable::capture_frame() {
 
 SimState SimTable::save() const {
   SimState st = s_;
-  const int nq = m_->nq, nv = m_->nv, na = m_->na, nu = m_->nu;
-  st.mj.resize(1 + nq + nv + na + nu + nv);
-  double* o = st.mj.data();
-  *o++ = d_->time;
-  o = std::copy_n(d_->qpos, nq, o);
-  o = std::copy_n(d_->qvel, nv, o);
-  o = std::copy_n(d_->act, na, o);
-  o = std::copy_n(d_->ctrl, nu, o);
-  std::copy_n(d_->qacc_warmstart, nv, o);
+  const mjModel* m = m_;
+  st.mj = std::shared_ptr<const mjData>(mj_copyData(nullptr, m_, d_), [m](const mjData* d) {
+    (void)m;
+    mj_deleteData(const_cast<mjData*>(d));
+  });
   return st;
 }
 
 void SimTable::restore(const SimState& st) {
-  const int nq = m_->nq, nv = m_->nv, na = m_->na, nu = m_->nu;
-  if (st.mj.size() != static_cast<std::size_t>(1 + nq + nv + na + nu + nv))
+  if (!st.mj) throw std::invalid_argument("SimTable::restore: empty state");
+  if (st.mj->nbuffer != d_->nbuffer)
     throw std::invalid_argument("SimTable::restore: state was saved from a different model");
-  const double* i = st.mj.data();
-  d_->time = *i++;
-  std::copy_n(i, nq, d_->qpos), i += nq;
-  std::copy_n(i, nv, d_->qvel), i += nv;
-  std::copy_n(i, na, d_->act), i += na;
-  std::copy_n(i, nu, d_->ctrl), i += nu;
-  std::copy_n(i, nv, d_->qacc_warmstart);
+  // copying the whole mjData (not mj_forward after a partial copy) keeps the
+  // solver's inputs exactly as they were: the continuation is bit for bit
+  mj_copyData(d_, m_, st.mj.get());
   s_ = st;
-  s_.mj.clear();
-  mj_forward(m_, d_);
+  s_.mj.reset();
 }
 
 }  // namespace kicker

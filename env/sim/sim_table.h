@@ -48,7 +48,9 @@ struct CameraFrame {
 // everything about the simulation that changes; restore() makes the
 // simulation continue bit for bit as it did after save()
 struct SimState {
-  std::vector<double> mj;  // time, qpos, qvel, act, ctrl, qacc_warmstart
+  // the whole mjData: every field MuJoCo carries between steps, warm starts
+  // included (a snapshot, shared between copies of this state)
+  std::shared_ptr<const mjData_> mj;
   struct Axis {
     TrapezoidProfile slide, hinge;
   };

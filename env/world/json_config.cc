@@ -39,6 +39,8 @@ void collect_keys(const nlohmann::json& v, const std::string& key, std::set<std:
 }  // namespace
 
 JsonConfig JsonConfig::load(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw ConfigError(file.string() + ": is a directory, not a config file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError(file.string() + ": cannot open config file");
   std::ostringstream text;
@@ -56,6 +58,16 @@ JsonConfig JsonConfig::parse(const std::string& text, const std::filesystem::pat
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(file.string() + ": " + line_column(text, e.byte) +
                       ": malformed JSON (" + e.what() + ")");
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    // nlohmann names the offending token ("... parsing '1e400'"): find its line
+    std::string what = e.what(), where;
+    if (auto q = what.find('\''); q != std::string::npos) {
+      auto q2 = what.find('\'', q + 1);
+      std::string token = what.substr(q + 1, q2 == std::string::npos ? std::string::npos : q2 - q - 1);
+      if (auto at = text.find(token); !token.empty() && at != std::string::npos)
+        where = line_column(text, at + 1) + ": ";
+    }
+    throw ConfigError(file.string() + ": " + where + "invalid JSON (" + what + ")");
   }
   if (!doc.json_->is_object()) throw ConfigError(file.string() + ": expected a JSON object at top level");
   return doc;
@@ -126,6 +138,9 @@ double JsonConfig::Node::positive(std::string_view name) const {
 int JsonConfig::Node::integer(std::string_view name, int lo, int hi) const {
   const nlohmann::json& v = member(name);
   if (!v.is_number_integer()) fail(name, "expected an integer, got " + type_name(v));
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
+    fail(name, "value " + std::to_string(v.get<std::uint64_t>()) + " is out of range [" + std::to_string(lo) + ", " +
+                   std::to_string(hi) + "]");
   auto x = v.get<long long>();
   if (x < lo || x > hi)
     fail(name, "value " + std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " +

@@ -49,7 +49,7 @@ file(MAKE_DIRECTORY ${CONSUMER_BUILD})
 if(NOT EXISTS ${BUILD_DIR}/cmake_install.cmake)
   message(FATAL_ERROR "install_consumer: FAILED at step 1/4 (install): ${BUILD_DIR} is not a configured build tree")
 endif()
-run_step("1/4 (install; needs the project built first)"
+run_step("1/4 (install; the project must have been built first: cmake --build ${BUILD_DIR})"
   COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX} --config ${CONFIG})
 foreach(f include/kicker/env/gym/rod_env.h share/kicker/configs/rod_env.json share/kicker/assets/table.xml)
   if(NOT EXISTS ${PREFIX}/${f})

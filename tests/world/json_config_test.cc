@@ -85,7 +85,7 @@ TEST(JsonConfig, TopLevelMustBeAnObject) {
 // (not parse_error), which JsonConfig::parse does not catch: the exception
 // escapes as nlohmann::json::out_of_range instead of a ConfigError.
 // Disabled until env/world/json_config.cc handles it (see report).
-TEST(JsonConfig, DISABLED_NumberTooLargeForADoubleIsAConfigError) {
+TEST(JsonConfig, NumberTooLargeForADoubleIsAConfigError) {
   std::string msg = config_error_of([] { JsonConfig::parse("{\n  \"a\": 1e400\n}", "x.json"); });
   EXPECT_CONTAINS(msg, "x.json");
   EXPECT_CONTAINS(msg, "line 2");
@@ -265,7 +265,7 @@ TEST(JsonConfig, IntegerBeyondIntRangeIsRejected) {
 // INT64_MAX wraps to a negative number: 2^64 − 1 reads as −1 and is accepted
 // by any range that holds −1. Disabled until env/world/json_config.cc is
 // fixed (see report).
-TEST(JsonConfig, DISABLED_IntegerAboveInt64RangeIsRejected) {
+TEST(JsonConfig, IntegerAboveInt64RangeIsRejected) {
   JsonConfig doc = JsonConfig::parse(R"({"n": 18446744073709551615})", "x.json");
   std::string msg = config_error_of([&] { doc.root().integer("n", -10, 10); });
   EXPECT_CONTAINS(msg, "x.json");

@@ -345,7 +345,7 @@ TEST(TableConfig, EveryKeyRejectsNullWithoutCrashing) {
 // A number too large for a double (1e400) makes nlohmann::json throw
 // out_of_range, which JsonConfig::parse lets escape instead of turning it
 // into a ConfigError. Disabled until env/world/json_config.cc is fixed.
-TEST(TableConfig, DISABLED_HugeNumberIsAConfigErrorNotACrash) {
+TEST(TableConfig, HugeNumberIsAConfigErrorNotACrash) {
   ScratchDir dir;
   fs::path file = dir / "table.json";
   std::string text = test::read_json(config_path("table.json")).dump(2);

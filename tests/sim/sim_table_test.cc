@@ -1,0 +1,151 @@
+// SimTable: the sensor model, determinism and save/restore, the opponent
+// hook.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "kicker/env/opponents/tracker.h"
+#include "kicker/env/sim/sim_table.h"
+#include "sim_fixture.h"
+
+namespace kicker {
+namespace {
+
+using test::quiet_sim_config;
+
+RodCommands wiggle(int k, const TableConfig& t) {
+  RodCommands c{};
+  for (int i = 0; i < kRodsPerTeam; ++i) {
+    c[i].slide = t.rods[i].travel * std::sin(0.05 * k + i);
+    c[i].angle = 0.8 * std::sin(0.11 * k + 2 * i);
+  }
+  return c;
+}
+
+std::vector<double> trajectory(SimTable& sim, int cycles, int k0 = 0) {
+  std::vector<double> out;
+  for (int k = k0; k < k0 + cycles; ++k) {
+    Observation o = sim.read();
+    sim.write(wiggle(k, sim.table()));
+    BallState b = sim.ball();
+    out.insert(out.end(), {b.position.x, b.position.y, b.velocity.x, o.ball ? o.ball->x : -9.0});
+  }
+  return out;
+}
+
+TEST(SimTable, SameSeedSameTrajectoryBitForBit) {
+  SimConfig c = SimConfig::load(KICKER_SOURCE_DIR "/configs/sim.json");
+  SimTable a(c), b(c);
+  for (SimTable* s : {&a, &b}) {
+    s->reset(11);
+    s->set_opponent(std::make_shared<Tracker>(s->table()));
+    s->reset(11);
+    s->place_ball({0.1, 0.05, s->table().ball.radius}, {-0.8, 0.3, 0});
+  }
+  EXPECT_EQ(trajectory(a, 200), trajectory(b, 200));
+}
+
+TEST(SimTable, RestoreContinuesExactlyAsAfterSave) {
+  SimTable sim(SimConfig::load(KICKER_SOURCE_DIR "/configs/sim.json"));
+  sim.reset(3);
+  sim.place_ball({-0.1, 0.1, sim.table().ball.radius}, {-1.0, -0.2, 0});
+  trajectory(sim, 40);
+  SimState saved = sim.save();
+  std::vector<double> first = trajectory(sim, 120, 40);
+  sim.restore(saved);
+  std::vector<double> again = trajectory(sim, 120, 40);
+  EXPECT_EQ(first, again);
+}
+
+TEST(SimTable, CameraNoiseHasTheConfiguredSigma) {
+  SimConfig c = quiet_sim_config();
+  c.camera.noise_sigma = 0.003;
+  SimTable sim(c);
+  sim.reset(9);
+  sim.place_ball({0.0, 0.05, c.table.ball.radius});  // at rest, between rods
+  double sum2 = 0;
+  int n = 0;
+  for (int k = 0; k < 1000; ++k) {
+    sim.write(RodCommands{});
+    Observation o = sim.read();
+    ASSERT_TRUE(o.ball);
+    BallState b = sim.ball();
+    sum2 += std::pow(o.ball->x - b.position.x, 2) + std::pow(o.ball->y - b.position.y, 2);
+    n += 2;
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.003, 0.0003);
+}
+
+TEST(SimTable, CameraFramesArriveWithTheConfiguredLatency) {
+  SimConfig c = quiet_sim_config();
+  c.camera.latency_cycles = 3;
+  SimTable sim(c);
+  sim.reset(1);
+  sim.place_ball({-0.3, 0.3, c.table.ball.radius}, {0.5, 0, 0});
+  std::vector<double> truth;
+  for (int k = 0; k < 30; ++k) {
+    sim.write(RodCommands{});
+    truth.push_back(sim.ball().position.x);
+    Observation o = sim.read();
+    ASSERT_TRUE(o.ball);
+    if (k >= 3) {
+      EXPECT_DOUBLE_EQ(o.ball->x, truth[k - 3]) << "cycle " << k;
+      EXPECT_NEAR(o.time - o.ball_time, 3 * c.control_period, 1e-9);
+    }
+  }
+}
+
+TEST(SimTable, DroppedFramesOccurAtTheConfiguredRate) {
+  SimConfig c = quiet_sim_config();
+  c.camera.drop_probability = 0.1;
+  SimTable sim(c);
+  sim.reset(4);
+  int missing = 0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    sim.write(RodCommands{});
+    if (!sim.read().ball) ++missing;
+  }
+  EXPECT_NEAR(double(missing) / n, 0.1, 0.02);
+}
+
+TEST(SimTable, TheRobotNeverSeesTheOpponentRods) {
+  SimTable sim(quiet_sim_config());
+  EXPECT_FALSE(sim.read().opponent_rods.has_value());
+  // while the opponent sees the ball and the robot's rods, mirrored
+  sim.place_rod(Team::Robot, RodRole::Attacker, 0.05, 0.3);
+  Observation v = sim.opponent_view();
+  ASSERT_TRUE(v.opponent_rods && v.ball);
+  EXPECT_NEAR((*v.opponent_rods)[3].slide, -0.05, 1e-9);
+  EXPECT_NEAR((*v.opponent_rods)[3].angle, -0.3, 1e-9);
+}
+
+// the opponent hook: a policy's commands move the opponent's rods in its
+// own (mirrored) frame
+TEST(SimTable, TheOpponentPolicyDrivesTheOpponentRods) {
+  struct SlideLeft final : OpponentPolicy {
+    void reset(std::uint64_t) override {}
+    void act(const Observation&, RodCommands& c) override {
+      for (RodCommand& r : c) r = RodCommand{.slide = 0.05};
+    }
+  };
+  SimTable sim(quiet_sim_config());
+  sim.set_opponent(std::make_shared<SlideLeft>());
+  for (int k = 0; k < 40; ++k) sim.write(RodCommands{});
+  for (const RodState& r : sim.rods(Team::Opponent)) EXPECT_NEAR(r.slide, std::min(0.05, r.slide + 1), 2e-3);
+  // default opponent: held still and centred
+  SimTable still(quiet_sim_config());
+  for (int k = 0; k < 20; ++k) still.write(RodCommands{});
+  for (const RodState& r : still.rods(Team::Opponent)) EXPECT_NEAR(r.slide, 0.0, 1e-3);
+}
+
+TEST(SimTable, ABallOffTheTableIsOutOfPlay) {
+  SimTable sim(quiet_sim_config());
+  EXPECT_FALSE(sim.ball_out_of_play());
+  sim.place_ball({0.0, 0.0, 0.6});
+  EXPECT_TRUE(sim.ball_out_of_play());
+}
+
+}  // namespace
+}  // namespace kicker
