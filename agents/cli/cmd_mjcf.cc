@@ -1,11 +1,10 @@
 // kicker mjcf: writes the MJCF generated from the table config.
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "kicker/env/sim/mjcf_writer.h"
+#include "kicker/env/world/atomic_file.h"
 #include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
@@ -25,15 +24,7 @@ int cmd_mjcf(int argc, char** argv) {
     return 0;
   }
   std::filesystem::path file = out;
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    o << xml;
-    o.flush();
-    if (!o) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, file);
+  write_file_atomic(file, xml);
   std::cout << "wrote " << file.string() << "\n";
   return 0;
 }

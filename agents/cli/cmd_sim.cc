@@ -1,7 +1,6 @@
 // kicker sim: a short simulated game, written as a video and PNGs.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <random>
 
@@ -13,6 +12,7 @@
 #include "kicker/env/opponents/tracker.h"
 #include "kicker/env/sim/renderer.h"
 #include "kicker/env/sim/video_writer.h"
+#include "kicker/env/world/atomic_file.h"
 #include "kicker/env/world/paths.h"
 #include "progress.h"
 
@@ -100,11 +100,7 @@ int cmd_sim(int argc, char** argv) {
                             {"robot", robot},              {"robot_goals", robot_goals},
                             {"opponent_goals", opponent_goals}, {"serves", serves},
                             {"video_frames", video.frames()}};
-  {
-    std::filesystem::path tmp = out / "summary.json.tmp";
-    std::ofstream(tmp) << summary.dump(2) << "\n";
-    std::filesystem::rename(tmp, out / "summary.json");
-  }
+  write_file_atomic(out / "summary.json", summary.dump(2) + "\n");
   std::cout << summary.dump(2) << "\nwrote " << (out / ("game." + video_ext)).string() << ", "
             << (out / "table_top.png").string() << ", " << (out / "table_below.png").string() << "\n";
   return 0;

@@ -150,12 +150,12 @@ Observation SimTable::read() {
   const CameraFrame& f = s_.frames.front();
   o.ball = f.ball;
   o.ball_time = f.time;
-  std::normal_distribution<double> slide_noise(0.0, 1.0);
   o.rods = rods(Team::Robot);
   if (config_.encoders.slide_noise > 0 || config_.encoders.angle_noise > 0) {
+    std::normal_distribution<double> unit(0.0, 1.0);
     for (RodState& r : o.rods) {
-      r.slide += config_.encoders.slide_noise * slide_noise(s_.rng);
-      r.angle += config_.encoders.angle_noise * slide_noise(s_.rng);
+      r.slide += config_.encoders.slide_noise * unit(s_.rng);
+      r.angle += config_.encoders.angle_noise * unit(s_.rng);
     }
   }
   return o;
@@ -250,11 +250,8 @@ void SimTable::capture_frame() {
 
 SimState SimTable::save() const {
   SimState st = s_;
-  const mjModel* m = m_;
-  st.mj = std::shared_ptr<const mjData>(mj_copyData(nullptr, m_, d_), [m](const mjData* d) {
-    (void)m;
-    mj_deleteData(const_cast<mjData*>(d));
-  });
+  st.mj = std::shared_ptr<const mjData>(mj_copyData(nullptr, m_, d_),
+                                        [](const mjData* d) { mj_deleteData(const_cast<mjData*>(d)); });
   return st;
 }
 
