@@ -66,7 +66,7 @@ add_subdirectory(hardware)
 add_library(kicker_env INTERFACE)
 add_library(kicker::env ALIAS kicker_env)
 set_target_properties(kicker_env PROPERTIES EXPORT_NAME env)
-target_link_libraries(kicker_env INTERFACE kicker_world kicker_sim kicker_gym kicker_opponents)
+target_link_libraries(kicker_env INTERFACE kicker_world kicker_sim kicker_actions kicker_mdp kicker_games kicker_gym kicker_opponents)
 install(TARGETS kicker_env EXPORT kickerTargets)
 
 if(KICKER_BUILD_TESTS)

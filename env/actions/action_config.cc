@@ -1,0 +1,73 @@
+#include "kicker/env/actions/action_config.h"
+
+namespace kicker {
+
+ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
+  ActionConfig c;
+  JsonConfig::Node m = n.at("motion");
+  c.motion.aside = m.number("aside", 0.0, 0.2);
+  c.motion.clear_y = m.number("clear_y", 0.0, 0.2);
+  c.motion.low_zone = m.number("low_zone", 0.0, 3.0);
+  c.motion.aligned = m.positive("aligned");
+  c.motion.turned = m.positive("turned");
+  JsonConfig::Node a = n.at("angles");
+  c.angles.raised = a.number("raised", 0.0, 3.2);
+  c.angles.up = a.number("up", 0.0, 3.2);
+  JsonConfig::Node b = n.at("block");
+  c.block.horizon = b.positive("horizon");
+  c.block.soft_torque = b.positive("soft_torque");
+  JsonConfig::Node l = n.at("lock");
+  c.lock.point = l.number("point", 0.0, 0.1);
+  c.lock.ready_angle = l.number("ready_angle", 0.0, 1.6);
+  c.lock.contact_margin = l.number("contact_margin", 0.0, 1.0);
+  c.lock.press_angle = l.number("press_angle", 0.0, 1.6);
+  c.lock.press_speed = l.positive("press_speed");
+  c.lock.torque = l.positive("torque");
+  c.lock.lead_time = l.number("lead_time", 0.0, 0.5);
+  c.lock.slow_lead = l.number("slow_lead", 0.0, 1.0);
+  JsonConfig::Node k = n.at("kick");
+  c.kick.wind_angle = k.number("wind_angle", 0.0, 3.2);
+  c.kick.follow_angle = k.number("follow_angle", 0.0, 3.2);
+  c.kick.side_offset = k.number("side_offset", 0.0, 0.05);
+  c.kick.fast_speed = k.positive("fast_speed");
+  c.kick.fast_torque = k.positive("fast_torque");
+  c.kick.slow_speed = k.positive("slow_speed");
+  c.kick.slow_torque = k.positive("slow_torque");
+  JsonConfig::Node p = n.at("pass_long_back");
+  c.pass_long_back.distance = p.number("distance", 0.0, 0.4);
+  c.pass_long_back.speed = p.positive("speed");
+  c.pass_long_back.accel = p.positive("accel");
+  c.pass_long_back.near = p.number("near", 0.0, 0.1);
+  c.pass_long_back.far = p.number("far", c.pass_long_back.near, 0.1);
+  c.pass_long_back.torque_near = p.positive("torque_near");
+  c.pass_long_back.torque_mid = p.positive("torque_mid");
+  c.pass_long_back.torque_far = p.positive("torque_far");
+  JsonConfig::Node s = n.at("pass_short_back");
+  c.pass_short_back.distance = s.number("distance", 0.0, 0.4);
+  c.pass_short_back.speed = s.positive("speed");
+  c.pass_short_back.accel = s.positive("accel");
+  c.pass_short_back.torque = s.positive("torque");
+  JsonConfig::Node q = n.at("pass_parallel");
+  c.pass_parallel.distance = q.number("distance", 0.0, 0.4);
+  c.pass_parallel.lift_after = q.number("lift_after", 0.0, c.pass_parallel.distance);
+  c.pass_parallel.speed = q.positive("speed");
+  c.pass_parallel.accel = q.positive("accel");
+  c.pass_parallel.torque = q.positive("torque");
+  c.pass_parallel.drift = q.number("drift", 0.0, 0.05);
+  c.pass_parallel.drift_delay = q.number("drift_delay", 0.0, 1.0);
+  JsonConfig::Node t = n.at("touch");
+  c.touch.gap = t.number("gap", 0.0, 0.05);
+  c.touch.distance = t.number("distance", 0.0, 0.3);
+  c.touch.speed = t.positive("speed");
+  c.touch.accel = t.positive("accel");
+  return c;
+}
+
+ActionConfig ActionConfig::load(const std::filesystem::path& file) {
+  JsonConfig doc = JsonConfig::load(file);
+  ActionConfig c = read(doc.root());
+  doc.finish();
+  return c;
+}
+
+}  // namespace kicker

@@ -1,0 +1,77 @@
+// ActionConfig: every parameter of the atomic actions (configs/actions.json),
+// in SI units. The thesis measured its lock angles and band positions by
+// hand per figure (§3.1); here they are calibrated once against the
+// simulated table and kept in one file.
+#pragma once
+
+#include <filesystem>
+
+#include "kicker/env/world/json_config.h"
+
+namespace kicker {
+
+struct ActionConfig {
+  // moving and turning without touching the ball (LockSlow, Touch, kicks)
+  struct Motion {
+    double aside = 0.06;      // move a figure this far from the ball's y before turning (m)
+    double clear_y = 0.04;    // |figure y − ball y| above this: a turn cannot touch the ball (m)
+    double low_zone = 1.0;    // |angle| (mod 2π) below this: the foot is low enough to touch (rad)
+    double aligned = 0.006;   // figure y within this of its target: arrived (m)
+    double turned = 0.1;      // angle within this of its target: arrived (rad)
+  } motion;
+  struct Angles {
+    double raised = 1.2;      // pre-turned: a ball in the lock band rolls under the foot (rad)
+    double up = 1.5708;       // figures horizontal: the ball passes under (Clear) (rad)
+  } angles;
+  struct Block {
+    double horizon = 1.0;     // predict the ball's y at the rod if it arrives within this (s)
+    double soft_torque = 0.05;// SoftBlock's rotary torque limit (N m)
+  } block;
+  // LockFast and LockSlow: pre-turn, then press the ball onto the surface
+  struct Lock {
+    double point = 0.0325;    // |dx| where the press should meet the ball (m)
+    double ready_angle = 1.1; // LockFast's pre-turn: just high enough for the ball to pass under (rad)
+    double contact_margin = 0.1; // full-torque descent until this far above the contact angle (rad)
+    double press_angle = 0.3; // target angle of the press, below the contact angle (rad)
+    double press_speed = 30;  // rotary speed of the press (rad/s)
+    double torque = 0.1;      // torque limit while pressing (N m)
+    double lead_time = 0.02;  // start the press this long before the ball reaches `point` (s)
+    double slow_lead = 0.15;  // LockSlow: aim the figure at the ball's y this far ahead (s)
+  } lock;
+  // kicks: wind up behind the ball, swing through it
+  struct Kick {
+    double wind_angle = 1.2;  // wound up at −wind_angle (rad)
+    double follow_angle = 1.2;// swing to +follow_angle (rad)
+    double side_offset = 0.01;// Left/Right: figure y this far beside the ball's y (m)
+    double fast_speed = 100, fast_torque = 3.0;  // rad/s, N m
+    double slow_speed = 20, slow_torque = 0.6;
+  } kick;
+  struct PassLongBack {
+    double distance = 0.11;   // the locking figure moves this far (m)
+    double speed = 0.15, accel = 0.6;  // m/s, m/s²
+    double near = 0.028, far = 0.036;  // |dx| bounds of the three torque settings (m)
+    double torque_near = 0.05, torque_mid = 0.1, torque_far = 0.2;  // N m
+  } pass_long_back;
+  struct PassShortBack {
+    double distance = 0.06, speed = 0.05, accel = 0.3;
+    double torque = 0.02;
+  } pass_short_back;
+  struct PassParallel {
+    double distance = 0.06;   // figure travel while pressing (m)
+    double lift_after = 0.035;// lift the figure after this much travel (m)
+    double speed = 0.3, accel = 2.0;
+    double torque = 0.1;
+    double drift = 0.008;     // |dx| grew by more than this: the ball drifted (m)
+    double drift_delay = 0.04;// then lift this much later (s)
+  } pass_parallel;
+  struct Touch {
+    double gap = 0.004;       // start the push this far from the ball's side (m)
+    double distance = 0.05;   // push this far past first contact (m)
+    double speed = 0.12, accel = 1.0;  // m/s, m/s²
+  } touch;
+
+  static ActionConfig load(const std::filesystem::path& file);
+  static ActionConfig read(const JsonConfig::Node& node);
+};
+
+}  // namespace kicker

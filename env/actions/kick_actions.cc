@@ -1,0 +1,81 @@
+#include "kicker/env/actions/kick_actions.h"
+
+#include <cmath>
+
+#include "kicker/env/actions/block_actions.h"
+#include "kicker/env/world/geometry.h"
+
+namespace kicker {
+
+namespace {
+const char* kick_name(KickSpeed s, KickDirection d) {
+  static const char* names[2][3] = {{"KickFastForward", "KickFastLeft", "KickFastRight"},
+                                    {"KickSlowForward", "KickSlowLeft", "KickSlowRight"}};
+  return names[static_cast<int>(s)][static_cast<int>(d)];
+}
+}  // namespace
+
+Kick::Kick(RodRole rod, const ActionConfig& config, KickSpeed speed, KickDirection direction)
+    : AtomicAction(rod), config_(config), speed_(speed), direction_(direction),
+      name_(kick_name(speed, direction)) {}
+
+void Kick::reset() {
+  phase_ = Phase::Ready;
+  turn_.reset();
+  wound_set_ = false;
+}
+
+ActionStatus Kick::tick(const WorldModel& world, RodCommands& commands) {
+  RodCommand& c = commands[static_cast<int>(rod())];
+  const ActionConfig::Kick& k = config_.kick;
+  const Band band = world.band(rod());
+  // a far ball: the kick is a Block until the ball comes
+  if (!world.ball_known() || (band == Band::None && phase_ == Phase::Ready)) {
+    Block block(rod(), config_);
+    block.tick(world, commands);
+    reset();
+    return ActionStatus::Running;
+  }
+  // Left: the figure beside the ball's right side pushes it to the left (+y)
+  double offset = 0;
+  if (direction_ == KickDirection::Left) offset = -k.side_offset;
+  if (direction_ == KickDirection::Right) offset = k.side_offset;
+  const double y = world.ball_in(config_.lock.slow_lead * 0.5).y + offset;
+  const int f = figure_for(world.table(), rod(), y, world.figure(rod()));
+  const double a = world.rod(rod()).angle;
+
+  if (phase_ == Phase::Ready) {
+    if (!wound_set_) {
+      // from a figure in front of the ball, wind up over the top (never
+      // back through the ball); otherwise the short way back
+      int dir = std::remainder(a, 2 * M_PI) > config_.motion.low_zone * 0.5 ? 1 : -1;
+      wound_ = angle_ahead(a, -k.wind_angle, dir);
+      wound_set_ = true;
+      turn_.reset();
+    }
+    c = RodCommand{};
+    bool ready = turn_.tick(world, config_, rod(), f, y, wound_, c);
+    const bool kickable = band == Band::Kickable || band == Band::PositiveLock;
+    if (ready && kickable) phase_ = Phase::Swing;
+    if (!ready || !kickable) return ActionStatus::Running;
+  }
+  // the swing: through the vertical to the follow-through angle
+  c = RodCommand{};
+  c.slide = slide_to(world, rod(), f, y);
+  c.angle = wound_ + k.wind_angle + k.follow_angle;
+  const bool fast = speed_ == KickSpeed::Fast;
+  c.angle_speed = fast ? k.fast_speed : k.slow_speed;
+  c.torque_limit = fast ? k.fast_torque : k.slow_torque;
+  // kicked: the ball leaves forwards
+  const double vx = world.ball_velocity().x;
+  if (vx > world.table().speed_classes.slow && world.dx(rod()) > 0) return ActionStatus::Done;
+  if (std::abs(a - c.angle) < config_.motion.turned) {
+    // a miss: wind up again at once, turning on over the top
+    phase_ = Phase::Ready;
+    wound_ = angle_ahead(a, -k.wind_angle, 1);
+    turn_.reset();
+  }
+  return ActionStatus::Running;
+}
+
+}  // namespace kicker

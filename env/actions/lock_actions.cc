@@ -1,0 +1,133 @@
+#include "kicker/env/actions/lock_actions.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kicker/env/actions/block_actions.h"
+#include "kicker/env/world/geometry.h"
+
+namespace kicker {
+
+namespace {
+bool locked_here(const WorldModel& world, RodRole rod) {
+  const Situation& s = world.situation();
+  return s.locked && s.controller == Controller::Robot && s.rod == rod;
+}
+}  // namespace
+
+double contact_angle(const TableConfig& t, double dx) {
+  // the leg line at angle θ from the vertical touches the ball when the
+  // ball centre is half a leg plus a radius from it
+  const double h = t.rod.axis_height - t.ball.radius;
+  const double d = std::hypot(dx, h);
+  const double gap = std::min(1.0, (t.ball.radius + 0.5 * t.figure.thickness) / d);
+  return std::atan2(std::abs(dx), h) + std::asin(gap);
+}
+
+RodCommand press_command(const WorldModel& world, const ActionConfig& config, RodRole rod,
+                         int figure, double side, double y) {
+  RodCommand c;
+  c.slide = slide_to(world, rod, figure, y);
+  c.angle = angle_nearest(world.rod(rod).angle, side * config.lock.press_angle);
+  const double above = side * std::remainder(world.rod(rod).angle, 2 * M_PI) -
+                       contact_angle(world.table(), world.dx(rod));
+  if (above < config.lock.contact_margin) {
+    c.angle_speed = config.lock.press_speed;
+    c.torque_limit = config.lock.torque;
+  }
+  return c;
+}
+
+void LockFast::reset() { phase_ = Phase::Approach; }
+
+ActionStatus LockFast::tick(const WorldModel& world, RodCommands& commands) {
+  RodCommand& c = commands[static_cast<int>(rod())];
+  const ActionConfig::Lock& k = config_.lock;
+  if (!world.ball_known()) {
+    c = hold_command(world, rod());
+    return ActionStatus::Running;
+  }
+  const double dx = world.dx(rod());
+  const double vx = world.ball_velocity().x;
+  const int f = world.figure(rod());
+  const Band band = world.band(rod());
+
+  // the side the ball comes from: it rolls towards the rod from there
+  if (phase_ == Phase::Approach) {
+    if (std::abs(dx) > config_.lock.point && dx * vx < 0) side_ = dx > 0 ? 1.0 : -1.0;
+    else if (band == Band::PositiveLock || band == Band::NegativeLock) side_ = dx > 0 ? 1.0 : -1.0;
+  }
+  const double lock_x = world.rod_x(rod()) + side_ * k.point;
+  std::optional<double> t = world.time_to_x(lock_x);
+  double y = world.ball().y;
+  if (t && *t < config_.block.horizon) y = world.ball_in(*t).y;
+
+  if (phase_ == Phase::Approach) {
+    c = RodCommand{};
+    c.slide = slide_to(world, rod(), f, y);
+    c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.lock.ready_angle);
+    const bool in_band = side_ * dx > 0 && std::abs(dx) <= world.table().bands.lock_outer;
+    if ((t && *t <= k.lead_time) || (in_band && !(t && *t > k.lead_time))) phase_ = Phase::Press;
+  }
+  if (phase_ == Phase::Press) {
+    c = press_command(world, config_, rod(), f, side_, world.ball().y);
+    if (locked_here(world, rod())) return ActionStatus::Done;
+    // the ball got away: try again from the start when it comes back
+    if (std::abs(dx) > world.table().bands.lock_outer + config_.lock.point) {
+      phase_ = Phase::Approach;
+      return dx * vx > 0 ? ActionStatus::Failed : ActionStatus::Running;
+    }
+  }
+  return ActionStatus::Running;
+}
+
+void LockSlow::reset() {
+  phase_ = Phase::Prepare;
+  turn_.reset();
+}
+
+ActionStatus LockSlow::tick(const WorldModel& world, RodCommands& commands) {
+  RodCommand& c = commands[static_cast<int>(rod())];
+  if (!world.ball_known()) {
+    c = hold_command(world, rod());
+    return ActionStatus::Running;
+  }
+  const double dx = world.dx(rod());
+  const int f = world.figure(rod());
+  const Band band = world.band(rod());
+  // aim where the ball will be: it rolls along the rod
+  const double y = world.ball_in(config_.lock.slow_lead).y;
+
+  if (phase_ == Phase::Prepare) {
+    side_ = dx >= 0 ? 1.0 : -1.0;
+    c = RodCommand{};
+    double target = side_ * config_.angles.raised;
+    if (turn_.tick(world, config_, rod(), f, y, angle_nearest(world.rod(rod()).angle, target), c))
+      phase_ = Phase::Follow;
+  }
+  if (phase_ == Phase::Follow) {
+    c = RodCommand{};
+    c.slide = slide_to(world, rod(), f, y);
+    c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.angles.raised);
+    // the ball changed sides of the rod: turn again, away from it
+    if ((dx >= 0 ? 1.0 : -1.0) != side_ && band != Band::Kickable) {
+      phase_ = Phase::Prepare;
+      turn_.reset();
+      return ActionStatus::Running;
+    }
+    const bool lock_band = band == Band::PositiveLock || band == Band::NegativeLock;
+    const bool over = std::abs(world.figure_y(rod(), f) - world.ball().y) < config_.lock.point;
+    if (lock_band && over) phase_ = Phase::Press;
+  }
+  if (phase_ == Phase::Press) {
+    c = press_command(world, config_, rod(), f, side_, world.ball().y);
+    if (locked_here(world, rod())) return ActionStatus::Done;
+    if (band == Band::None) {
+      reset();
+      return ActionStatus::Failed;
+    }
+  }
+  return ActionStatus::Running;
+}
+
+}  // namespace kicker

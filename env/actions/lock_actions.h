@@ -1,0 +1,52 @@
+// StopActions that catch the ball (thesis §3.1, Fig. 3.3, 3.5):
+// LockFast for a ball rolling towards the rod, LockSlow for a slow ball in
+// the control range rolling roughly along the rod. Both pre-turn the figure
+// to the raised angle so that the press itself is short, then press the
+// ball onto the surface with a low torque limit.
+#pragma once
+
+#include "kicker/env/actions/action_config.h"
+#include "kicker/env/actions/atomic_action.h"
+#include "kicker/env/actions/rod_motion.h"
+
+namespace kicker {
+
+// the angle (towards the ball's side, ≥ 0) at which a descending leg
+// first touches a ball at |dx| from the axis
+double contact_angle(const TableConfig& table, double dx);
+// the press of both locks: the acting figure over the ball's y, turned
+// down towards `side` (+1: ball ahead, −1: behind); at full torque while
+// the leg is still well above the ball, then with the lock torque
+RodCommand press_command(const WorldModel& world, const ActionConfig& config, RodRole rod,
+                         int figure, double side, double y);
+
+class LockFast final : public AtomicAction {
+ public:
+  LockFast(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config) {}
+  const char* name() const override { return "LockFast"; }
+  void reset() override;
+  ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
+
+ private:
+  enum class Phase { Approach, Press };
+  const ActionConfig& config_;
+  Phase phase_ = Phase::Approach;
+  double side_ = 1;
+};
+
+class LockSlow final : public AtomicAction {
+ public:
+  LockSlow(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config) {}
+  const char* name() const override { return "LockSlow"; }
+  void reset() override;
+  ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
+
+ private:
+  enum class Phase { Prepare, Follow, Press };
+  const ActionConfig& config_;
+  Phase phase_ = Phase::Prepare;
+  double side_ = 1;
+  SafeTurn turn_;
+};
+
+}  // namespace kicker

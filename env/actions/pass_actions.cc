@@ -1,0 +1,149 @@
+#include "kicker/env/actions/pass_actions.h"
+
+#include <cmath>
+
+#include "kicker/env/world/geometry.h"
+
+namespace kicker {
+
+namespace {
+const char* locked_pass_name(LockedPass::Kind k, PassDirection d) {
+  static const char* names[3][2] = {{"PassLongBackLeft", "PassLongBackRight"},
+                                    {"PassShortBackLeft", "PassShortBackRight"},
+                                    {"PassParallelLeft", "PassParallelRight"}};
+  return names[static_cast<int>(k)][static_cast<int>(d)];
+}
+double sign_of(PassDirection d) { return d == PassDirection::Left ? 1.0 : -1.0; }
+}  // namespace
+
+LockedPass::LockedPass(RodRole rod, const ActionConfig& config, Kind kind, PassDirection direction)
+    : AtomicAction(rod), config_(config), kind_(kind), direction_(direction),
+      name_(locked_pass_name(kind, direction)) {}
+
+void LockedPass::reset() {
+  phase_ = Phase::Start;
+  lift_time_ = -1;
+}
+
+ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
+  RodCommand& c = commands[static_cast<int>(rod())];
+  const double d = sign_of(direction_);
+  if (phase_ == Phase::Start) {
+    // the precondition: a still ball in a lock band under the acting figure
+    const Band band = world.band(rod());
+    if (!world.ball_known() || (band != Band::PositiveLock && band != Band::NegativeLock))
+      return ActionStatus::Failed;
+    figure_ = world.figure(rod());
+    side_ = band == Band::PositiveLock ? 1.0 : -1.0;
+    start_y_ = world.figure_y(rod(), figure_);
+    start_dx_ = std::abs(world.dx(rod()));
+    switch (kind_) {
+      case Kind::LongBack: {
+        const ActionConfig::PassLongBack& p = config_.pass_long_back;
+        torque_ = start_dx_ < p.near ? p.torque_near : start_dx_ < p.far ? p.torque_mid : p.torque_far;
+        lift_at_ = p.distance;
+        break;
+      }
+      case Kind::ShortBack:
+        torque_ = config_.pass_short_back.torque;
+        lift_at_ = config_.pass_short_back.distance;
+        break;
+      case Kind::Parallel:
+        torque_ = config_.pass_parallel.torque;
+        lift_at_ = config_.pass_parallel.lift_after;
+        break;
+    }
+    phase_ = Phase::Move;
+  }
+  const double travel = d * (world.figure_y(rod(), figure_) - start_y_);
+  if (phase_ == Phase::Move) {
+    double distance = 0, speed = 0, accel = 0;
+    switch (kind_) {
+      case Kind::LongBack:
+        distance = config_.pass_long_back.distance;
+        speed = config_.pass_long_back.speed;
+        accel = config_.pass_long_back.accel;
+        break;
+      case Kind::ShortBack:
+        distance = config_.pass_short_back.distance;
+        speed = config_.pass_short_back.speed;
+        accel = config_.pass_short_back.accel;
+        break;
+      case Kind::Parallel:
+        distance = config_.pass_parallel.distance;
+        speed = config_.pass_parallel.speed;
+        accel = config_.pass_parallel.accel;
+        break;
+    }
+    c = RodCommand{};
+    c.slide = slide_to(world, rod(), figure_, start_y_ + d * distance);
+    c.slide_speed = speed;
+    c.slide_accel = accel;
+    c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.lock.press_angle);
+    c.angle_speed = config_.lock.press_speed;
+    c.torque_limit = torque_;
+    // PassParallel: a ball drifting away from the axis is held a bit longer
+    if (kind_ == Kind::Parallel && lift_time_ < 0 && world.ball_known() &&
+        std::abs(world.dx(rod())) - start_dx_ > config_.pass_parallel.drift)
+      lift_time_ = world.time() + config_.pass_parallel.drift_delay;
+    const bool reached = travel >= lift_at_ - config_.motion.aligned ||
+                         std::abs(world.rod(rod()).slide - c.slide) < config_.motion.aligned;
+    const bool delayed = lift_time_ >= 0 && world.time() < lift_time_;
+    if (reached && !delayed) phase_ = Phase::Lift;
+  }
+  if (phase_ == Phase::Lift) {
+    c.slide = world.rod(rod()).slide;
+    c.slide_speed = RodCommand::kMax;
+    c.slide_accel = RodCommand::kMax;
+    c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.angles.raised);
+    c.angle_speed = RodCommand::kMax;
+    c.torque_limit = RodCommand::kMax;
+    if (std::abs(world.rod(rod()).angle - c.angle) < config_.motion.turned) return ActionStatus::Done;
+  }
+  return ActionStatus::Running;
+}
+
+Touch::Touch(RodRole rod, const ActionConfig& config, PassDirection direction)
+    : AtomicAction(rod), config_(config), direction_(direction),
+      name_(direction == PassDirection::Left ? "TouchLeft" : "TouchRight") {}
+
+void Touch::reset() {
+  phase_ = Phase::Start;
+  turn_.reset();
+}
+
+ActionStatus Touch::tick(const WorldModel& world, RodCommands& commands) {
+  RodCommand& c = commands[static_cast<int>(rod())];
+  const TableConfig& t = world.table();
+  const double d = sign_of(direction_);
+  // the pushing figure waits on the far side from the pass direction
+  const double contact = 0.5 * t.figure.width + t.ball.radius;
+  if (phase_ == Phase::Start) {
+    if (!world.ball_known() || world.band(rod()) == Band::None) return ActionStatus::Failed;
+    ball_y_ = world.ball().y;
+    const double start = ball_y_ - d * (contact + config_.touch.gap);
+    figure_ = figure_for(t, rod(), start, -1);
+    // the leg meets the ball at the height of its centre
+    angle_ = std::atan2(world.dx(rod()), t.rod.axis_height - t.ball.radius);
+    turn_.reset();
+    phase_ = Phase::Prepare;
+  }
+  const double start = ball_y_ - d * (contact + config_.touch.gap);
+  if (phase_ == Phase::Prepare) {
+    c = RodCommand{};
+    double target = angle_nearest(world.rod(rod()).angle, angle_);
+    if (turn_.tick(world, config_, rod(), figure_, start, target, c, d > 0 ? -1 : 1))
+      phase_ = Phase::Push;
+  }
+  if (phase_ == Phase::Push) {
+    c = RodCommand{};
+    c.slide = slide_to(world, rod(), figure_, ball_y_ + d * (config_.touch.distance - contact));
+    c.angle = angle_nearest(world.rod(rod()).angle, angle_);
+    c.slide_speed = config_.touch.speed;
+    c.slide_accel = config_.touch.accel;
+    if (std::abs(world.rod(rod()).slide - c.slide) < config_.motion.aligned) return ActionStatus::Done;
+  }
+  return ActionStatus::Running;
+}
+
+}  // namespace kicker

@@ -1,0 +1,98 @@
+#include "kicker/env/actions/rod_motion.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kicker/env/world/geometry.h"
+
+namespace kicker {
+
+namespace {
+constexpr double kTwoPi = 2 * M_PI;
+}
+
+RodCommand hold_command(const WorldModel& world, RodRole rod) {
+  RodCommand c;
+  c.slide = world.rod(rod).slide;
+  c.angle = world.rod(rod).angle;
+  return c;
+}
+
+double slide_to(const WorldModel& world, RodRole rod, int figure, double y) {
+  return slide_for(world.table(), rod, figure, y);
+}
+
+double figure_y_at(const WorldModel& world, RodRole rod, int figure, double slide) {
+  return kicker::figure_y(world.table(), rod, figure, slide);
+}
+
+double angle_ahead(double from, double target, int direction) {
+  double d = std::remainder(target - from, kTwoPi);  // (−π, π]
+  if (direction > 0 && d < 0) d += kTwoPi;
+  if (direction < 0 && d > 0) d -= kTwoPi;
+  return from + d;
+}
+
+double angle_nearest(double from, double target) {
+  return from + std::remainder(target - from, kTwoPi);
+}
+
+bool sweeps_low(double a, double b, double low_zone) {
+  // the foot passes the vertical (a multiple of 2π) on the way, or ends low
+  double lo = std::min(a, b), hi = std::max(a, b);
+  double k = std::ceil(lo / kTwoPi);
+  bool crosses = kTwoPi * k < hi && !(kTwoPi * k == lo);
+  return crosses || std::abs(std::remainder(b, kTwoPi)) < low_zone;
+}
+
+bool figure_over_ball(const WorldModel& world, RodRole rod, int figure, double clear_y) {
+  if (!world.ball_known()) return false;
+  if (std::abs(world.dx(rod)) > rod_reach(world.table())) return false;
+  return std::abs(world.figure_y(rod, figure) - world.ball().y) < clear_y;
+}
+
+bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole rod, int figure,
+                    double y, double angle, RodCommand& command, int aside_side) {
+  const ActionConfig::Motion& m = config.motion;
+  const double a = world.rod(rod).angle;
+  if (phase_ == Phase::Start) {
+    angle_ = angle;
+    risky_ = sweeps_low(a, angle_, m.low_zone) && figure_over_ball(world, rod, figure, m.clear_y);
+    if (risky_) {
+      // aside on the side the figure is already on, if the travel allows it
+      double by = world.ball().y;
+      double side = world.figure_y(rod, figure) >= by ? 1.0 : -1.0;
+      if (aside_side != 0) side = aside_side > 0 ? 1.0 : -1.0;
+      double want = by + side * m.aside;
+      double reach = figure_y_at(world, rod, figure, slide_to(world, rod, figure, want));
+      if (std::abs(reach - by) < m.clear_y) want = by - side * m.aside;
+      aside_y_ = want;
+      phase_ = Phase::Aside;
+    } else {
+      phase_ = Phase::Turn;
+    }
+  }
+  command.angle = angle_;
+  switch (phase_) {
+    case Phase::Aside:
+      command.slide = slide_to(world, rod, figure, aside_y_);
+      command.angle = a;  // no turning until the figure is clear of the ball
+      if (std::abs(world.rod(rod).slide - command.slide) < m.aligned) phase_ = Phase::Turn;
+      return false;
+    case Phase::Turn:
+      // turning in place beside the ball; with nothing in the way, move too
+      command.slide = risky_ ? world.rod(rod).slide : slide_to(world, rod, figure, y);
+      if (std::abs(a - angle_) < m.turned) phase_ = Phase::Back;
+      return false;
+    case Phase::Back:
+    case Phase::There:
+      command.slide = slide_to(world, rod, figure, y);
+      phase_ = std::abs(world.rod(rod).slide - command.slide) < m.aligned ? Phase::There : Phase::Back;
+      return phase_ == Phase::There;
+    case Phase::Start:
+      break;
+  }
+  return false;
+}
+
+}  // namespace kicker
