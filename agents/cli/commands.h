@@ -7,5 +7,7 @@ namespace kicker::cli {
 int cmd_mjcf(int argc, char** argv);
 int cmd_sim(int argc, char** argv);
 int cmd_render(int argc, char** argv);
+int cmd_mdp(int argc, char** argv);
+int cmd_game(int argc, char** argv);
 
 }  // namespace kicker::cli

@@ -1,0 +1,111 @@
+// The action games of thesis §6.2.2 on the simulated table, counted as
+// chapter 7.1 counts them. Each trial is one repetition of the game: the
+// opponent rod passes (or the ball is set still), the robot's rod plays the
+// game's actions through the world model (never simulator truth), and the
+// outcome is read from what the robot observes, checked against the true
+// ball where the thesis relied on seeing it (a lock must really be still).
+//
+//   lockfast         pass at a spread of speeds → LockFast; success = locked (Fig. 7.1)
+//   passparallel     LockFast, PassParallel, figure lifted; reached/stay maps (Fig. 7.2)
+//   passshortback    the same with PassShortBack (Fig. 7.3)
+//   passlongback     the same with PassLongBack, from near the wall (Fig. 7.4)
+//   touch            ball set still → Touch while still, LockSlow while moving (Table 7.1)
+//   kickimmediately  pass → SoftBlock → KickFastForward as soon as kick-able
+//   kickslow         LockFast → KickSlowRight/Left (ball left/right of the middle)
+//   kickfast         the same with KickFastRight/Left
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "kicker/env/games/game_table.h"
+#include "kicker/env/games/plots.h"
+
+namespace kicker {
+
+enum class GameKind {
+  LockFast, PassParallel, PassShortBack, PassLongBack, Touch, KickImmediately, KickSlow, KickFast
+};
+inline constexpr int kGameKinds = 8;
+const char* game_name(GameKind g);  // "lockfast", ...
+std::optional<GameKind> game_from_name(const std::string& name);
+
+// configs/games.json
+struct GameConfig {
+  double pass_min_distance = 0.3;  // the passing opponent rod is at least this far ahead (m)
+  double release_offset = 0.03;    // the ball leaves this far in front of its axis (m)
+  double y_margin = 0.03;          // passes aim inside the rod's reach by this (m)
+  double arrival_distance = 0.1;   // LockFast classes the ball by its speed this far from the rod (m)
+  std::array<double, 2> lockfast_speeds{0.2, 2.0};  // LockFast game: uniform (m/s)
+  std::vector<double> speed_classes{0.5, 0.9, 1.3};  // class bounds of Fig. 7.1 (m/s)
+  std::array<double, 2> start_speeds{0.3, 0.7};     // the pass that starts the other games
+  int start_attempts = 5;          // passes until a lock starts a pass or kick game
+  double trial_seconds = 3.0;      // a LockFast trial ends after this (s)
+  int lock_cycles = 5;             // locked and truly still this long → a lock
+  double observe_seconds = 3.0;    // pass games: cycles counted after the pass starts (s)
+  int stay_short = 4, stay_long = 10;  // stay bins: 1..short, short+1..long−1, ≥ long cycles
+  double touch_seconds = 8.0;      // a Touch game ends after this (s)
+  double kick_seconds = 1.5;       // a kick counts if the ball leaves within this (s)
+  double kick_speed_min = 0.5;     // leaving forwards at least this fast = kicked (m/s)
+  double kick_forward_deg = 10;    // |direction| below this = forward (deg)
+  // where the pass games start (Fig. 7.2–7.4) and which way they pass
+  Region parallel_start = Region::Left0, shortback_start = Region::Left0,
+         longback_start = Region::Left1;
+
+  static GameConfig load(const std::filesystem::path& file);
+};
+
+struct GameOptions {
+  GameKind kind = GameKind::LockFast;
+  RodRole rod = RodRole::Defender;
+  int trials = 20;
+  std::uint64_t seed = 1;
+  bool speed_classes = false;  // LockFast: report success by speed class
+};
+
+// per cell (rod × y-region × band): trials that reached it, and stays
+struct CellCounts {
+  RegionCell cell;
+  int reached = 0, stay_short = 0, stay_mid = 0, stay_long = 0;
+};
+
+struct SpeedClassCount {
+  std::string label;  // "< 0.5 m/s", ...
+  double lo = 0, hi = 0;
+  int trials = 0, successes = 0;
+};
+
+struct GameResult {
+  GameOptions options;
+  int trials = 0;        // trials played (pass/kick games: those that started with a lock)
+  int successes = 0;     // counted as the thesis counts them (see the header comment)
+  int not_started = 0;   // pass/kick games: no lock after start_attempts passes
+  std::vector<std::pair<std::string, int>> outcomes;  // named outcome counts
+  std::vector<SpeedClassCount> speed_classes;         // lockfast
+  std::vector<CellCounts> cells;                      // pass games
+  std::optional<RegionCell> start_cell;               // pass games (the most common start)
+  // touch: the two actions of Table 7.1
+  int touch_success = 0, touch_failure = 0, lockslow_success = 0, lockslow_failure = 0;
+  double mean_kick_speed = 0;  // kick games: mean speed of kicked balls (m/s)
+  double sim_seconds = 0;
+
+  double rate() const { return trials > 0 ? static_cast<double>(successes) / trials : 0.0; }
+  nlohmann::json to_json() const;
+};
+
+// plays options.trials trials; `progress(done)` after each
+GameResult play_game(GameTable& table, const GameConfig& config, const GameOptions& options,
+                     const std::function<void(int)>& progress = {});
+// draws the game's figure: a bar chart (lockfast by speed class, touch,
+// kicks) or the four reached/stay maps (pass games), thesis values beside
+void plot_game(const GameResult& result, const TableConfig& table,
+               const std::filesystem::path& png);
+
+}  // namespace kicker
