@@ -25,6 +25,7 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.lock.torque = l.positive("torque");
   c.lock.lead_time = l.number("lead_time", 0.0, 0.5);
   c.lock.slow_lead = l.number("slow_lead", 0.0, 1.0);
+  c.lock.lift_speed = l.positive("lift_speed");
   JsonConfig::Node k = n.at("kick");
   c.kick.wind_angle = k.number("wind_angle", 0.0, 3.2);
   c.kick.follow_angle = k.number("follow_angle", 0.0, 3.2);

@@ -37,6 +37,7 @@ struct ActionConfig {
     double torque = 0.1;      // torque limit while pressing (N m)
     double lead_time = 0.02;  // start the press this long before the ball reaches `point` (s)
     double slow_lead = 0.15;  // LockSlow: aim the figure at the ball's y this far ahead (s)
+    double lift_speed = 5;    // passes lift the pressing figure off the ball this slowly (rad/s)
   } lock;
   // kicks: wind up behind the ball, swing through it
   struct Kick {

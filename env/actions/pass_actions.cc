@@ -95,9 +95,10 @@ ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
     c.slide = world.rod(rod()).slide;
     c.slide_speed = RodCommand::kMax;
     c.slide_accel = RodCommand::kMax;
+    // lifted slowly: a fast lift flicks the ball away from the axis
     c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.angles.raised);
-    c.angle_speed = RodCommand::kMax;
-    c.torque_limit = RodCommand::kMax;
+    c.angle_speed = config_.lock.lift_speed;
+    c.torque_limit = torque_;
     if (std::abs(world.rod(rod()).angle - c.angle) < config_.motion.turned) return ActionStatus::Done;
   }
   return ActionStatus::Running;

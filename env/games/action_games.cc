@@ -5,6 +5,8 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <cstdio>
+#include <cstdlib>
 
 #include "kicker/env/actions/block_actions.h"
 #include "kicker/env/actions/kick_actions.h"
@@ -185,6 +187,12 @@ void play_pass(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
       g.cycle(nullptr);
     }
     count();
+    if (std::getenv("KICKER_GAME_TRACE")) {
+      BallState b = g.sim().ball();
+      std::fprintf(stderr, "k=%d done=%d ball=(%.3f,%.3f) v=(%.2f,%.2f) fig_y=%.3f angle=%.2f dx=%.3f\n", k, done,
+                   b.position.x, b.position.y, b.velocity.x, b.velocity.y,
+                   w.figure_y(rod, w.figure(rod)), w.rod(rod).angle, w.dx(rod));
+    }
     if (g.sim().goal() != GoalEvent::None || g.sim().ball_out_of_play()) break;
   }
   ++r.trials;
