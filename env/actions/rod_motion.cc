@@ -57,7 +57,13 @@ bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole
   const double a = world.rod(rod).angle;
   if (phase_ == Phase::Start) {
     angle_ = angle;
-    risky_ = sweeps_low(a, angle_, m.low_zone) && figure_over_ball(world, rod, figure, m.clear_y);
+    // starting low is safe only for a figure tilted onto the ball's side
+    // that keeps turning that way (it lifts off the ball)
+    const double dx = world.dx(rod);
+    const bool starts_low = std::abs(std::remainder(a, kTwoPi)) < m.low_zone;
+    const bool lifts_off = std::remainder(a, kTwoPi) * dx > 0 && (angle_ - a) * dx > 0;
+    const bool sweeps = sweeps_low(a, angle_, m.low_zone) || (starts_low && !lifts_off);
+    risky_ = sweeps && figure_over_ball(world, rod, figure, m.clear_y);
     if (risky_) {
       // aside on the side the figure is already on, if the travel allows it
       double by = world.ball().y;

@@ -156,7 +156,12 @@ void WorldModel::update(const Observation& obs) {
     bands_[i] = filter_.valid() ? band_with_hysteresis(bands_[i], dx(r)) : Band::None;
     if (filter_.valid()) {
       regions_[i] = region_with_hysteresis(r, regions_[i], ball_.y);
-      figures_[i] = figure_for(table_, r, ball_.y, figures_[i]);
+      // keep the figure while it can reach the ball's y to within the margin
+      int prev = figures_[i];
+      const RodTypeConfig& rt = table_.rod_type(r);
+      bool keep = prev >= 0 && std::abs(ball_.y - kicker::figure_y(table_, r, prev, 0.0)) <=
+                                   rt.travel + config_.region_margin;
+      if (!keep) figures_[i] = figure_for(table_, r, ball_.y, prev);
     }
   }
   classify();

@@ -1,0 +1,185 @@
+// The atomic actions (thesis chapter 3) as controllers: the turn helpers,
+// the "move aside, turn, move back" manoeuvre, and the promise that no
+// action ever commands beyond the rod's travel or drive limits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <fstream>
+#include <iterator>
+#include <algorithm>
+#include <vector>
+
+#include "kicker/env/actions/block_actions.h"
+#include "kicker/env/actions/kick_actions.h"
+#include "kicker/env/actions/lock_actions.h"
+#include "kicker/env/actions/pass_actions.h"
+#include "kicker/env/actions/rod_motion.h"
+#include "kicker/env/world/geometry.h"
+
+namespace kicker {
+namespace {
+
+std::filesystem::path config(const char* name) {
+  return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
+}
+
+TEST(RodMotion, AngleAheadTurnsTheAskedWayToTheSameAngleModTwoPi) {
+  EXPECT_NEAR(angle_ahead(0.7, -1.2, +1), 2 * M_PI - 1.2, 1e-12);
+  EXPECT_NEAR(angle_ahead(0.7, -1.2, -1), -1.2, 1e-12);
+  EXPECT_NEAR(angle_ahead(1.0, 1.0, +1), 1.0, 1e-12);
+  EXPECT_NEAR(angle_nearest(6.0, 0.0), 2 * M_PI, 1e-12);
+}
+
+TEST(RodMotion, ATurnThroughTheVerticalSweepsTheBallButOneAboveItDoesNot) {
+  EXPECT_TRUE(sweeps_low(-1.2, 1.2, 1.0));          // a kick's swing
+  EXPECT_FALSE(sweeps_low(0.8, 2 * M_PI - 1.2, 1.0)); // over the top
+  EXPECT_TRUE(sweeps_low(1.2, 0.3, 1.0));           // ends low
+  EXPECT_FALSE(sweeps_low(1.2, 1.5, 1.0));
+}
+
+TEST(RodMotion, ContactAngleGrowsWithTheBallsDistanceFromTheAxis) {
+  TableConfig t = TableConfig::load(config("table.json"));
+  double a20 = contact_angle(t, 0.02), a45 = contact_angle(t, 0.045);
+  EXPECT_GT(a45, a20);
+  EXPECT_GT(a20, 0.5);
+  EXPECT_LT(a45, 1.1);  // below LockFast's ready angle: the ball passes under
+}
+
+class ActionsTest : public ::testing::Test {
+ protected:
+  ActionsTest()
+      : table_(TableConfig::load(config("table.json"))),
+        actions_(ActionConfig::load(config("actions.json"))),
+        world_(table_, WorldModelConfig::load(config("world.json"))) {}
+
+  void see(Vec2 p, const RodStates& rods) {
+    Observation o;
+    time_ += 0.02;
+    o.time = time_;
+    o.ball_time = time_ - 0.02;
+    o.ball = p;
+    o.rods = rods;
+    world_.update(o);
+  }
+
+  TableConfig table_;
+  ActionConfig actions_;
+  WorldModel world_;
+  double time_ = 0;
+};
+
+TEST_F(ActionsTest, SafeTurnMovesTheFigureAsideBeforeTurningOverTheBall) {
+  const RodRole d = RodRole::Defender;
+  RodStates rods{};
+  const double by = figure_y(table_, d, 1, 0.0);  // the ball right under figure 1
+  const double bx = rod_x(table_, Team::Robot, d) + 0.01;
+  for (int k = 0; k < 5; ++k) see({bx, by}, rods);
+  SafeTurn turn;
+  RodCommand c;
+  // a turn from hanging to wound-up behind would sweep the foot through the ball
+  turn.tick(world_, actions_, d, 1, by, -1.2, c);
+  EXPECT_DOUBLE_EQ(c.angle, rods[1].angle) << "no turning before the figure is aside";
+  EXPECT_GT(std::abs(figure_y(table_, d, 1, c.slide) - by), actions_.motion.clear_y);
+}
+
+TEST_F(ActionsTest, NoActionCommandsBeyondTravelOrDriveLimits) {
+  std::vector<std::unique_ptr<AtomicAction>> all;
+  for (int r = 0; r < kRodsPerTeam; ++r) {
+    RodRole role = static_cast<RodRole>(r);
+    all.push_back(std::make_unique<DefaultAction>(role, actions_));
+    all.push_back(std::make_unique<Block>(role, actions_));
+    all.push_back(std::make_unique<Block>(role, actions_, true));
+    all.push_back(std::make_unique<BlockAtPos>(role, actions_, 0.5));
+    all.push_back(std::make_unique<Clear>(role, actions_));
+    all.push_back(std::make_unique<ClearAtPos>(role, actions_, -0.3));
+    all.push_back(std::make_unique<LockFast>(role, actions_));
+    all.push_back(std::make_unique<LockSlow>(role, actions_));
+    for (KickSpeed s : {KickSpeed::Fast, KickSpeed::Slow})
+      for (KickDirection dir : {KickDirection::Forward, KickDirection::Left, KickDirection::Right})
+        all.push_back(std::make_unique<Kick>(role, actions_, s, dir));
+    for (PassDirection dir : {PassDirection::Left, PassDirection::Right}) {
+      for (LockedPass::Kind k : {LockedPass::Kind::LongBack, LockedPass::Kind::ShortBack, LockedPass::Kind::Parallel})
+        all.push_back(std::make_unique<LockedPass>(role, actions_, k, dir));
+      all.push_back(std::make_unique<Touch>(role, actions_, dir));
+    }
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(-0.6, 0.6), uy(-0.34, 0.34), ua(-4, 4);
+  for (auto& action : all) {
+    const RodTypeConfig& rt = table_.rod_type(action->rod());
+    RodStates rods{};
+    RodCommands cmds{};
+    for (int k = 0; k < 300; ++k) {
+      // the ball wanders (sometimes near the rod), the rod follows its command
+      Vec2 p{ux(rng), uy(rng)};
+      if (k % 3 == 0) p.x = rod_x(table_, Team::Robot, action->rod()) + 0.04 * (ux(rng) / 0.6);
+      see(p, rods);
+      action->tick(world_, cmds);
+      const RodCommand& c = cmds[static_cast<int>(action->rod())];
+      ASSERT_TRUE(std::isfinite(c.slide) && std::isfinite(c.angle)) << action->name();
+      ASSERT_LE(std::abs(c.slide), rt.travel + 1e-12) << action->name();
+      ASSERT_GT(c.torque_limit, 0) << action->name();
+      ASSERT_GT(c.force_limit, 0) << action->name();
+      ASSERT_GT(c.angle_speed, 0) << action->name();
+      ASSERT_GT(c.slide_speed, 0) << action->name();
+      ASSERT_LT(std::abs(c.angle - rods[static_cast<int>(action->rod())].angle), 4 * M_PI) << action->name();
+      rods[static_cast<int>(action->rod())].slide = c.slide;
+      rods[static_cast<int>(action->rod())].angle += std::clamp(c.angle - rods[static_cast<int>(action->rod())].angle, -2.0, 2.0);
+      if (k % 50 == 0) action->reset();
+    }
+  }
+}
+
+TEST_F(ActionsTest, AFarBallMakesAKickABlock) {
+  const RodRole a = RodRole::Attacker;
+  RodStates rods{};
+  const Vec2 far{rod_x(table_, Team::Robot, a) + 0.3, 0.15};
+  for (int k = 0; k < 10; ++k) see(far, rods);
+  Kick kick(a, actions_, KickSpeed::Fast, KickDirection::Forward);
+  RodCommands cmds{};
+  EXPECT_EQ(kick.tick(world_, cmds), ActionStatus::Running);
+  EXPECT_NEAR(std::remainder(cmds[3].angle, 2 * M_PI), 0.0, 1e-9) << "figures hang down, as in Block";
+  int f = figure_for(table_, a, 0.15, -1);
+  EXPECT_NEAR(figure_y(table_, a, f, cmds[3].slide), 0.15, 1e-9);
+}
+
+TEST_F(ActionsTest, SoftBlockIsBlockWithTheLowTorqueLimit) {
+  RodStates rods{};
+  for (int k = 0; k < 5; ++k) see({0.3, 0.0}, rods);
+  Block soft(RodRole::Defender, actions_, true), hard(RodRole::Defender, actions_);
+  RodCommands a{}, b{};
+  soft.tick(world_, a);
+  hard.tick(world_, b);
+  EXPECT_DOUBLE_EQ(a[1].torque_limit, actions_.block.soft_torque);
+  EXPECT_TRUE(std::isinf(b[1].torque_limit));
+  EXPECT_DOUBLE_EQ(a[1].slide, b[1].slide);
+  EXPECT_STREQ(soft.name(), "SoftBlock");
+}
+
+TEST_F(ActionsTest, APassWithoutALockedBallFails) {
+  RodStates rods{};
+  for (int k = 0; k < 5; ++k) see({0.3, 0.0}, rods);
+  LockedPass pass(RodRole::Defender, actions_, LockedPass::Kind::Parallel, PassDirection::Left);
+  RodCommands cmds{};
+  EXPECT_EQ(pass.tick(world_, cmds), ActionStatus::Failed);
+}
+
+TEST(ActionConfigTest, AnOutOfRangeValueIsNamed) {
+  std::ifstream in(config("actions.json"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto at = text.find("\"aside\": 0.06");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 13, "\"aside\": 5.0");
+  try {
+    JsonConfig doc = JsonConfig::parse(text, "actions.json");
+    ActionConfig::read(doc.root());
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("motion.aside"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace kicker

@@ -1,0 +1,99 @@
+// The action games on the simulated table, seeded: what they measure is
+// what the README's fidelity table reports. Small trial counts here; the
+// full runs are in action_games_slow_test.cc (label `slow`).
+#include "kicker/env/games/action_games.h"
+
+#include <gtest/gtest.h>
+
+#include "kicker/env/world/paths.h"
+
+namespace kicker {
+namespace {
+
+std::filesystem::path config(const char* name) {
+  return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
+}
+
+GameTableConfig table_config() {
+  GameTableConfig c;
+  c.sim = SimConfig::load(config("sim.json"));
+  c.world = WorldModelConfig::load(config("world.json"));
+  c.actions = ActionConfig::load(config("actions.json"));
+  return c;
+}
+
+GameResult play(GameKind kind, int trials, std::uint64_t seed) {
+  GameTable table(table_config());
+  GameOptions o;
+  o.kind = kind;
+  o.trials = trials;
+  o.seed = seed;
+  return play_game(table, GameConfig::load(config("games.json")), o);
+}
+
+TEST(ActionGames, GameNamesRoundTrip) {
+  for (int i = 0; i < kGameKinds; ++i)
+    EXPECT_EQ(game_from_name(game_name(static_cast<GameKind>(i))), static_cast<GameKind>(i));
+  EXPECT_FALSE(game_from_name("lockslow").has_value());
+}
+
+TEST(ActionGames, LockFastCatchesSlowPassesAndRarelyFastOnes) {
+  GameResult r = play(GameKind::LockFast, 60, 5);
+  ASSERT_EQ(r.trials, 60);
+  ASSERT_EQ(r.speed_classes.size(), 4u);
+  const SpeedClassCount& slow = r.speed_classes.front();
+  const SpeedClassCount& fast = r.speed_classes.back();
+  ASSERT_GE(slow.trials, 5);
+  ASSERT_GE(fast.trials, 5);
+  // Fig. 7.1: every lock below 0.5 m/s, rarely one above 1.3 m/s
+  EXPECT_GE(static_cast<double>(slow.successes) / slow.trials, 0.85);
+  EXPECT_LE(static_cast<double>(fast.successes) / fast.trials, 0.4);
+}
+
+TEST(ActionGames, TheSameSeedPlaysTheSameGames) {
+  GameResult a = play(GameKind::LockFast, 8, 9), b = play(GameKind::LockFast, 8, 9);
+  EXPECT_EQ(a.to_json().dump(), b.to_json().dump());
+}
+
+TEST(ActionGames, KickImmediatelyKicksTheBlockedBallForwardHard) {
+  GameResult r = play(GameKind::KickImmediately, 10, 2);
+  ASSERT_GE(r.trials, 8);
+  EXPECT_GE(r.rate(), 0.8);
+  EXPECT_GT(r.mean_kick_speed, 2.0);
+}
+
+TEST(ActionGames, AFastKickIsFasterThanASlowOne) {
+  GameResult fast = play(GameKind::KickFast, 8, 4), slow = play(GameKind::KickSlow, 8, 4);
+  ASSERT_GT(fast.mean_kick_speed, 0);
+  ASSERT_GT(slow.mean_kick_speed, 0);
+  EXPECT_GT(fast.mean_kick_speed, 1.5 * slow.mean_kick_speed);
+}
+
+TEST(ActionGames, PassMapsCountEveryStayOfAReachedCell) {
+  GameResult r = play(GameKind::PassParallel, 6, 3);
+  ASSERT_GT(r.trials, 0);
+  ASSERT_TRUE(r.start_cell.has_value());
+  for (const CellCounts& c : r.cells) {
+    EXPECT_EQ(c.reached, c.stay_short + c.stay_mid + c.stay_long) << cell_name(c.cell);
+    EXPECT_LE(c.reached, r.trials);
+  }
+}
+
+TEST(ActionGames, TouchCountsBothActionsOfTable71) {
+  GameResult r = play(GameKind::Touch, 6, 1);
+  EXPECT_EQ(r.trials, 6);
+  EXPECT_GT(r.touch_success + r.touch_failure, 0);
+  // every game that locked ended with a LockSlow success
+  EXPECT_EQ(r.successes, r.lockslow_success);
+}
+
+TEST(ActionGames, ThePlotIsWritten) {
+  GameResult r = play(GameKind::LockFast, 4, 1);
+  std::filesystem::path png = std::filesystem::temp_directory_path() / "kicker_lockfast_test.png";
+  plot_game(r, TableConfig::load(config("table.json")), png);
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  std::filesystem::remove(png);
+}
+
+}  // namespace
+}  // namespace kicker

@@ -1,0 +1,169 @@
+// WorldModel: the robot's discrete facts from noisy camera frames and its own
+// encoders, with hysteresis against 3 mm of noise (SPEC §3).
+#include "kicker/env/world/world_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "kicker/env/world/geometry.h"
+
+namespace kicker {
+namespace {
+
+std::filesystem::path config(const char* name) {
+  return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
+}
+
+class WorldModelTest : public ::testing::Test {
+ protected:
+  WorldModelTest()
+      : table_(TableConfig::load(config("table.json"))),
+        world_(table_, WorldModelConfig::load(config("world.json"))) {}
+
+  // one 20 ms cycle with the ball seen at p (plus camera noise)
+  void see(Vec2 p, double sigma = 0.003) {
+    Observation o;
+    time_ += 0.02;
+    o.time = time_;
+    o.ball_time = time_ - 0.02;
+    std::normal_distribution<double> n(0.0, sigma);
+    o.ball = Vec2{p.x + n(rng_), p.y + n(rng_)};
+    o.rods = rods_;
+    world_.update(o);
+  }
+
+  TableConfig table_;
+  WorldModel world_;
+  RodStates rods_{};
+  std::mt19937 rng_{7};
+  double time_ = 0;
+};
+
+TEST_F(WorldModelTest, AStillBallNearABandBoundaryDoesNotFlickerUnderCameraNoise) {
+  const double x = rod_x(table_, Team::Robot, RodRole::Defender) + table_.bands.kickable + 0.001;
+  for (int k = 0; k < 50; ++k) see({x, 0.1});
+  Band first = world_.band(RodRole::Defender);
+  int changes = 0;
+  Band last = first;
+  for (int k = 0; k < 2000; ++k) {
+    see({x, 0.1});
+    if (world_.band(RodRole::Defender) != last) ++changes;
+    last = world_.band(RodRole::Defender);
+  }
+  EXPECT_LE(changes, 2) << "band flickered " << changes << " times in 2000 cycles";
+}
+
+TEST_F(WorldModelTest, AStillBallNearARegionBoundaryKeepsItsRegion) {
+  const double x = rod_x(table_, Team::Robot, RodRole::Midfield);
+  const double y = 0.5 * table_.regions.width + 0.001;  // Middle | Left0
+  for (int k = 0; k < 50; ++k) see({x, y});
+  int changes = 0;
+  Region last = world_.region(RodRole::Midfield);
+  for (int k = 0; k < 2000; ++k) {
+    see({x, y});
+    if (world_.region(RodRole::Midfield) != last) ++changes;
+    last = world_.region(RodRole::Midfield);
+  }
+  EXPECT_LE(changes, 2);
+}
+
+TEST_F(WorldModelTest, AStillBallStaysInTheStillSpeedClass) {
+  const double x = rod_x(table_, Team::Robot, RodRole::Attacker);
+  for (int k = 0; k < 50; ++k) see({x, 0.0});
+  int not_still = 0;
+  for (int k = 0; k < 2000; ++k) {
+    see({x, 0.0});
+    not_still += world_.situation().speed != SpeedClass::Still;
+  }
+  EXPECT_LE(not_still, 20) << "a still ball left the Still class in " << not_still << " of 2000 cycles";
+}
+
+TEST_F(WorldModelTest, ASlowBallInARobotBandIsControlledByThatRod) {
+  const double x = rod_x(table_, Team::Robot, RodRole::Defender) + 0.03;
+  for (int k = 0; k < 30; ++k) see({x, 0.1 - 0.002 * k});  // 0.1 m/s along the rod
+  const Situation& s = world_.situation();
+  EXPECT_EQ(s.controller, Controller::Robot);
+  EXPECT_EQ(s.rod, RodRole::Defender);
+  EXPECT_EQ(s.band, Band::PositiveLock);
+  EXPECT_EQ(s.speed, SpeedClass::Slow);
+  EXPECT_FALSE(s.locked);
+}
+
+TEST_F(WorldModelTest, AStillBallUnderATiltedFigureIsLocked) {
+  const RodRole d = RodRole::Defender;
+  const double fy = figure_y(table_, d, 1, 0.0);
+  rods_[static_cast<int>(d)].angle = 0.8;  // tilted forwards, onto the ball ahead
+  const double x = rod_x(table_, Team::Robot, d) + 0.032;
+  for (int k = 0; k < 40; ++k) see({x, fy});
+  EXPECT_TRUE(world_.situation().locked);
+  EXPECT_EQ(world_.situation().band, Band::PositiveLock);
+  // the same ball with the figure hanging down is only still
+  rods_[static_cast<int>(d)].angle = 0.0;
+  see({x, fy});
+  EXPECT_FALSE(world_.situation().locked);
+  EXPECT_EQ(world_.situation().speed, SpeedClass::Still);
+}
+
+TEST_F(WorldModelTest, AStillBallAtAnOpponentRodIsTheOpponents) {
+  const double x = rod_x(table_, Team::Opponent, RodRole::Attacker) + 0.01;
+  for (int k = 0; k < 30; ++k) see({x, 0.05});
+  EXPECT_EQ(world_.situation().controller, Controller::Opponent);
+  EXPECT_EQ(world_.situation().rod, RodRole::Attacker);
+}
+
+TEST_F(WorldModelTest, AFastBallBelongsToNobody) {
+  const double x0 = rod_x(table_, Team::Robot, RodRole::Defender) + 0.3;
+  for (int k = 0; k < 15; ++k) see({x0 - 0.04 * k, 0.0});  // 2 m/s
+  EXPECT_EQ(world_.situation().speed, SpeedClass::Fast);
+  EXPECT_EQ(world_.situation().controller, Controller::Nobody);
+}
+
+TEST_F(WorldModelTest, ABallBehindTheOpponentsGoalLineIsAGoalForTheRobot) {
+  for (int k = 0; k < 10; ++k) see({0.5 * table_.field.length + 0.03, 0.0}, 0.0);
+  ASSERT_TRUE(world_.situation().goal_for.has_value());
+  EXPECT_EQ(*world_.situation().goal_for, Team::Robot);
+}
+
+TEST_F(WorldModelTest, TheActingFigureIsKeptWhileItCanStillReachTheBall) {
+  // the defender's two figures both reach the middle of the table
+  const RodRole m = RodRole::Defender;
+  const double x = rod_x(table_, Team::Robot, m);
+  for (int k = 0; k < 10; ++k) see({x, -0.05}, 0.0);
+  ASSERT_EQ(world_.figure(m), 0);
+  // now nearer to figure 1's centre, but figure 0 can still reach it
+  for (int k = 0; k < 200; ++k) {
+    see({x, 0.02});
+    EXPECT_EQ(world_.figure(m), 0);
+  }
+}
+
+TEST_F(WorldModelTest, WithoutFramesTheBallBecomesUnknown) {
+  see({0.0, 0.0});
+  Observation o;
+  for (int k = 0; k < 20; ++k) {
+    time_ += 0.02;
+    o.time = time_;
+    o.ball_time = time_ - 0.02;
+    o.ball.reset();
+    world_.update(o);
+  }
+  EXPECT_FALSE(world_.ball_known());
+  EXPECT_FALSE(world_.situation().ball_known);
+}
+
+TEST(WorldModelConfigTest, AMissingKeyIsNamed) {
+  std::string text = R"({"filter": {}, "hysteresis": {}, "lock": {}, "goal_margin": 0.01})";
+  try {
+    JsonConfig doc = JsonConfig::parse(text, "w.json");
+    WorldModelConfig::read(doc.root());
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("w.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("filter."), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace kicker
