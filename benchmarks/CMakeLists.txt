@@ -5,3 +5,8 @@ find_package(benchmark REQUIRED)
 add_executable(bench_rod_env bench_rod_env.cc)
 target_compile_options(bench_rod_env PRIVATE ${KICKER_WARNINGS})
 target_link_libraries(bench_rod_env PRIVATE kicker::env mujoco::mujoco benchmark::benchmark)
+
+#   build/benchmarks/bench_action_cycle (a few seconds; robot-side cycle vs physics)
+add_executable(bench_action_cycle bench_action_cycle.cc)
+target_compile_options(bench_action_cycle PRIVATE ${KICKER_WARNINGS})
+target_link_libraries(bench_action_cycle PRIVATE kicker::env benchmark::benchmark)
