@@ -13,6 +13,10 @@
 //   kickimmediately  pass → SoftBlock → KickFastForward as soon as kick-able
 //   kickslow         LockFast → KickSlowRight/Left (ball left/right of the middle)
 //   kickfast         the same with KickFastRight/Left
+//
+// Diagnostics: with the environment variable KICKER_GAME_TRACE set, the pass
+// games print the true ball, the acting figure and its angle every cycle to
+// stderr (how the passes were examined; see the README's fidelity section).
 #pragma once
 
 #include <array>
