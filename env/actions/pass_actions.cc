@@ -37,48 +37,38 @@ ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
     side_ = band == Band::PositiveLock ? 1.0 : -1.0;
     start_y_ = world.figure_y(rod(), figure_);
     start_dx_ = std::abs(world.dx(rod()));
+    // the kind's motion: how far, how fast, with which torque, when to lift
     switch (kind_) {
       case Kind::LongBack: {
         const ActionConfig::PassLongBack& p = config_.pass_long_back;
         torque_ = start_dx_ < p.near ? p.torque_near : start_dx_ < p.far ? p.torque_mid : p.torque_far;
+        move_ = {p.distance, p.speed, p.accel};
         lift_at_ = p.distance;
         break;
       }
-      case Kind::ShortBack:
-        torque_ = config_.pass_short_back.torque;
-        lift_at_ = config_.pass_short_back.distance;
+      case Kind::ShortBack: {
+        const ActionConfig::PassShortBack& p = config_.pass_short_back;
+        torque_ = p.torque;
+        move_ = {p.distance, p.speed, p.accel};
+        lift_at_ = p.distance;
         break;
-      case Kind::Parallel:
-        torque_ = config_.pass_parallel.torque;
-        lift_at_ = config_.pass_parallel.lift_after;
+      }
+      case Kind::Parallel: {
+        const ActionConfig::PassParallel& p = config_.pass_parallel;
+        torque_ = p.torque;
+        move_ = {p.distance, p.speed, p.accel};
+        lift_at_ = p.lift_after;
         break;
+      }
     }
     phase_ = Phase::Move;
   }
   const double travel = d * (world.figure_y(rod(), figure_) - start_y_);
   if (phase_ == Phase::Move) {
-    double distance = 0, speed = 0, accel = 0;
-    switch (kind_) {
-      case Kind::LongBack:
-        distance = config_.pass_long_back.distance;
-        speed = config_.pass_long_back.speed;
-        accel = config_.pass_long_back.accel;
-        break;
-      case Kind::ShortBack:
-        distance = config_.pass_short_back.distance;
-        speed = config_.pass_short_back.speed;
-        accel = config_.pass_short_back.accel;
-        break;
-      case Kind::Parallel:
-        distance = config_.pass_parallel.distance;
-        speed = config_.pass_parallel.speed;
-        accel = config_.pass_parallel.accel;
-        break;
-    }
     c = RodCommand{};
-    c.slide = slide_to(world, rod(), figure_, start_y_ + d * distance);
-    c.slide_speed = speed;
-    c.slide_accel = accel;
+    c.slide = slide_to(world, rod(), figure_, start_y_ + d * move_.distance);
+    c.slide_speed = move_.speed;
+    c.slide_accel = move_.accel;
     c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.lock.press_angle);
     c.angle_speed = config_.lock.press_speed;
     c.torque_limit = torque_;

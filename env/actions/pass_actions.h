@@ -39,6 +39,9 @@ class LockedPass final : public AtomicAction {
   double start_dx_ = 0;  // |dx| at the start
   double lift_at_ = 0;   // figure travel at which to lift (m)
   double torque_ = 0;
+  struct Move {
+    double distance = 0, speed = 0, accel = 0;  // m, m/s, m/s²
+  } move_;
   double lift_time_ = -1;
 };
 
