@@ -25,6 +25,7 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.lock.torque = l.positive("torque");
   c.lock.lead_time = l.number("lead_time", 0.0, 0.5);
   c.lock.slow_lead = l.number("slow_lead", 0.0, 1.0);
+  c.lock.slow_y_tolerance = l.positive("slow_y_tolerance");
   c.lock.lift_speed = l.positive("lift_speed");
   JsonConfig::Node k = n.at("kick");
   c.kick.wind_angle = k.number("wind_angle", 0.0, 3.2);
@@ -43,11 +44,13 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.pass_long_back.torque_near = p.positive("torque_near");
   c.pass_long_back.torque_mid = p.positive("torque_mid");
   c.pass_long_back.torque_far = p.positive("torque_far");
+  c.pass_long_back.angle = p.number("angle", -0.5, 1.6);
   JsonConfig::Node s = n.at("pass_short_back");
   c.pass_short_back.distance = s.number("distance", 0.0, 0.4);
   c.pass_short_back.speed = s.positive("speed");
   c.pass_short_back.accel = s.positive("accel");
   c.pass_short_back.torque = s.positive("torque");
+  c.pass_short_back.angle = s.number("angle", -0.5, 1.6);
   JsonConfig::Node q = n.at("pass_parallel");
   c.pass_parallel.distance = q.number("distance", 0.0, 0.4);
   c.pass_parallel.lift_after = q.number("lift_after", 0.0, c.pass_parallel.distance);
@@ -56,11 +59,16 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.pass_parallel.torque = q.positive("torque");
   c.pass_parallel.drift = q.number("drift", 0.0, 0.05);
   c.pass_parallel.drift_delay = q.number("drift_delay", 0.0, 1.0);
+  c.pass_parallel.escape = q.number("escape", 0.0, 0.2);
+  c.pass_parallel.slip_offset = q.number("slip_offset", 0.0, 0.05);
+  c.pass_parallel.angle = q.number("angle", -0.5, 1.6);
   JsonConfig::Node t = n.at("touch");
   c.touch.gap = t.number("gap", 0.0, 0.05);
   c.touch.distance = t.number("distance", 0.0, 0.3);
   c.touch.speed = t.positive("speed");
   c.touch.accel = t.positive("accel");
+  c.touch.turn = t.number("turn", 0.0, 1.5);
+  c.touch.turn_speed = t.positive("turn_speed");
   return c;
 }
 

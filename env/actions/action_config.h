@@ -37,6 +37,7 @@ struct ActionConfig {
     double torque = 0.1;      // torque limit while pressing (N m)
     double lead_time = 0.02;  // start the press this long before the ball reaches `point` (s)
     double slow_lead = 0.15;  // LockSlow: aim the figure at the ball's y this far ahead (s)
+    double slow_y_tolerance = 0.006; // LockSlow presses once the figure is this near that y (m)
     double lift_speed = 5;    // passes lift the pressing figure off the ball this slowly (rad/s)
   } lock;
   // kicks: wind up behind the ball, swing through it
@@ -51,11 +52,13 @@ struct ActionConfig {
     double distance = 0.11;   // the locking figure moves this far (m)
     double speed = 0.15, accel = 0.6;  // m/s, m/s²
     double near = 0.028, far = 0.036;  // |dx| bounds of the three torque settings (m)
+    double angle = 0.3;       // target angle while moving, below the contact angle (rad)
     double torque_near = 0.05, torque_mid = 0.1, torque_far = 0.2;  // N m
   } pass_long_back;
   struct PassShortBack {
     double distance = 0.06, speed = 0.05, accel = 0.3;
     double torque = 0.02;
+    double angle = 0.3;       // target angle while moving (rad)
   } pass_short_back;
   struct PassParallel {
     double distance = 0.06;   // figure travel while pressing (m)
@@ -64,11 +67,16 @@ struct ActionConfig {
     double torque = 0.1;
     double drift = 0.008;     // |dx| grew by more than this: the ball drifted (m)
     double drift_delay = 0.04;// then lift this much later (s)
+    double escape = 0.05;     // then run on sideways this far off the ball before lifting (m, 0 = lift at once)
+    double slip_offset = 0.008;// the figure ran this far ahead of the ball: lift before its edge slips (m)
+    double angle = 0.3;       // target angle while moving (rad)
   } pass_parallel;
   struct Touch {
     double gap = 0.004;       // start the push this far from the ball's side (m)
     double distance = 0.05;   // push this far past first contact (m)
     double speed = 0.12, accel = 1.0;  // m/s, m/s²
+    double turn = 0.3;        // kick-able band: turn the leg this much while pushing (rad)
+    double turn_speed = 1.0;  // ... at this speed (rad/s)
   } touch;
 
   static ActionConfig load(const std::filesystem::path& file);

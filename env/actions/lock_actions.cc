@@ -15,15 +15,6 @@ bool locked_here(const WorldModel& world, RodRole rod) {
 }
 }  // namespace
 
-double contact_angle(const TableConfig& t, double dx) {
-  // the leg line at angle θ from the vertical touches the ball when the
-  // ball centre is half a leg plus a radius from it
-  const double h = t.rod.axis_height - t.ball.radius;
-  const double d = std::hypot(dx, h);
-  const double gap = std::min(1.0, (t.ball.radius + 0.5 * t.figure.thickness) / d);
-  return std::atan2(std::abs(dx), h) + std::asin(gap);
-}
-
 RodCommand press_command(const WorldModel& world, const ActionConfig& config, RodRole rod,
                          int figure, double side, double y) {
   RodCommand c;
@@ -116,7 +107,7 @@ ActionStatus LockSlow::tick(const WorldModel& world, RodCommands& commands) {
       return ActionStatus::Running;
     }
     const bool lock_band = band == Band::PositiveLock || band == Band::NegativeLock;
-    const bool over = std::abs(world.figure_y(rod(), f) - world.ball().y) < config_.lock.point;
+    const bool over = std::abs(world.figure_y(rod(), f) - y) < config_.lock.slow_y_tolerance;
     if (lock_band && over) phase_ = Phase::Press;
   }
   if (phase_ == Phase::Press) {

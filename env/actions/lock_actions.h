@@ -11,9 +11,6 @@
 
 namespace kicker {
 
-// the angle (towards the ball's side, ≥ 0) at which a descending leg
-// first touches a ball at |dx| from the axis
-double contact_angle(const TableConfig& table, double dx);
 // the press of both locks: the acting figure over the ball's y, turned
 // down towards `side` (+1: ball ahead, −1: behind); at full torque while
 // the leg is still well above the ball, then with the lock torque

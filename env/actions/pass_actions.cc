@@ -37,26 +37,27 @@ ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
     side_ = band == Band::PositiveLock ? 1.0 : -1.0;
     start_y_ = world.figure_y(rod(), figure_);
     start_dx_ = std::abs(world.dx(rod()));
+    start_offset_ = d * (start_y_ - world.ball().y);
     // the kind's motion: how far, how fast, with which torque, when to lift
     switch (kind_) {
       case Kind::LongBack: {
         const ActionConfig::PassLongBack& p = config_.pass_long_back;
         torque_ = start_dx_ < p.near ? p.torque_near : start_dx_ < p.far ? p.torque_mid : p.torque_far;
-        move_ = {p.distance, p.speed, p.accel};
+        move_ = {p.distance, p.speed, p.accel, p.angle};
         lift_at_ = p.distance;
         break;
       }
       case Kind::ShortBack: {
         const ActionConfig::PassShortBack& p = config_.pass_short_back;
         torque_ = p.torque;
-        move_ = {p.distance, p.speed, p.accel};
+        move_ = {p.distance, p.speed, p.accel, p.angle};
         lift_at_ = p.distance;
         break;
       }
       case Kind::Parallel: {
         const ActionConfig::PassParallel& p = config_.pass_parallel;
         torque_ = p.torque;
-        move_ = {p.distance, p.speed, p.accel};
+        move_ = {p.distance, p.speed, p.accel, p.angle};
         lift_at_ = p.lift_after;
         break;
       }
@@ -69,17 +70,35 @@ ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
     c.slide = slide_to(world, rod(), figure_, start_y_ + d * move_.distance);
     c.slide_speed = move_.speed;
     c.slide_accel = move_.accel;
-    c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.lock.press_angle);
+    c.angle = angle_nearest(world.rod(rod()).angle, side_ * move_.angle);
     c.angle_speed = config_.lock.press_speed;
     c.torque_limit = torque_;
     // PassParallel: a ball drifting away from the axis is held a bit longer
     if (kind_ == Kind::Parallel && lift_time_ < 0 && world.ball_known() &&
         std::abs(world.dx(rod())) - start_dx_ > config_.pass_parallel.drift)
       lift_time_ = world.time() + config_.pass_parallel.drift_delay;
-    const bool reached = travel >= lift_at_ - config_.motion.aligned ||
+    // PassParallel: the figure runs ahead of the ball it drags; lift it
+    // before its edge slips down from the ball
+    const bool slipping = kind_ == Kind::Parallel && world.ball_known() &&
+                          d * (world.figure_y(rod(), figure_) - world.ball().y) - start_offset_ >=
+                              config_.pass_parallel.slip_offset;
+    const bool reached = slipping || travel >= lift_at_ - config_.motion.aligned ||
                          std::abs(world.rod(rod()).slide - c.slide) < config_.motion.aligned;
     const bool delayed = lift_time_ >= 0 && world.time() < lift_time_;
-    if (reached && !delayed) phase_ = Phase::Lift;
+    if (reached && !delayed) {
+      phase_ = kind_ == Kind::Parallel && config_.pass_parallel.escape > 0 ? Phase::Escape : Phase::Lift;
+      escape_y_ = world.figure_y(rod(), figure_) + d * config_.pass_parallel.escape;
+    }
+  }
+  if (phase_ == Phase::Escape) {
+    // PassParallel: the figure runs on sideways off the ball before it is
+    // lifted, so that lifting cannot drag the ball away from the axis
+    c.slide = slide_to(world, rod(), figure_, escape_y_);
+    c.slide_speed = RodCommand::kMax;
+    c.slide_accel = RodCommand::kMax;
+    if (std::abs(world.rod(rod()).slide - c.slide) < config_.motion.aligned ||
+        (world.ball_known() && std::abs(world.figure_y(rod(), figure_) - world.ball().y) > config_.motion.clear_y))
+      phase_ = Phase::Lift;
   }
   if (phase_ == Phase::Lift) {
     c.slide = world.rod(rod()).slide;
@@ -88,7 +107,7 @@ ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
     // lifted slowly: a fast lift flicks the ball away from the axis
     c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.angles.raised);
     c.angle_speed = config_.lock.lift_speed;
-    c.torque_limit = torque_;
+    c.torque_limit = RodCommand::kMax;
     if (std::abs(world.rod(rod()).angle - c.angle) < config_.motion.turned) return ActionStatus::Done;
   }
   return ActionStatus::Running;
@@ -115,7 +134,8 @@ ActionStatus Touch::tick(const WorldModel& world, RodCommands& commands) {
     const double start = ball_y_ - d * (contact + config_.touch.gap);
     figure_ = figure_for(t, rod(), start, -1);
     // the leg meets the ball at the height of its centre
-    angle_ = std::atan2(world.dx(rod()), t.rod.axis_height - t.ball.radius);
+    start_dx_ = world.dx(rod());
+    angle_ = std::atan2(start_dx_, t.rod.axis_height - t.ball.radius);
     turn_.reset();
     phase_ = Phase::Prepare;
   }
@@ -129,7 +149,13 @@ ActionStatus Touch::tick(const WorldModel& world, RodCommands& commands) {
   if (phase_ == Phase::Push) {
     c = RodCommand{};
     c.slide = slide_to(world, rod(), figure_, ball_y_ + d * (config_.touch.distance - contact));
-    c.angle = angle_nearest(world.rod(rod()).angle, angle_);
+    // a ball in the kick-able band is rolled towards the nearer lock band
+    // by turning the pushing leg slowly while it touches (friction at the
+    // leg's side), so that LockSlow can lock it afterwards
+    double turn = 0;
+    if (std::abs(start_dx_) < t.bands.kickable) turn = start_dx_ >= 0 ? config_.touch.turn : -config_.touch.turn;
+    c.angle = angle_nearest(world.rod(rod()).angle, angle_ + turn);
+    if (turn != 0) c.angle_speed = config_.touch.turn_speed;
     c.slide_speed = config_.touch.speed;
     c.slide_accel = config_.touch.accel;
     if (std::abs(world.rod(rod()).slide - c.slide) < config_.motion.aligned) return ActionStatus::Done;

@@ -27,7 +27,7 @@ class LockedPass final : public AtomicAction {
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
  private:
-  enum class Phase { Start, Move, Lift };
+  enum class Phase { Start, Move, Escape, Lift };
   const ActionConfig& config_;
   Kind kind_;
   PassDirection direction_;
@@ -37,12 +37,15 @@ class LockedPass final : public AtomicAction {
   double side_ = 1;      // +1: ball ahead of the rod (positive lock band)
   double start_y_ = 0;   // figure y at the start
   double start_dx_ = 0;  // |dx| at the start
+  double start_offset_ = 0;  // figure ahead of the ball in the pass direction at the start (m)
   double lift_at_ = 0;   // figure travel at which to lift (m)
   double torque_ = 0;
   struct Move {
     double distance = 0, speed = 0, accel = 0;  // m, m/s, m/s²
+    double angle = 0;                           // rad, towards the ball's side
   } move_;
   double lift_time_ = -1;
+  double escape_y_ = 0;
 };
 
 // Touch: the still ball placed between two figures, one figure moved
@@ -62,7 +65,7 @@ class Touch final : public AtomicAction {
   Phase phase_ = Phase::Start;
   SafeTurn turn_;
   int figure_ = 0;
-  double ball_y_ = 0, angle_ = 0;
+  double ball_y_ = 0, angle_ = 0, start_dx_ = 0;
 };
 
 }  // namespace kicker

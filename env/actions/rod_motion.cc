@@ -45,6 +45,15 @@ bool sweeps_low(double a, double b, double low_zone) {
   return crosses || std::abs(std::remainder(b, kTwoPi)) < low_zone;
 }
 
+double contact_angle(const TableConfig& t, double dx) {
+  // the leg line at angle θ from the vertical touches the ball when the
+  // ball centre is half a leg plus a radius from it
+  const double h = t.rod.axis_height - t.ball.radius;
+  const double d = std::hypot(dx, h);
+  const double gap = std::min(1.0, (t.ball.radius + 0.5 * t.figure.thickness) / d);
+  return std::atan2(std::abs(dx), h) + std::asin(gap);
+}
+
 bool figure_over_ball(const WorldModel& world, RodRole rod, int figure, double clear_y) {
   if (!world.ball_known()) return false;
   if (std::abs(world.dx(rod)) > rod_reach(world.table())) return false;
@@ -57,11 +66,13 @@ bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole
   const double a = world.rod(rod).angle;
   if (phase_ == Phase::Start) {
     angle_ = angle;
-    // starting low is safe only for a figure tilted onto the ball's side
-    // that keeps turning that way (it lifts off the ball)
+    // starting low is safe only for a figure lying on the ball's top that
+    // keeps turning the same way (it lifts off the ball)
     const double dx = world.dx(rod);
     const bool starts_low = std::abs(std::remainder(a, kTwoPi)) < m.low_zone;
-    const bool lifts_off = std::remainder(a, kTwoPi) * dx > 0 && (angle_ - a) * dx > 0;
+    const double a0 = std::remainder(a, kTwoPi);
+    const bool on_top = std::abs(a0) >= contact_angle(world.table(), dx) - m.turned;
+    const bool lifts_off = a0 * dx > 0 && (angle_ - a) * dx > 0 && on_top;
     const bool sweeps = sweeps_low(a, angle_, m.low_zone) || (starts_low && !lifts_off);
     risky_ = sweeps && figure_over_ball(world, rod, figure, m.clear_y);
     if (risky_) {

@@ -27,6 +27,10 @@ double angle_nearest(double from, double target);
 // the rod: the turn passes the vertical, or ends low (|b mod 2π| < low_zone)
 bool sweeps_low(double a, double b, double low_zone);
 
+// the angle (towards the ball's side, ≥ 0) at which a descending leg
+// first touches a ball at |dx| from the axis
+double contact_angle(const TableConfig& table, double dx);
+
 // the ball is within reach of the rod's feet in x and a figure is at its y
 bool figure_over_ball(const WorldModel& world, RodRole rod, int figure, double clear_y);
 

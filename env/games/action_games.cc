@@ -189,9 +189,9 @@ void play_pass(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
     count();
     if (std::getenv("KICKER_GAME_TRACE")) {
       BallState b = g.sim().ball();
-      std::fprintf(stderr, "k=%d done=%d ball=(%.3f,%.3f) v=(%.2f,%.2f) fig_y=%.3f angle=%.2f dx=%.3f\n", k, done,
+      std::fprintf(stderr, "k=%d done=%d ball=(%.3f,%.3f) v=(%.2f,%.2f) fig_y=%.3f angle=%.2f dx=%.3f cmd=%.3f slide=%.3f\n", k, done,
                    b.position.x, b.position.y, b.velocity.x, b.velocity.y,
-                   w.figure_y(rod, w.figure(rod)), w.rod(rod).angle, w.dx(rod));
+                   w.figure_y(rod, w.figure(rod)), w.rod(rod).angle, w.dx(rod), g.commands()[static_cast<int>(rod)].slide, w.rod(rod).slide);
     }
     if (g.sim().goal() != GoalEvent::None || g.sim().ball_out_of_play()) break;
   }
@@ -228,20 +228,29 @@ void play_touch(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_6
   const RodRole rod = r.options.rod;
   const TableConfig& t = g.table();
   g.reset(rng(), rod);
-  // the ball set still in the rod's kick-able band, figures raised clear of it
+  // the ball set still in the rod's control range (any band), figures
+  // raised clear of it
   std::array<double, 2> reach = reach_of(t, rod, c.y_margin);
-  double x = rod_x(t, Team::Robot, rod) + uniform(rng, -0.5, 0.5) * t.bands.kickable;
+  const double range = t.bands.lock_outer - c.touch_band_margin;
+  double x = rod_x(t, Team::Robot, rod) + uniform(rng, -range, range);
   g.sim().place_rod(Team::Robot, rod, 0.0, g.actions().angles.raised);
   g.commands()[static_cast<int>(rod)].angle = g.actions().angles.raised;
   g.roll_ball({x, uniform(rng, reach[0], reach[1])}, {0, 0});
   const WorldModel& w = g.world();
   std::unique_ptr<AtomicAction> action;
   enum class Doing { Wait, Touch, LockSlow } doing = Doing::Wait;
-  int still_unlocked = 0;
+  int lockslow_cycles = 0;
   bool locked = false;
   const int total = cycles_of(g, c.touch_seconds);
   for (int k = 0; k < total && !locked; ++k) {
     ActionStatus s = g.cycle(action.get());
+    if (std::getenv("KICKER_GAME_TRACE")) {
+      BallState b = g.sim().ball();
+      std::fprintf(stderr, "k=%d %s %s ball=(%.3f,%.3f) v=(%.2f,%.2f) fig_y=%.3f angle=%.2f dx=%.3f band=%s\n", k,
+                   action ? action->name() : "-", action_status_name(s), b.position.x, b.position.y,
+                   b.velocity.x, b.velocity.y, w.figure_y(rod, w.figure(rod)), w.rod(rod).angle, w.dx(rod),
+                   band_name(w.band(rod)));
+    }
     const bool in_range = w.ball_known() && w.band(rod) != Band::None;
     const bool still = w.situation().speed == SpeedClass::Still;
     if (doing == Doing::Wait) {
@@ -260,7 +269,7 @@ void play_touch(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_6
         ++r.touch_success;
         action = std::make_unique<LockSlow>(rod, g.actions());
         doing = Doing::LockSlow;
-        still_unlocked = 0;
+        lockslow_cycles = 0;
       }
     } else {
       if (s == ActionStatus::Done && true_speed(g) < t.speed_classes.still) {
@@ -272,9 +281,10 @@ void play_touch(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_6
         ++r.lockslow_failure;
         break;
       }
-      // the ball came to rest without a lock: LockSlow failed, touch again
-      still_unlocked = still && !locked_on(w, rod) ? still_unlocked + 1 : 0;
-      if (still_unlocked >= c.stay_long) {
+      // no lock in time (the ball stopped where no lock is possible, or the
+      // press missed): LockSlow failed, touch again
+      ++lockslow_cycles;
+      if (lockslow_cycles >= cycles_of(g, c.lockslow_seconds)) {
         ++r.lockslow_failure;
         action.reset();
         doing = Doing::Wait;
@@ -382,6 +392,8 @@ GameConfig GameConfig::load(const std::filesystem::path& file) {
   c.stay_short = n.integer("stay_short", 1, 1000);
   c.stay_long = n.integer("stay_long", c.stay_short + 1, 1000);
   c.touch_seconds = n.positive("touch_seconds");
+  c.touch_band_margin = n.number("touch_band_margin", 0.0, 0.04);
+  c.lockslow_seconds = n.positive("lockslow_seconds");
   c.kick_seconds = n.positive("kick_seconds");
   c.kick_speed_min = n.positive("kick_speed_min");
   c.kick_forward_deg = n.number("kick_forward_deg", 0.0, 90.0);

@@ -9,7 +9,7 @@
 //   passparallel     LockFast, PassParallel, figure lifted; reached/stay maps (Fig. 7.2)
 //   passshortback    the same with PassShortBack (Fig. 7.3)
 //   passlongback     the same with PassLongBack, from near the wall (Fig. 7.4)
-//   touch            ball set still → Touch while still, LockSlow while moving (Table 7.1)
+//   touch            ball set still in the control range → Touch while still, LockSlow while moving (Table 7.1)
 //   kickimmediately  pass → SoftBlock → KickFastForward as soon as kick-able
 //   kickslow         LockFast → KickSlowRight/Left (ball left/right of the middle)
 //   kickfast         the same with KickFastRight/Left
@@ -56,6 +56,8 @@ struct GameConfig {
   double observe_seconds = 3.0;    // pass games: cycles counted after the pass starts (s)
   int stay_short = 4, stay_long = 10;  // stay bins: 1..short, short+1..long−1, ≥ long cycles
   double touch_seconds = 8.0;      // a Touch game ends after this (s)
+  double touch_band_margin = 0.005;// the still ball is set inside the control range by this (m)
+  double lockslow_seconds = 2.0;   // a LockSlow that has not locked by then failed (s)
   double kick_seconds = 1.5;       // a kick counts if the ball leaves within this (s)
   double kick_speed_min = 0.5;     // leaving forwards at least this fast = kicked (m/s)
   double kick_forward_deg = 10;    // |direction| below this = forward (deg)
