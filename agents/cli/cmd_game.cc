@@ -81,8 +81,10 @@ int cmd_game(int argc, char** argv) {
         std::printf("  %-14s %3d/%-3d %5.1f%%\n", s.label.c_str(), s.successes, s.trials,
                     s.trials ? 100.0 * s.successes / s.trials : 0.0);
     if (*kind == GameKind::Touch)
-      std::printf("  Touch %d success / %d failure; LockSlow %d success / %d failure (thesis: 76/3, 29/11)\n",
-                  r.touch_success, r.touch_failure, r.lockslow_success, r.lockslow_failure);
+      std::printf("  Touch %d success / %d failure; LockSlow %d success / %d failure, %d without a chance"
+                  " (thesis: 76/3, 29/11)\n",
+                  r.touch_success, r.touch_failure, r.lockslow_success, r.lockslow_failure,
+                  r.lockslow_no_chance);
     if (r.mean_kick_speed > 0) std::printf("  mean kick speed %.2f m/s\n", r.mean_kick_speed);
   }
   if (args.has("plot") && !args.str("plot").empty()) {

@@ -37,6 +37,8 @@ class LockSlow final : public AtomicAction {
   const char* name() const override { return "LockSlow"; }
   void reset() override;
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
+  // the press has begun (a ball that stays in the kick-able band is never pressed)
+  bool pressed() const { return phase_ == Phase::Press; }
 
  private:
   enum class Phase { Prepare, Follow, Press };

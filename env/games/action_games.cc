@@ -285,7 +285,10 @@ void play_touch(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_6
       // press missed): LockSlow failed, touch again
       ++lockslow_cycles;
       if (lockslow_cycles >= cycles_of(g, c.lockslow_seconds)) {
-        ++r.lockslow_failure;
+        // pressed without a lock: a failure; never pressed (the ball came to
+        // rest where no lock is possible): no chance for LockSlow, touch again
+        if (static_cast<LockSlow*>(action.get())->pressed()) ++r.lockslow_failure;
+        else ++r.lockslow_no_chance;
         action.reset();
         doing = Doing::Wait;
       }
@@ -469,7 +472,8 @@ nlohmann::json GameResult::to_json() const {
   }
   if (options.kind == GameKind::Touch) {
     j["touch"] = {{"success", touch_success}, {"failure", touch_failure}};
-    j["lockslow"] = {{"success", lockslow_success}, {"failure", lockslow_failure}};
+    j["lockslow"] = {{"success", lockslow_success}, {"failure", lockslow_failure},
+                     {"no_chance", lockslow_no_chance}};
   }
   if (!cells.empty()) {
     if (start_cell) j["start_cell"] = cell_name(*start_cell);

@@ -98,7 +98,11 @@ struct GameResult {
   std::vector<CellCounts> cells;                      // pass games
   std::optional<RegionCell> start_cell;               // pass games (the most common start)
   // touch: the two actions of Table 7.1
+  // LockSlow: success = locked; failure = the ball lost, or pressed without a
+  // lock in lockslow_seconds; no chance = the ball came to rest in the
+  // kick-able band without a press (touched again, not counted as a trial)
   int touch_success = 0, touch_failure = 0, lockslow_success = 0, lockslow_failure = 0;
+  int lockslow_no_chance = 0;
   double mean_kick_speed = 0;  // kick games: mean speed of kicked balls (m/s)
   double sim_seconds = 0;
 

@@ -1,5 +1,5 @@
 // The chapter 7.1 reproduction at the README's trial counts (label `slow`):
-// LockFast by speed class as in Fig. 7.1, measured on 200 seeded passes.
+// the targets of the fidelity table, on the README's seeds and counts.
 #include "kicker/env/games/action_games.h"
 
 #include <gtest/gtest.h>
@@ -11,16 +11,43 @@ std::filesystem::path config(const char* name) {
   return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
 }
 
-TEST(ActionGamesSlow, LockFastIsAtLeast95PercentBelowHalfAMetrePerSecondAndFallsWithSpeed) {
+GameResult play(GameKind kind, int trials) {
   GameTableConfig c;
   c.sim = SimConfig::load(config("sim.json"));
   c.world = WorldModelConfig::load(config("world.json"));
   c.actions = ActionConfig::load(config("actions.json"));
   GameTable table(c);
   GameOptions o;
-  o.trials = 200;
+  o.kind = kind;
+  o.trials = trials;
   o.seed = 1;
-  GameResult r = play_game(table, GameConfig::load(config("games.json")), o);
+  return play_game(table, GameConfig::load(config("games.json")), o);
+}
+
+TEST(ActionGamesSlow, PassParallelReachesTheNextRegionAtLeast85Percent) {
+  EXPECT_GE(play(GameKind::PassParallel, 40).rate(), 0.85);
+}
+
+TEST(ActionGamesSlow, PassShortBackReachesTheOtherLockBandAtLeast55Percent) {
+  EXPECT_GE(play(GameKind::PassShortBack, 40).rate(), 0.55);
+}
+
+TEST(ActionGamesSlow, PassLongBackBringsTheBallFromTheWallToTheCentreAtLeast35Percent) {
+  EXPECT_GE(play(GameKind::PassLongBack, 40).rate(), 0.35);
+}
+
+TEST(ActionGamesSlow, TouchSucceedsAtLeast90PercentAndLockSlow70Percent) {
+  GameResult r = play(GameKind::Touch, 40);
+  int touches = r.touch_success + r.touch_failure;
+  int locks = r.lockslow_success + r.lockslow_failure;
+  ASSERT_GT(touches, 20);
+  ASSERT_GT(locks, 20);
+  EXPECT_GE(double(r.touch_success) / touches, 0.9);
+  EXPECT_GE(double(r.lockslow_success) / locks, 0.7);
+}
+
+TEST(ActionGamesSlow, LockFastIsAtLeast95PercentBelowHalfAMetrePerSecondAndFallsWithSpeed) {
+  GameResult r = play(GameKind::LockFast, 200);
   ASSERT_EQ(r.speed_classes.size(), 4u);
   auto rate = [](const SpeedClassCount& s) { return s.trials ? double(s.successes) / s.trials : 0.0; };
   EXPECT_GE(rate(r.speed_classes[0]), 0.95);

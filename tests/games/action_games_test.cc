@@ -79,6 +79,25 @@ TEST(ActionGames, PassMapsCountEveryStayOfAReachedCell) {
   }
 }
 
+TEST(ActionGames, PassParallelMovesTheBallIntoTheNextRegion) {
+  GameResult r = play(GameKind::PassParallel, 10, 3);
+  ASSERT_GE(r.trials, 8);
+  EXPECT_GE(r.rate(), 0.7);
+}
+
+TEST(ActionGames, PassShortBackRollsTheBallToTheOtherLockBand) {
+  GameResult r = play(GameKind::PassShortBack, 10, 3);
+  ASSERT_GE(r.trials, 8);
+  EXPECT_GE(r.rate(), 0.6);
+}
+
+TEST(ActionGames, PassLongBackSometimesBringsTheBallFromTheWallToTheCentre) {
+  GameResult r = play(GameKind::PassLongBack, 10, 3);
+  ASSERT_GE(r.trials, 8);
+  EXPECT_GE(r.rate(), 0.2);
+  EXPECT_LE(r.rate(), 1.0);
+}
+
 TEST(ActionGames, TouchCountsBothActionsOfTable71) {
   GameResult r = play(GameKind::Touch, 6, 1);
   EXPECT_EQ(r.trials, 6);
