@@ -196,9 +196,11 @@ void WorldModel::classify() {
       if (speed_ == SpeedClass::Still && s.band != Band::Kickable) {
         double a = std::remainder(rod(r).angle, 2 * M_PI);
         double side = s.band == Band::PositiveLock ? 1.0 : -1.0;
-        int f = figures_[i];
         bool tilted = a * side >= config_.lock_angle_min && a * side < 0.5 * M_PI;
-        bool over = f >= 0 && std::abs(figure_y(r, f) - ball_.y) <= config_.lock_y_tolerance;
+        // any figure of the rod may be the one on the ball
+        bool over = false;
+        for (int f = 0; f < table_.rod_type(r).figures; ++f)
+          over |= std::abs(figure_y(r, f) - ball_.y) <= config_.lock_y_tolerance;
         s.locked = tilted && over;
       }
       situation_ = s;
