@@ -9,5 +9,6 @@ int cmd_sim(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 int cmd_mdp(int argc, char** argv);
 int cmd_game(int argc, char** argv);
+int cmd_play(int argc, char** argv);
 
 }  // namespace kicker::cli

@@ -21,6 +21,7 @@ constexpr Subcommand kCommands[] = {
     {"sim", kicker::cli::cmd_sim, "play a short simulated game; write a video and PNGs"},
     {"render", kicker::cli::cmd_render, "render the table from a camera into a PNG"},
     {"mjcf", kicker::cli::cmd_mjcf, "generate assets/table.xml from configs/table.json"},
+    {"play", kicker::cli::cmd_play, "play full MDP games (MdpEnv) against a scripted opponent"},
     {"game", kicker::cli::cmd_game, "play an action game of thesis 6.2.2 and count its outcomes"},
     {"mdp", kicker::cli::cmd_mdp, "describe the MDP: states, actions, modules, transition counts"},
 };

@@ -46,9 +46,10 @@ ActionStatus Kick::tick(const WorldModel& world, RodCommands& commands) {
 
   if (phase_ == Phase::Ready) {
     if (!wound_set_) {
-      // from a figure in front of the ball, wind up over the top (never
-      // back through the ball); otherwise the short way back
-      int dir = std::remainder(a, 2 * M_PI) > config_.motion.low_zone * 0.5 ? 1 : -1;
+      // wind up forwards over the top: a foot that touches the ball on the
+      // way pushes it forwards, never back towards the robot's goal; a
+      // figure already turned back goes the short way
+      int dir = std::remainder(a, 2 * M_PI) < -config_.motion.low_zone * 0.5 ? -1 : 1;
       wound_ = angle_ahead(a, -k.wind_angle, dir);
       wound_set_ = true;
       turn_.reset();

@@ -83,8 +83,14 @@ bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole
       double want = by + side * m.aside;
       double reach = figure_y_at(world, rod, figure, slide_to(world, rod, figure, want));
       if (std::abs(reach - by) < m.clear_y) want = by - side * m.aside;
+      reach = figure_y_at(world, rod, figure, slide_to(world, rod, figure, want));
       aside_y_ = want;
       phase_ = Phase::Aside;
+      // no room on either side (the end of the travel): turn where it is
+      if (std::abs(reach - by) < m.clear_y) {
+        risky_ = false;
+        phase_ = Phase::Turn;
+      }
     } else {
       phase_ = Phase::Turn;
     }

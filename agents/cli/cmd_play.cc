@@ -1,0 +1,134 @@
+// kicker play: full games in MdpEnv against a scripted opponent, the robot's
+// decisions made by a selector; prints goals, module transitions and the
+// states visited.
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "progress.h"
+#include "kicker/env/gym/mdp_env.h"
+#include "kicker/env/mdp/selector.h"
+#include "kicker/env/sim/renderer.h"
+#include "kicker/env/sim/video_writer.h"
+#include "kicker/env/world/paths.h"
+
+namespace kicker::cli {
+
+int cmd_play(int argc, char** argv) {
+  CliArgs args("play",
+               "Play full games of the MDP (MdpEnv) against a scripted opponent. Each game lasts\n"
+               "until a goal or the time limit; decisions come from the selector.",
+               {{"opponent", "clear|centered|blocked|dynamic", "the scripted opponent", "centered"},
+                {"selector", "random", "who decides at the robot's decision points", "random"},
+                {"dribble", "combined|single|targetlist", "the Dribble form", "combined"},
+                {"games", "N", "games to play", "1"},
+                {"seed", "S", "random seed (game i uses seed S + i)", "1"},
+                {"seconds", "T", "time limit per game (s of play)", ""},
+                {"video", "FILE", "write the first game as a video (.mp4 or .avi)", ""},
+                {"json", "", "print the results as JSON", ""},
+                {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"}});
+  if (!args.parse(argc, argv)) {
+    std::cout << args.help();
+    return 0;
+  }
+  MdpEnvConfig config = MdpEnvConfig::load(data_path(args.str("config")));
+  config.opponent = args.str("opponent");
+  std::optional<DribbleForm> form = dribble_form_from_name(args.str("dribble"));
+  if (!form) throw UsageError("kicker play: --dribble must be combined, single or targetlist");
+  config.dribble = *form;
+  if (args.has("seconds") && !args.str("seconds").empty()) config.episode_seconds = args.number("seconds");
+  if (args.str("selector") != "random") throw UsageError("kicker play: --selector must be random (for now)");
+  std::int64_t games = args.integer("games");
+  if (games < 1) throw UsageError("kicker play: --games must be at least 1");
+  const std::uint64_t seed = args.seed("seed");
+
+  MdpEnv env(config);
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<VideoWriter> video;
+  std::string video_path = args.has("video") ? args.str("video") : "";
+  if (!video_path.empty()) {
+    const int w = 640, h = 360;
+    renderer = std::make_unique<Renderer>(env.sim().model(), w, h);
+    std::filesystem::path p = video_path;
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    video = std::make_unique<VideoWriter>(p, 25.0, w, h);
+    int k = 0;
+    env.set_frame_callback([&](const SimTable& sim) {
+      if (video && (k++ % 2) == 0) video->write(renderer->render(const_cast<SimTable&>(sim).data(), "top"));
+    });
+  }
+
+  int goals_for = 0, goals_against = 0, decisions = 0, kicks = 0, truncated = 0, abandoned = 0;
+  double seconds = 0;
+  std::map<std::string, int> by_module;
+  std::vector<int> visits(kNumMdpStates, 0);
+  Progress bar("play vs " + config.opponent, static_cast<double>(games), "games");
+  for (std::int64_t g = 0; g < games; ++g) {
+    RandomSelector selector(seed * 1000003ULL + static_cast<std::uint64_t>(g));
+    auto [state, info] = env.reset(seed + static_cast<std::uint64_t>(g));
+    ++visits[state];
+    for (;;) {
+      MdpAction a = selector.choose(MdpState{state}, info.action_mask);
+      MdpStepResult r = env.step(a.id);
+      ++decisions;
+      for (const Transition& t : r.info.transitions) {
+        ++by_module[std::string(module_name(t.module)) + (t.credited ? " (credited)" : "")];
+        if (!t.credited) ++visits[t.next.id];
+      }
+      state = r.observation;
+      info = std::move(r.info);
+      if (r.terminated || r.truncated) {
+        goals_for += info.goals_for;
+        goals_against += info.goals_against;
+        truncated += r.truncated;
+        seconds += info.sim_seconds;
+        kicks += info.kicks;
+        abandoned += env.player().abandoned();
+        break;
+      }
+    }
+    if (video) {
+      video->close();
+      video.reset();
+    }
+    bar.update(static_cast<double>(g + 1));
+  }
+  bar.finish();
+  int covered = 0;
+  for (int v : visits) covered += v > 0;
+  const double hours = seconds / 3600.0;
+  if (args.flag("json")) {
+    nlohmann::json j = {{"opponent", config.opponent},
+                        {"dribble", dribble_form_name(config.dribble)},
+                        {"games", games},
+                        {"goals_for", goals_for},
+                        {"goals_against", goals_against},
+                        {"truncated", truncated},
+                        {"decisions", decisions},
+                        {"kicks", kicks},
+                        {"abandoned", abandoned},
+                        {"sim_seconds", seconds},
+                        {"states_visited", covered}};
+    for (auto& [m, n] : by_module) j["transitions"][m] = n;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%lld games vs %s (%s dribble): goals %d for / %d against, %d time limits\n",
+                static_cast<long long>(games), config.opponent.c_str(), dribble_form_name(config.dribble),
+                goals_for, goals_against, truncated);
+    std::printf("  %.1f s of play (%.2f goals for / %.2f against per hour), %d decisions, %d kicks\n", seconds,
+                hours > 0 ? goals_for / hours : 0.0, hours > 0 ? goals_against / hours : 0.0, decisions, kicks);
+    for (auto& [m, n] : by_module) std::printf("  %-28s %d transitions\n", m.c_str(), n);
+    std::printf("  %d modules abandoned without a transition (timeouts, serves)\n", abandoned);
+    std::printf("  states visited: %d of %d\n", covered, kNumMdpStates);
+    if (!video_path.empty()) std::printf("wrote %s\n", video_path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace kicker::cli

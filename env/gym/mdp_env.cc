@@ -1,0 +1,181 @@
+#include "kicker/env/gym/mdp_env.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "kicker/env/world/json_config.h"
+
+namespace kicker {
+
+MdpEnvConfig MdpEnvConfig::load(const std::filesystem::path& file) {
+  JsonConfig doc = JsonConfig::load(file);
+  JsonConfig::Node n = doc.root();
+  MdpEnvConfig c;
+  c.sim = SimConfig::load(n.file_path("sim"));
+  c.world = WorldModelConfig::load(n.file_path("world"));
+  c.actions = ActionConfig::load(n.file_path("actions"));
+  c.player = PlayerConfig::load(n.file_path("player"));
+  std::string form = n.string("dribble");
+  std::optional<DribbleForm> f = dribble_form_from_name(form);
+  if (!f) n.fail("dribble", "'" + form + "' is not combined, single or targetlist");
+  c.dribble = *f;
+  c.opponent = n.string("opponent");
+  c.opponents_dir = n.file_path("opponents_dir");
+  c.episode_seconds = n.positive("episode_seconds");
+  c.stall_seconds = n.positive("stall_seconds");
+  JsonConfig::Node r = n.at("rewards");
+  c.goal_reward = r.number("opponent_goal", -1e3, 1e3);
+  c.own_goal_reward = r.number("own_goal", -1e3, 1e3);
+  c.step_reward = r.number("step", -1e3, 1e3);
+  JsonConfig::Node s = n.at("serve");
+  auto x = s.numbers<2>("x_range", -0.6, 0.6);
+  auto y = s.numbers<2>("y_range", -0.34, 0.34);
+  auto v = s.numbers<2>("speed_range", 0.0, 10.0);
+  c.serve = {x[0], x[1], y[0], y[1], v[0], v[1]};
+  doc.finish();
+  return c;
+}
+
+namespace {
+// the opponent keeps every figure turned up (Clear)
+class FiguresUp final : public OpponentPolicy {
+ public:
+  explicit FiguresUp(double up) : up_(up) {}
+  void reset(std::uint64_t) override {}
+  void act(const Observation& view, RodCommands& commands) override {
+    for (int r = 0; r < kRodsPerTeam; ++r) {
+      commands[r] = RodCommand{};
+      commands[r].slide = view.rods[r].slide;
+      commands[r].angle = up_;
+    }
+  }
+
+ private:
+  double up_;
+};
+}  // namespace
+
+OpponentFactory default_opponent_factory() {
+  return [](const MdpEnvConfig& c) -> std::shared_ptr<OpponentPolicy> {
+    if (c.opponent == "clear") return std::make_shared<FiguresUp>(c.actions.angles.up);
+    throw std::invalid_argument("MdpEnv: unknown opponent '" + c.opponent + "'");
+  };
+}
+
+MdpEnv::MdpEnv(const MdpEnvConfig& config, OpponentFactory factory)
+    : config_(config), model_(config.dribble), sim_(config.sim) {
+  player_ = std::make_unique<Player>(sim_.table(), config_.world, config_.actions, config_.player, model_);
+  if (!factory) factory = default_opponent_factory();
+  opponent_ = factory(config_);
+  sim_.set_opponent(opponent_);
+}
+
+MdpEnv::~MdpEnv() = default;
+
+std::string_view MdpEnv::state_name(int id) const {
+  if (id < 0 || id >= kNumMdpStates) throw std::out_of_range("MdpEnv: no state " + std::to_string(id));
+  return kicker::state_name(MdpState{id});
+}
+
+std::string_view MdpEnv::action_name(int id) const {
+  if (!model_.valid(MdpAction{id})) throw std::out_of_range("MdpEnv: no action " + std::to_string(id));
+  return model_.action_name(MdpAction{id});
+}
+
+// the ball thrown in near the centre line
+void MdpEnv::serve() {
+  const MdpEnvConfig::Serve& s = config_.serve;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double x = s.x_lo + (s.x_hi - s.x_lo) * u(rng_);
+  double y = s.y_lo + (s.y_hi - s.y_lo) * u(rng_);
+  double v = s.speed_lo + (s.speed_hi - s.speed_lo) * u(rng_);
+  double a = 2 * M_PI * u(rng_);
+  const double r = sim_.table().ball.radius;
+  double vx = v * std::cos(a), vy = v * std::sin(a);
+  sim_.place_ball({x, y, r}, {vx, vy, 0}, {-vy / r, vx / r, 0});
+  last_progress_ = sim_.time();
+}
+
+std::pair<int, MdpInfo> MdpEnv::reset(std::uint64_t seed) {
+  rng_.seed(seed);
+  sim_.reset(rng_());
+  opponent_->reset(rng_());
+  player_->reset();
+  commands_ = RodCommands{};
+  serve();
+  MdpStepResult r;
+  play(r);
+  // an episode that ended before its first decision is served again
+  while (r.terminated || r.truncated) {
+    sim_.reset(rng_());
+    player_->reset();
+    serve();
+    r = MdpStepResult{};
+    play(r);
+  }
+  return {r.observation, std::move(r.info)};
+}
+
+MdpStepResult MdpEnv::step(int action) {
+  if (player_->terminal()) throw std::logic_error("MdpEnv::step: the episode is over; call reset()");
+  if (!player_->awaiting_decision()) throw std::logic_error("MdpEnv::step: call reset() first");
+  if (!model_.valid(MdpAction{action}))
+    throw std::invalid_argument("MdpEnv::step: action " + std::to_string(action) + " is out of range [0, " +
+                                std::to_string(model_.num_actions()) + ")");
+  player_->decide(MdpAction{action});  // throws when the mask does not allow it
+  MdpStepResult r;
+  play(r);
+  return r;
+}
+
+void MdpEnv::play(MdpStepResult& r) {
+  player_->clear_transitions();
+  for (;;) {
+    bool decision = player_->tick(sim_.read(), commands_);
+    if (decision) break;
+    if (player_->terminal()) {
+      r.terminated = true;
+      break;
+    }
+    sim_.write(commands_);
+    if (on_frame_) on_frame_(sim_);
+    if (sim_.time() >= config_.episode_seconds) {
+      r.truncated = true;
+      break;
+    }
+    // a ball at rest that the robot does not control (nobody plays it), or
+    // out of play: served again
+    BallState b = sim_.ball();
+    const bool at_rest = std::hypot(b.velocity.x, b.velocity.y) < sim_.table().speed_classes.still;
+    const bool robots = player_->world().situation().controller == Controller::Robot;
+    if (!at_rest || robots) last_progress_ = sim_.time();
+    if (sim_.ball_out_of_play() || sim_.time() - last_progress_ > config_.stall_seconds) {
+      player_->abandon();
+      serve();
+    }
+  }
+  r.info.transitions = player_->transitions();
+  for (const Transition& t : r.info.transitions) {
+    if (t.credited) continue;
+    if (t.next == kOpponentGoal) r.reward += config_.goal_reward;
+    else if (t.next == kOwnGoal) r.reward += config_.own_goal_reward;
+    else r.reward += config_.step_reward;
+  }
+  // a goal with no module running enters the goal state too
+  if (player_->terminal() && (r.info.transitions.empty() || r.info.transitions.back().next != *player_->terminal())) {
+    r.reward += *player_->terminal() == kOpponentGoal ? config_.goal_reward : config_.own_goal_reward;
+  }
+  if (player_->terminal()) {
+    r.observation = player_->terminal()->id;
+    r.info.goals_for = *player_->terminal() == kOpponentGoal;
+    r.info.goals_against = *player_->terminal() == kOwnGoal;
+  } else {
+    r.observation = player_->decision_state().id;
+    r.info.action_mask = player_->mask();
+    r.info.module = player_->decision_module();
+  }
+  r.info.sim_seconds = sim_.time();
+  r.info.kicks = player_->kicks();
+}
+
+}  // namespace kicker

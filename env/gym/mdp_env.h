@@ -1,0 +1,118 @@
+// MdpEnv: the StarKick MDP as a Gymnasium-style environment (SPEC §5,
+// thesis chapter 5). One step is one decision: the observation is the MDP
+// state id at a decision point, the action an MDP action id (a kick, or a
+// Dribble macro action that runs passes and locks as a unit). Between
+// decisions the simulated table plays on at 50 Hz: the Player (env/mdp)
+// runs the transient rules and the Opponent module, the scripted opponent
+// plays its rods.
+//
+//   kicker::MdpEnv env(kicker::MdpEnvConfig::load("configs/mdp_env.json"));
+//   auto [state, info] = env.reset(7);          // state: MDP state id
+//   // info.action_mask: the actions applicable at this decision point
+//   kicker::MdpStepResult r = env.step(action);  // action: MDP action id
+//   // r.observation (state id), r.reward, r.terminated, r.truncated,
+//   // r.info.transitions, r.info.module, r.info.sim_seconds, r.info.kicks
+//
+// Reward: the sum over the states entered during the step (+1 OpponentGoal,
+// −1 OwnGoal, step_reward for every other), credited transitions excluded.
+// Terminated on a goal state only; truncated on the time limit. A ball at
+// rest for stall_seconds that the robot does not control (nobody plays it:
+// the Clear opponent, a dead spot) is served again; the module running then
+// is dropped without a transition. Same seed, same episode.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kicker/env/gym/spaces.h"
+#include "kicker/env/mdp/mdp_model.h"
+#include "kicker/env/mdp/player.h"
+#include "kicker/env/sim/sim_table.h"
+#include "kicker/env/world/opponent_policy.h"
+
+namespace kicker {
+
+struct MdpEnvConfig {
+  SimConfig sim;
+  WorldModelConfig world;
+  ActionConfig actions;
+  PlayerConfig player;
+  DribbleForm dribble = DribbleForm::Combined;
+  std::string opponent = "centered";      // clear | centered | blocked | dynamic
+  std::filesystem::path opponents_dir;    // profiles: <dir>/<opponent>.json
+  double episode_seconds = 600;           // truncation (s of play)
+  double stall_seconds = 4;               // no state entered for this long: serve again (s)
+  double step_reward = -0.001, goal_reward = 1.0, own_goal_reward = -1.0;
+  struct Serve {
+    double x_lo, x_hi, y_lo, y_hi, speed_lo, speed_hi;  // m, m/s; direction uniform
+  } serve{-0.02, 0.02, -0.25, 0.25, 0.2, 1.0};
+
+  static MdpEnvConfig load(const std::filesystem::path& file);
+};
+
+struct MdpInfo {
+  ActionMask action_mask;               // at the new decision point
+  std::vector<Transition> transitions;  // every module transition passed through
+  Module module = Module::Opponent;     // the module of the new decision point
+  double sim_seconds = 0;               // since reset
+  int kicks = 0;                        // since reset
+  int goals_for = 0, goals_against = 0; // since reset (0 or 1: a goal ends the episode)
+};
+
+struct MdpStepResult {
+  int observation = 0;
+  double reward = 0;
+  bool terminated = false;
+  bool truncated = false;
+  MdpInfo info;
+};
+
+// builds the opponent named in the config (default: env/opponents' registry)
+using OpponentFactory =
+    std::function<std::shared_ptr<OpponentPolicy>(const MdpEnvConfig& config)>;
+OpponentFactory default_opponent_factory();
+
+class MdpEnv {
+ public:
+  explicit MdpEnv(const MdpEnvConfig& config, OpponentFactory factory = {});
+  ~MdpEnv();
+  MdpEnv(const MdpEnv&) = delete;
+  MdpEnv& operator=(const MdpEnv&) = delete;
+
+  std::pair<int, MdpInfo> reset(std::uint64_t seed);
+  MdpStepResult step(int action);
+
+  Discrete observation_space() const { return {kNumMdpStates}; }
+  Discrete action_space() const { return {model_.num_actions()}; }
+  std::string_view state_name(int id) const;
+  std::string_view action_name(int id) const;
+
+  const MdpEnvConfig& config() const { return config_; }
+  const MdpModel& model() const { return model_; }
+  SimTable& sim() { return sim_; }
+  const Player& player() const { return *player_; }
+  // a frame callback for videos: called after every simulated cycle
+  void set_frame_callback(std::function<void(const SimTable&)> f) { on_frame_ = std::move(f); }
+
+ private:
+  void serve();
+  // plays cycles until a decision point, a goal or the time limit
+  void play(MdpStepResult& r);
+
+  MdpEnvConfig config_;
+  MdpModel model_;
+  SimTable sim_;
+  std::unique_ptr<Player> player_;
+  std::shared_ptr<OpponentPolicy> opponent_;
+  RodCommands commands_{};
+  std::mt19937_64 rng_;
+  double last_progress_ = 0;
+  std::function<void(const SimTable&)> on_frame_;
+};
+
+}  // namespace kicker

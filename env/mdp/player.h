@@ -1,0 +1,155 @@
+// Player: the control program of thesis Fig. 6.2, the same on the simulated
+// and the real table. Every 20 ms cycle it updates the world model,
+// finds the module the play is in, runs the transient rules between MDP
+// states, and at a decision point stops and waits for an action (from a
+// Selector or from MdpEnv::step()). A chosen action runs as a unit: a kick
+// until the ball reaches an end state; a Dribble macro action (§5.1.2) as
+// passes and locks until its target, a loss, or (Single, TargetList) the
+// LockSlow that stops the ball. Each module passage is emitted as a
+// Transition, with the learning accelerations of §6.3.4.
+//
+// Usage, once per cycle:
+//   if (player.tick(body.read(), commands)) player.decide(selector.choose(
+//       player.decision_state(), player.mask()));
+//   body.write(commands);
+// The commands of a cycle in which tick() returned true are those of the
+// waiting Player (rods hold their positions); decide() starts the action
+// with the next tick.
+#pragma once
+
+#include <array>
+#include <bitset>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "kicker/env/actions/action_config.h"
+#include "kicker/env/actions/atomic_action.h"
+#include "kicker/env/actions/block_actions.h"
+#include "kicker/env/actions/kick_actions.h"
+#include "kicker/env/actions/lock_actions.h"
+#include "kicker/env/actions/pass_actions.h"
+#include "kicker/env/mdp/mdp_model.h"
+#include "kicker/env/mdp/player_config.h"
+#include "kicker/env/mdp/transition.h"
+#include "kicker/env/world/world_model.h"
+
+namespace kicker {
+
+class Player {
+ public:
+  Player(const TableConfig& table, const WorldModelConfig& world, const ActionConfig& actions,
+         const PlayerConfig& config, const MdpModel& model);
+  Player(const Player&) = delete;
+  Player& operator=(const Player&) = delete;
+
+  void reset();
+  // one cycle; true when the Player waits for a decision
+  bool tick(const Observation& obs, RodCommands& commands);
+  bool awaiting_decision() const { return awaiting_; }
+  MdpState decision_state() const { return decision_; }
+  Module decision_module() const { return decision_module_; }
+  ActionMask mask() const { return model_.mask(decision_); }
+  // starts `action` at the decision state; throws std::invalid_argument
+  // (naming the action and the state) if the mask does not allow it
+  void decide(MdpAction action);
+
+  // the ball was moved by hand (a new serve): whatever module runs is
+  // dropped without a transition, and play starts afresh
+  void abandon();
+
+  // the transitions emitted (in order) since clear_transitions()
+  const std::vector<Transition>& transitions() const { return transitions_; }
+  void clear_transitions() { transitions_.clear(); }
+  // a goal state was entered: the episode is over
+  std::optional<MdpState> terminal() const { return terminal_; }
+
+  const WorldModel& world() const { return world_; }
+  const MdpModel& model() const { return model_; }
+  const PlayerConfig& config() const { return config_; }
+  int kicks() const { return kicks_total_; }
+  // modules dropped without a transition (timeouts, a new serve)
+  int abandoned() const { return abandoned_; }
+  // what the control program is doing: "free", "opponent", "kick",
+  // "do_nothing", "dribble", "done" (logs and tests)
+  const char* mode_name() const;
+
+ private:
+  enum class Mode { Free, Opponent, Kick, DoNothing, Dribble, Done };
+  enum class DribblePhase { Plan, Pass, Lock };
+  // every atomic action of one rod, allocated once
+  struct RodActions {
+    RodActions(RodRole rod, const ActionConfig& c);
+    Block block, soft_block;
+    Clear clear;
+    DefaultAction default_action;
+    LockFast lock_fast;
+    LockSlow lock_slow;
+    std::array<Kick, 6> kicks;          // by BasicAction order
+    std::array<LockedPass, 6> passes;   // LongBack L/R, ShortBack L/R, Parallel L/R
+    std::array<Touch, 2> touches;       // Left, Right
+  };
+
+  void run(RodRole rod, AtomicAction* action);
+  ActionStatus tick_rods(RodCommands& commands);
+  void transient();
+  template <class A>
+  void all(A RodActions::*which);  // every rod runs its `which`
+  AtomicAction* kick_action(RodRole rod, BasicAction kick);
+  AtomicAction* pass_action(RodRole rod, BasicAction pass);
+  std::optional<RodRole> rolls_to() const;
+  void clear_ahead_of(double x);
+
+  std::optional<MdpState> settled(std::optional<MdpState> now);
+  void start_from(MdpState state);
+  void emit(Module m, MdpState s, MdpAction a, MdpState next, bool credited = false);
+  void end_module(MdpState next);
+  void tick_dribble(std::optional<MdpState> end);
+  void finish_dribble(MdpState next);
+  std::optional<BasicAction> plan_pass(MdpState at) const;
+
+  const TableConfig& table_;
+  const ActionConfig& action_config_;
+  PlayerConfig config_;
+  const MdpModel& model_;
+  WorldModel world_;
+  std::vector<std::unique_ptr<RodActions>> rods_;
+  std::array<AtomicAction*, kRodsPerTeam> active_{};
+  std::array<AtomicAction*, kRodsPerTeam> wanted_{};
+  std::array<ActionStatus, kRodsPerTeam> status_{};
+
+  Mode mode_ = Mode::Free;
+  bool awaiting_ = false;
+  MdpState decision_{};
+  Module decision_module_ = Module::Opponent;
+  std::optional<MdpState> terminal_;
+
+  // the running module
+  struct Running {
+    Module module = Module::Opponent;
+    MdpState start{};
+    MdpAction action{};
+    RodRole rod = RodRole::Defender;
+    double t0 = 0;
+    int kicks = 0;
+    bool kicked = false;
+  } cur_;
+  // the running Dribble macro action
+  struct Dribbling {
+    DribblePhase phase = DribblePhase::Plan;
+    std::optional<BasicAction> pass;       // Single / TargetList: the action's pass
+    std::optional<BasicAction> sub;        // the pass running now
+    double sub_t0 = 0;
+    std::bitset<kNumMdpStates> reached;    // KickStart states seen after a pass
+    std::vector<MdpState> intermediates;   // Combined: still states on the way
+  } dr_;
+
+  std::optional<MdpState> candidate_;
+  int candidate_count_ = 0;
+  std::vector<Transition> transitions_;
+  int kicks_total_ = 0;
+  int abandoned_ = 0;
+  bool trace_ = false;  // KICKER_PLAYER_TRACE set: transitions and abandons to stderr
+};
+
+}  // namespace kicker
