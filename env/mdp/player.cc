@@ -421,6 +421,12 @@ void Player::tick_dribble(std::optional<MdpState> end) {
         break;
       }
       if (*at != cur_.start) dr_.intermediates.push_back(*at);
+      // a still ball in a lock band is locked first
+      const StateKind kind = state_info(*at).kind;
+      if (kind == StateKind::NegativeLockStill || kind == StateKind::PositiveLockStill) {
+        run(rod, &ra.lock_slow);
+        break;
+      }
       dr_.sub = plan_pass(*at);
       if (!dr_.sub) {
         abandon();

@@ -27,6 +27,7 @@ WorldModelConfig WorldModelConfig::read(const JsonConfig::Node& n) {
   c.lock_angle_min = l.number("angle_min", 0.0, 1.5);
   c.lock_y_tolerance = l.number("y_tolerance", 0.0, 0.05);
   c.goal_margin = n.number("goal_margin", 0.0, 0.1);
+  c.reach_margin = n.number("reach_margin", 0.0, 0.2);
   return c;
 }
 
@@ -167,6 +168,13 @@ void WorldModel::update(const Observation& obs) {
   classify();
 }
 
+bool WorldModel::reaches(RodRole r, double y) const {
+  const RodTypeConfig& rt = table_.rod_type(r);
+  for (int f = 0; f < rt.figures; ++f)
+    if (std::abs(y - kicker::figure_y(table_, r, f, 0.0)) <= rt.travel + config_.reach_margin) return true;
+  return false;
+}
+
 void WorldModel::classify() {
   Situation s;
   s.ball_known = filter_.valid();
@@ -186,8 +194,8 @@ void WorldModel::classify() {
   const bool controllable = speed_ == SpeedClass::Still || speed_ == SpeedClass::Slow;
   if (controllable) {
     for (int i = 0; i < kRodsPerTeam; ++i) {
-      if (bands_[i] == Band::None) continue;
       RodRole r = static_cast<RodRole>(i);
+      if (bands_[i] == Band::None || !reaches(r, ball_.y)) continue;
       s.controller = Controller::Robot;
       s.rod = r;
       s.band = bands_[i];
@@ -208,7 +216,8 @@ void WorldModel::classify() {
     }
     const double reach = table_.bands.lock_outer + config_.band_margin;
     for (int i = 0; i < kRodsPerTeam; ++i) {
-      if (std::abs(ball_.x - opponent_rod_x_[i]) > reach) continue;
+      // the opponent's frame is the robot's mirrored: its reach at −y
+      if (std::abs(ball_.x - opponent_rod_x_[i]) > reach || !reaches(static_cast<RodRole>(i), -ball_.y)) continue;
       s.controller = Controller::Opponent;
       s.rod = static_cast<RodRole>(i);
       situation_ = s;

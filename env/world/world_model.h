@@ -34,6 +34,9 @@ struct WorldModelConfig {
   // locked: a still ball in a lock band under a figure tilted towards it
   double lock_angle_min = 0.3;   // |rod angle| at least this (rad), towards the ball
   double lock_y_tolerance = 0.02; // |figure y − ball y| at most this (m)
+  // a rod controls a ball only if one of its figures can get within this
+  // (m) of the ball's y (the goalkeeper cannot reach a ball by the wall)
+  double reach_margin = 0.02;
   // a ball centre this far (m) behind a goal line, inside the mouth, is a goal
   double goal_margin = 0.01;
 
@@ -100,6 +103,8 @@ class WorldModel {
 
  private:
   void classify();
+  // a figure of the rod can reach y (team frame) to within reach_margin
+  bool reaches(RodRole r, double y) const;
   Band band_with_hysteresis(Band previous, double dx) const;
   Region region_with_hysteresis(RodRole r, Region previous, double y) const;
   SpeedClass speed_with_hysteresis(double speed);
