@@ -61,9 +61,11 @@ TEST_P(WorldToState, ABallPlacedAsTheStateDescribesIsClassifiedAsThatState) {
     if (info.speed == SpeedClass::Slow) {
       // rolling slowly along the rod, inside the region: outwards from
       // the goalkeeper's near-boundary point, else through the centre
+      // (slower there: the goalkeeper reaches only ±(travel + reach margin))
       bool outwards = rod == RodRole::Goalkeeper && *info.region != Region::Middle;
-      v = {0.0, outwards && y < 0 ? -0.1 : 0.1};
-      if (!outwards) p.y -= 0.04;
+      v = {0.0, outwards ? (y < 0 ? -0.045 : 0.045) : 0.1};
+      if (outwards) p.y -= (y < 0 ? -0.005 : 0.005);
+      else p.y -= 0.04;
     }
     RodState& r = rods[static_cast<int>(rod)];
     int f = figure_for(t, rod, y, -1);
