@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "kicker/env/gym/spaces.h"
+#include "kicker/env/gym/vector_env.h"
 #include "kicker/env/mdp/mdp_model.h"
 #include "kicker/env/mdp/player.h"
 #include "kicker/env/sim/sim_table.h"
@@ -114,5 +115,8 @@ class MdpEnv {
   double last_progress_ = 0;
   std::function<void(const SimTable&)> on_frame_;
 };
+
+// N MdpEnvs on a thread pool (env/gym/vector_env.h)
+using MdpVectorEnv = VectorEnv<MdpEnv, int, MdpInfo, MdpStepResult, int>;
 
 }  // namespace kicker

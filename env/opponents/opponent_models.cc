@@ -37,14 +37,19 @@ void CenteredOpponent::select(RodChoices& next) {
     passing_ = -1;
     return;
   }
-  if (s.controller == Controller::Robot) {
+  // the rod with the ball; a kick begun goes on while the ball is in its
+  // reach, even when the belief flickers for a cycle
+  int r = s.controller == Controller::Robot ? static_cast<int>(s.rod) : -1;
+  if (r < 0 && passing_ >= 0 && is_kick(choices()[passing_].play) &&
+      status(role(passing_)) == ActionStatus::Running && w.band(role(passing_)) != Band::None &&
+      w.ball_speed() < table().speed_classes.slow)
+    r = passing_;
+  if (r >= 0) {
     // an own rod has the ball: pass it back to the robot, gently
-    const int r = static_cast<int>(s.rod);
-    const bool behind = w.dx(s.rod) < -table().bands.kickable;
-    Play play = behind ? Play::StrikePass : Play::Pass;
-    if (passing_ == r && is_kick(choices()[r].play)) play = choices()[r].play;  // the kick begun
-    next[r].play = play;
-    if (passing_ != r) ++passes_;
+    const bool begun = passing_ == r && is_kick(choices()[r].play);
+    const bool behind = w.dx(role(r)) < -table().bands.kickable;
+    next[r].play = begun ? choices()[r].play : (behind ? Play::StrikePass : Play::Pass);
+    if (!begun) ++passes_;
     passing_ = r;
     last_kicker_ = r;
     clear_until_ = now() + profile().clear_time;
@@ -57,9 +62,9 @@ void CenteredOpponent::select(RodChoices& next) {
   if (passing_ < 0 && w.ball_velocity().x <= 0) return;  // not a pass of ours (any more)
   const double reach = rod_reach(table()) + 0.02;
   const Vec2 b = w.ball();
-  for (int r = 0; r < kRodsPerTeam; ++r) {
-    if (own_x(role(r)) <= own_x(role(last_kicker_))) continue;
-    if (b.x < own_x(role(r)) + reach) next[r].play = Play::Clear;
+  for (int o = 0; o < kRodsPerTeam; ++o) {
+    if (own_x(role(o)) <= own_x(role(last_kicker_))) continue;
+    if (b.x < own_x(role(o)) + reach) next[o].play = Play::Clear;
   }
 }
 
@@ -91,9 +96,16 @@ void BlockedOpponent::select(RodChoices& next) {
   const Vec2 b = w.ball();
   const double reach = rod_reach(t) + 0.02;
 
-  if (s.controller == Controller::Robot) {
+  // the rod with the ball; a kick begun goes on while the ball is in its
+  // reach, even when the belief flickers for a cycle
+  int r = s.controller == Controller::Robot ? static_cast<int>(s.rod) : -1;
+  const int k = possession_.rod;
+  if (r < 0 && possession_.phase == Phase::Kick && k >= 0 && is_kick(choices()[k].play) &&
+      status(role(k)) == ActionStatus::Running && w.band(role(k)) != Band::None &&
+      w.ball_speed() < t.speed_classes.slow)
+    r = k;
+  if (r >= 0) {
     // the ball is ours: catch it, hold it, then shoot (or pass)
-    const int r = static_cast<int>(s.rod);
     if (possession_.phase == Phase::None || possession_.rod != r) {
       possession_ = Possession{};
       possession_.phase = Phase::Control;
@@ -112,7 +124,7 @@ void BlockedOpponent::select(RodChoices& next) {
         p.phase = Phase::Kick;  // still but not pressed: play it as it lies
       } else {
         // slow in reach: a LockFast already pressing goes on, else LockSlow
-        const bool pressing = prev.play == Play::LockFast && status(s.rod) == ActionStatus::Running;
+        const bool pressing = prev.play == Play::LockFast && status(role(r)) == ActionStatus::Running;
         next[r].play = pressing ? Play::LockFast : Play::LockSlow;
       }
     }
@@ -120,7 +132,7 @@ void BlockedOpponent::select(RodChoices& next) {
       if (is_kick(prev.play)) {
         next[r] = prev;  // the kick begun goes on
       } else {
-        const bool behind = w.dx(s.rod) < -t.bands.kickable;
+        const bool behind = w.dx(role(r)) < -t.bands.kickable;
         if (p.shoot) {
           next[r].play = behind ? Play::StrikeShot : Play::Shoot;
           next[r].direction = p.direction;
@@ -145,9 +157,9 @@ void BlockedOpponent::select(RodChoices& next) {
 
   if (s.controller == Controller::Opponent) {
     // the robot has the ball: every rod between it and the goal on its line
-    for (int r = 0; r < kRodsPerTeam; ++r) {
-      if (guards(role(r))) next[r] = RodChoice{Play::BlockAt, KickDirection::Forward, guard_y(role(r))};
-      else next[r] = RodChoice{Play::Block};
+    for (int o = 0; o < kRodsPerTeam; ++o) {
+      if (guards(role(o))) next[o] = RodChoice{Play::BlockAt, KickDirection::Forward, guard_y(role(o))};
+      else next[o] = RodChoice{Play::Block};
     }
     return;
   }
@@ -155,15 +167,15 @@ void BlockedOpponent::select(RodChoices& next) {
   // a free ball: catch it at the rod it comes to, stay in its way elsewhere
   const bool ours = kicking_rod_ >= 0 && now() < clear_until_ && w.ball_velocity().x > 0;
   std::optional<RodRole> arriving = arriving_rod();
-  for (int r = 0; r < kRodsPerTeam; ++r) {
-    const RodChoice& prev = choices()[r];
-    if (prev.play == Play::LockFast && status(role(r)) == ActionStatus::Running &&
-        std::abs(w.dx(role(r))) <= t.bands.lock_outer + actions().lock.point) {
-      next[r].play = Play::LockFast;  // a press under way
-    } else if (ours && own_x(role(r)) > own_x(role(kicking_rod_)) && b.x < own_x(role(r)) + reach) {
-      next[r].play = Play::Clear;  // our own shot passes under
-    } else if (arriving && *arriving == role(r)) {
-      next[r].play = w.ball_speed() < t.speed_classes.medium ? Play::LockFast : Play::SoftBlock;
+  for (int o = 0; o < kRodsPerTeam; ++o) {
+    const RodChoice& prev = choices()[o];
+    if (prev.play == Play::LockFast && status(role(o)) == ActionStatus::Running &&
+        std::abs(w.dx(role(o))) <= t.bands.lock_outer + actions().lock.point) {
+      next[o].play = Play::LockFast;  // a press under way
+    } else if (ours && own_x(role(o)) > own_x(role(kicking_rod_)) && b.x < own_x(role(o)) + reach) {
+      next[o].play = Play::Clear;  // our own shot passes under
+    } else if (arriving && *arriving == role(o)) {
+      next[o].play = w.ball_speed() < t.speed_classes.medium ? Play::LockFast : Play::SoftBlock;
     }
   }
 }

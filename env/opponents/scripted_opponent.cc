@@ -93,6 +93,14 @@ void ScriptedOpponent::set_player(int index) {
 }
 
 void ScriptedOpponent::reset(std::uint64_t seed) {
+  // the end of an episode: the player still sees what happened during his
+  // reaction delay (a goal scored against him, say) before the new one
+  const int n = static_cast<int>(ring_.size());
+  const int pending = std::min(skills_.reaction_delay_cycles, stored_ - 1);
+  for (int k = pending - 1; k >= 0; --k) {
+    const Observation& late = ring_[(head_ - k + n) % n];
+    perceive(late, late);
+  }
   rng_.seed(seed);
   world_.reset();
   head_ = 0;
@@ -106,6 +114,21 @@ void ScriptedOpponent::reset(std::uint64_t seed) {
     status_[r] = ActionStatus::Running;
   }
   on_reset();
+}
+
+void ScriptedOpponent::perceive(const Observation& late, const Observation& now_view) {
+  seen_.time = now_view.time;
+  seen_.rods = now_view.rods;  // his own hands: no delay
+  seen_.ball_time = late.ball_time;
+  seen_.opponent_rods = late.opponent_rods;
+  seen_.ball = late.ball;
+  if (seen_.ball && skills_.position_error > 0) {
+    std::normal_distribution<double> error(0.0, skills_.position_error);
+    seen_.ball->x += error(rng_);
+    seen_.ball->y += error(rng_);
+  }
+  world_.update(seen_);
+  observe(seen_);
 }
 
 double ScriptedOpponent::robot_x(RodRole r) const { return rod_x(table_, Team::Opponent, r); }
@@ -181,18 +204,7 @@ void ScriptedOpponent::act(const Observation& view, RodCommands& commands) {
   const int delay = std::min(skills_.reaction_delay_cycles, stored_ - 1);
   const Observation& late = ring_[(head_ - delay + n) % n];
 
-  seen_.time = view.time;
-  seen_.rods = view.rods;  // his own hands: no delay
-  seen_.ball_time = late.ball_time;
-  seen_.opponent_rods = late.opponent_rods;
-  seen_.ball = late.ball;
-  if (seen_.ball && skills_.position_error > 0) {
-    std::normal_distribution<double> error(0.0, skills_.position_error);
-    seen_.ball->x += error(rng_);
-    seen_.ball->y += error(rng_);
-  }
-  world_.update(seen_);
-  observe(seen_);
+  perceive(late, view);
 
   RodChoices next = current_;
   select(next);

@@ -122,6 +122,8 @@ class ScriptedOpponent : public OpponentPolicy {
  private:
   struct RodActions;
   void apply_skills();
+  // one perceived frame: the ball of `late` (with the error), the own rods of `now_view`
+  void perceive(const Observation& late, const Observation& now_view);
   AtomicAction& action_for(int rod, const RodChoice& c);
 
   const char* name_;

@@ -1,0 +1,175 @@
+// MdpEnv: the MDP as a Gymnasium-style environment — one step per decision,
+// masks, rewards and termination as SPEC §5 defines them, transitions that
+// obey the modules, same seed same episode, and the vector env.
+#include "kicker/env/gym/mdp_env.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "kicker/env/mdp/selector.h"
+
+namespace kicker {
+namespace {
+
+MdpEnvConfig config(const std::string& opponent = "clear") {
+  MdpEnvConfig c = MdpEnvConfig::load(std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / "mdp_env.json");
+  c.opponent = opponent;
+  c.episode_seconds = 60;
+  return c;
+}
+
+struct Played {
+  std::vector<int> observations;
+  std::vector<double> rewards;
+  std::vector<Transition> transitions;
+  bool operator==(const Played& o) const {
+    if (observations != o.observations || rewards != o.rewards || transitions.size() != o.transitions.size())
+      return false;
+    for (std::size_t i = 0; i < transitions.size(); ++i)
+      if (transitions[i].state != o.transitions[i].state || transitions[i].next != o.transitions[i].next ||
+          transitions[i].action != o.transitions[i].action)
+        return false;
+    return true;
+  }
+};
+
+// random legal actions for `steps` decisions (resetting after an episode)
+Played play(MdpEnv& env, std::uint64_t seed, int steps) {
+  Played p;
+  RandomSelector selector(seed);
+  auto [state, info] = env.reset(seed);
+  p.observations.push_back(state);
+  for (int k = 0; k < steps; ++k) {
+    MdpAction a = selector.choose(MdpState{state}, info.action_mask);
+    MdpStepResult r = env.step(a.id);
+    p.observations.push_back(r.observation);
+    p.rewards.push_back(r.reward);
+    p.transitions.insert(p.transitions.end(), r.info.transitions.begin(), r.info.transitions.end());
+    if (r.terminated || r.truncated) {
+      std::tie(state, info) = env.reset(seed + static_cast<std::uint64_t>(k) + 1);
+    } else {
+      state = r.observation;
+      info = std::move(r.info);
+    }
+  }
+  return p;
+}
+
+TEST(MdpEnv, SpacesAreDiscreteOverStatesAndActions) {
+  MdpEnv env(config());
+  EXPECT_EQ(env.observation_space().n, 149);
+  EXPECT_EQ(env.action_space().n, env.model().num_actions());
+  EXPECT_EQ(env.state_name(0), "GoalkeeperRight0NegativeLock");
+  EXPECT_THROW(env.state_name(149), std::out_of_range);
+}
+
+TEST(MdpEnv, ResetStopsAtADecisionPointWithAMask) {
+  MdpEnv env(config());
+  auto [state, info] = env.reset(3);
+  EXPECT_GE(state, 0);
+  EXPECT_LT(state, 149);
+  EXPECT_TRUE(info.action_mask.any()) << env.state_name(state);
+  EXPECT_NE(state_set(MdpState{state}), StateSet::Goal);
+}
+
+TEST(MdpEnv, TheSameSeedPlaysTheSameEpisode) {
+  MdpEnv a(config()), b(config());
+  Played pa = play(a, 11, 25), pb = play(b, 11, 25);
+  EXPECT_TRUE(pa == pb);
+}
+
+TEST(MdpEnv, AnActionOutsideTheMaskIsRejectedNamingActionAndState) {
+  MdpEnv env(config());
+  auto [state, info] = env.reset(5);
+  int outside = -1;
+  for (int a = 0; a < env.model().num_actions(); ++a)
+    if (!info.action_mask.test(MdpAction{a})) {
+      outside = a;
+      break;
+    }
+  ASSERT_GE(outside, 0);
+  try {
+    env.step(outside);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    std::string what = e.what();
+    EXPECT_NE(what.find(std::string(env.action_name(outside))), std::string::npos) << what;
+    EXPECT_NE(what.find(std::string(env.state_name(state))), std::string::npos) << what;
+  }
+  EXPECT_THROW(env.step(env.model().num_actions()), std::invalid_argument);
+}
+
+TEST(MdpEnv, TransitionsObeyTheModulesAndRewardsAddUp) {
+  MdpEnv env(config());
+  const MdpModel& m = env.model();
+  RandomSelector selector(2);
+  auto [state, info] = env.reset(2);
+  int transitions = 0;
+  for (int k = 0; k < 60; ++k) {
+    MdpAction a = selector.choose(MdpState{state}, info.action_mask);
+    MdpStepResult r = env.step(a.id);
+    double reward = 0;
+    for (const Transition& t : r.info.transitions) {
+      ++transitions;
+      EXPECT_TRUE(m.possible(t.state, t.action, t.next))
+          << module_name(t.module) << " " << state_name(t.state) << " --" << m.action_name(t.action) << "--> "
+          << state_name(t.next);
+      EXPECT_EQ(module_of(t.state), t.module) << state_name(t.state);
+      EXPECT_GE(t.duration, 0.0);
+      if (!t.credited) reward += t.next == kOpponentGoal ? 1.0 : t.next == kOwnGoal ? -1.0 : -0.001;
+    }
+    if (!r.terminated) {
+      EXPECT_NEAR(r.reward, reward, 1e-12);
+    }
+    EXPECT_EQ(r.terminated, is_terminal(MdpState{r.observation}));
+    if (r.terminated || r.truncated) {
+      std::tie(state, info) = env.reset(100 + static_cast<std::uint64_t>(k));
+    } else {
+      EXPECT_TRUE(r.info.action_mask.any());
+      state = r.observation;
+      info = std::move(r.info);
+    }
+  }
+  EXPECT_GT(transitions, 20);
+}
+
+TEST(MdpEnv, AVectorEnvGivesTheSameResultsOnOneOrTwoThreads) {
+  auto run = [](int threads) {
+    MdpVectorEnv venv(3, threads, [](int) { return std::make_unique<MdpEnv>(config()); });
+    auto start = venv.reset(9);
+    std::vector<RandomSelector> sel;
+    for (int i = 0; i < 3; ++i) sel.emplace_back(derive_seed(9, static_cast<std::uint64_t>(i)));
+    std::vector<int> states, seen;
+    std::vector<MdpInfo> infos;
+    for (auto& [s, info] : start) {
+      states.push_back(s);
+      infos.push_back(info);
+    }
+    for (int k = 0; k < 8; ++k) {
+      std::vector<int> actions;
+      for (int i = 0; i < 3; ++i) {
+        const auto e = static_cast<std::size_t>(i);
+        // an env that ended ignores its next action (it is reset instead)
+        actions.push_back(infos[e].action_mask.any() ? sel[e].choose(MdpState{states[e]}, infos[e].action_mask).id : 0);
+      }
+      const auto& results = venv.step(actions);
+      for (int i = 0; i < 3; ++i) {
+        const auto& r = results[static_cast<std::size_t>(i)];
+        states[static_cast<std::size_t>(i)] = r.result.observation;
+        infos[static_cast<std::size_t>(i)] = r.result.info;
+        seen.push_back(r.result.observation);
+        // an env that just ended is reset by its next step
+        if (r.result.terminated || r.result.truncated) {
+          infos[static_cast<std::size_t>(i)].action_mask = ActionMask{};
+        }
+      }
+    }
+    return seen;
+  };
+  EXPECT_EQ(run(1), run(2));
+}
+
+}  // namespace
+}  // namespace kicker
