@@ -10,3 +10,8 @@ target_link_libraries(bench_rod_env PRIVATE kicker::env mujoco::mujoco benchmark
 add_executable(bench_action_cycle bench_action_cycle.cc)
 target_compile_options(bench_action_cycle PRIVATE ${KICKER_WARNINGS})
 target_link_libraries(bench_action_cycle PRIVATE kicker::env benchmark::benchmark)
+
+#   build/benchmarks/bench_mdp_env (about 20 s; MdpEnv decisions/s and real-time factor, 1 thread vs vector env)
+add_executable(bench_mdp_env bench_mdp_env.cc)
+target_compile_options(bench_mdp_env PRIVATE ${KICKER_WARNINGS})
+target_link_libraries(bench_mdp_env PRIVATE kicker::env)

@@ -313,7 +313,9 @@ bool Player::tick(const Observation& obs, RodCommands& commands) {
       bool left = end && (cur_.kicked || state_info(*end).rod != state_info(cur_.start).rod ||
                           state_info(*end).team != Team::Robot);
       if (end && left) end_module(*end);
-      else if (elapsed > config_.kick_timeout) abandon();
+      // no kick possible from here (a ball resting behind the rod): the
+      // module ends where the ball is, if that is a state
+      else if (elapsed > config_.kick_timeout) end && *end != cur_.start ? end_module(*end) : abandon();
       break;
     }
     case Mode::Dribble:
