@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kicker/env/opponents/registry.h"
 #include "kicker/env/world/json_config.h"
 
 namespace kicker {
@@ -36,29 +37,11 @@ MdpEnvConfig MdpEnvConfig::load(const std::filesystem::path& file) {
   return c;
 }
 
-namespace {
-// the opponent keeps every figure turned up (Clear)
-class FiguresUp final : public OpponentPolicy {
- public:
-  explicit FiguresUp(double up) : up_(up) {}
-  void reset(std::uint64_t) override {}
-  void act(const Observation& view, RodCommands& commands) override {
-    for (int r = 0; r < kRodsPerTeam; ++r) {
-      commands[r] = RodCommand{};
-      commands[r].slide = view.rods[r].slide;
-      commands[r].angle = up_;
-    }
-  }
-
- private:
-  double up_;
-};
-}  // namespace
-
 OpponentFactory default_opponent_factory() {
   return [](const MdpEnvConfig& c) -> std::shared_ptr<OpponentPolicy> {
-    if (c.opponent == "clear") return std::make_shared<FiguresUp>(c.actions.angles.up);
-    throw std::invalid_argument("MdpEnv: unknown opponent '" + c.opponent + "'");
+    OpponentProfile profile;
+    if (is_scripted_opponent(c.opponent)) profile = OpponentProfile::load(c.opponents_dir / (c.opponent + ".json"));
+    return make_opponent(c.opponent, profile, c.sim.table, c.world, c.actions);
   };
 }
 

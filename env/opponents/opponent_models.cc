@@ -23,6 +23,7 @@ void ClearOpponent::select(RodChoices& next) {
 // ---- Centered --------------------------------------------------------------
 
 void CenteredOpponent::on_reset() {
+  lost_ = 0;
   clear_until_ = -1;
   passing_ = -1;
   last_kicker_ = -1;
@@ -37,13 +38,17 @@ void CenteredOpponent::select(RodChoices& next) {
     passing_ = -1;
     return;
   }
-  // the rod with the ball; a kick begun goes on while the ball is in its
-  // reach, even when the belief flickers for a cycle
+  // the rod with the ball; a pass begun goes on for a few cycles in which
+  // the belief flickers while the ball stays in the rod's reach
   int r = s.controller == Controller::Robot ? static_cast<int>(s.rod) : -1;
-  if (r < 0 && passing_ >= 0 && is_kick(choices()[passing_].play) &&
-      status(role(passing_)) == ActionStatus::Running && w.band(role(passing_)) != Band::None &&
-      w.ball_speed() < table().speed_classes.slow)
+  if (r >= 0) {
+    lost_ = 0;
+  } else if (passing_ >= 0 && is_kick(choices()[passing_].play) &&
+             status(role(passing_)) == ActionStatus::Running && s.controller != Controller::Opponent &&
+             std::abs(w.dx(role(passing_))) <= table().bands.lock_outer + 2 * w.config().band_margin &&
+             ++lost_ <= kGraceCycles) {
     r = passing_;
+  }
   if (r >= 0) {
     // an own rod has the ball: pass it back to the robot, gently
     const bool begun = passing_ == r && is_kick(choices()[r].play);
@@ -96,14 +101,22 @@ void BlockedOpponent::select(RodChoices& next) {
   const Vec2 b = w.ball();
   const double reach = rod_reach(t) + 0.02;
 
-  // the rod with the ball; a kick begun goes on while the ball is in its
-  // reach, even when the belief flickers for a cycle
+  // the rod with the ball. A possession survives a few cycles in which the
+  // belief flickers (a blurred frame, a kick's first cycle) while the ball
+  // stays in the rod's reach
   int r = s.controller == Controller::Robot ? static_cast<int>(s.rod) : -1;
+  bool flicker = false;
   const int k = possession_.rod;
-  if (r < 0 && possession_.phase == Phase::Kick && k >= 0 && is_kick(choices()[k].play) &&
-      status(role(k)) == ActionStatus::Running && w.band(role(k)) != Band::None &&
-      w.ball_speed() < t.speed_classes.slow)
-    r = k;
+  if (r >= 0) {
+    possession_.lost = 0;
+  } else if (possession_.phase != Phase::None && k >= 0 && s.controller != Controller::Opponent &&
+             std::abs(w.dx(role(k))) <= t.bands.lock_outer + 2 * w.config().band_margin &&
+             !(is_kick(choices()[k].play) && status(role(k)) == ActionStatus::Done)) {
+    if (++possession_.lost <= kGraceCycles) {
+      r = k;
+      flicker = true;
+    }
+  }
   if (r >= 0) {
     // the ball is ours: catch it, hold it, then shoot (or pass)
     if (possession_.phase == Phase::None || possession_.rod != r) {
@@ -116,10 +129,12 @@ void BlockedOpponent::select(RodChoices& next) {
     Possession& p = possession_;
     const RodChoice& prev = choices()[r];
     if (p.phase == Phase::Control) {
-      if (s.locked) {
+      if (s.locked || (flicker && prev.play == Play::Hold)) {
         if (p.hold_until < 0) p.hold_until = now() + profile().hold_time;
         next[r].play = Play::Hold;
-        if (now() >= p.hold_until) p.phase = Phase::Kick;
+        if (now() >= p.hold_until && !flicker) p.phase = Phase::Kick;
+      } else if (flicker) {
+        next[r] = prev;  // whatever it was doing goes on
       } else if (s.speed == SpeedClass::Still) {
         p.phase = Phase::Kick;  // still but not pressed: play it as it lies
       } else {

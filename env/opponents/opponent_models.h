@@ -26,6 +26,10 @@
 
 namespace kicker {
 
+// a possession (or a pass) survives this many cycles in which the player's
+// belief says otherwise while the ball stays in the rod's reach
+inline constexpr int kGraceCycles = 8;
+
 class ClearOpponent final : public ScriptedOpponent {
  public:
   ClearOpponent(const TableConfig& table, const WorldModelConfig& world, const ActionConfig& actions,
@@ -52,6 +56,7 @@ class CenteredOpponent final : public ScriptedOpponent {
   double clear_until_ = -1;  // rods in front of a pass stay turned up until then
   int passing_ = -1;         // the rod passing, or -1
   int last_kicker_ = -1;     // the rod that passed last
+  int lost_ = 0;             // cycles the passing rod's control has flickered
   int passes_ = 0;
 };
 
@@ -82,6 +87,7 @@ class BlockedOpponent : public ScriptedOpponent {
     bool shoot = true;
     KickDirection direction = KickDirection::Forward;
     double hold_until = -1;
+    int lost = 0;  // cycles the control has flickered
   } possession_;
   double clear_until_ = -1;
   int kicking_rod_ = -1;

@@ -43,6 +43,7 @@ OpponentProfile OpponentProfile::read(const JsonConfig::Node& n) {
   OpponentProfile p;
   p.skills.reaction_delay_cycles = n.integer("reaction_delay_cycles", 0, kMaxReactionDelayCycles);
   p.skills.position_error = n.number("position_error", 0.0, 0.05);
+  p.skills.error_time = n.number("position_error_time", 0.0, 10.0);
   JsonConfig::Node shot = n.at("shot");
   p.skills.shot_speed = shot.number("speed", 1.0, 100.0);
   p.shot.torque = shot.number("torque", 0.01, 10.0);
@@ -85,10 +86,12 @@ OpponentProfile OpponentProfile::load(const std::filesystem::path& file) {
   return p;
 }
 
-OpponentSkills draw_skills(const OpponentProfile::SkillRanges& r, std::uint64_t seed) {
+OpponentSkills draw_skills(const OpponentProfile::SkillRanges& r, std::uint64_t seed,
+                           double error_time) {
   std::mt19937_64 rng(seed);
   auto uniform = [&](Range x) { return std::uniform_real_distribution<double>(x.lo, x.hi)(rng); };
   OpponentSkills s;
+  s.error_time = error_time;
   s.reaction_delay_cycles =
       std::uniform_int_distribution<int>(r.reaction_delay_cycles[0], r.reaction_delay_cycles[1])(rng);
   s.position_error = uniform(r.position_error);

@@ -27,6 +27,7 @@ const char* shot_habit_name(ShotHabit h);
 struct OpponentSkills {
   int reaction_delay_cycles = 5;  // observations reach the decision this many 20 ms cycles late
   double position_error = 0.004;  // σ of the Gaussian error of the perceived ball position (m)
+  double error_time = 0.2;        // its correlation time (s): a misjudgement drifts, it does not flicker
   double shot_speed = 100;        // swing speed of a shot (rad/s)
   double accuracy = 0.9;          // probability a shot goes in the intended direction
 };
@@ -74,7 +75,9 @@ struct OpponentProfile {
 
 inline constexpr int kMaxReactionDelayCycles = 50;  // 1 s
 
-// a player's skills drawn from the ranges (deterministic in `seed`)
-OpponentSkills draw_skills(const OpponentProfile::SkillRanges& ranges, std::uint64_t seed);
+// a player's skills drawn from the ranges (deterministic in `seed`); the
+// error's correlation time is not drawn
+OpponentSkills draw_skills(const OpponentProfile::SkillRanges& ranges, std::uint64_t seed,
+                           double error_time = 0.2);
 
 }  // namespace kicker

@@ -87,7 +87,8 @@ void ScriptedOpponent::set_player(int index) {
   skills_ = profile_.skills;
   if (index >= 0 && profile_.skill_ranges)
     skills_ = draw_skills(*profile_.skill_ranges,
-                          player_seed_ + static_cast<std::uint64_t>(index) * 0x9e3779b97f4a7c15ULL);
+                          player_seed_ + static_cast<std::uint64_t>(index) * 0x9e3779b97f4a7c15ULL,
+                          profile_.skills.error_time);
   apply_skills();
   on_new_player();
 }
@@ -106,6 +107,8 @@ void ScriptedOpponent::reset(std::uint64_t seed) {
   head_ = 0;
   stored_ = 0;
   seen_ = Observation{};
+  error_ = {};
+  error_started_ = false;
   alternate_ = 0;
   for (int r = 0; r < kRodsPerTeam; ++r) {
     current_[r] = RodChoice{};
@@ -122,10 +125,22 @@ void ScriptedOpponent::perceive(const Observation& late, const Observation& now_
   seen_.ball_time = late.ball_time;
   seen_.opponent_rods = late.opponent_rods;
   seen_.ball = late.ball;
-  if (seen_.ball && skills_.position_error > 0) {
-    std::normal_distribution<double> error(0.0, skills_.position_error);
-    seen_.ball->x += error(rng_);
-    seen_.ball->y += error(rng_);
+  if (skills_.position_error > 0) {
+    // a Gauss-Markov error: stationary σ = position_error, correlated over error_time
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const double rho = skills_.error_time > 0 ? std::exp(-period_ / skills_.error_time) : 0.0;
+    const double kick = std::sqrt(1 - rho * rho) * skills_.position_error;
+    if (!error_started_) {
+      error_ = {unit(rng_) * skills_.position_error, unit(rng_) * skills_.position_error};
+      error_started_ = true;
+    } else {
+      error_.x = rho * error_.x + kick * unit(rng_);
+      error_.y = rho * error_.y + kick * unit(rng_);
+    }
+    if (seen_.ball) {
+      seen_.ball->x += error_.x;
+      seen_.ball->y += error_.y;
+    }
   }
   world_.update(seen_);
   observe(seen_);
@@ -201,6 +216,10 @@ void ScriptedOpponent::act(const Observation& view, RodCommands& commands) {
   head_ = (head_ + 1) % n;
   ring_[head_] = view;
   stored_ = std::min(stored_ + 1, n);
+  if (stored_ > 1) {
+    const double dt = view.time - ring_[(head_ - 1 + n) % n].time;
+    if (dt > 0) period_ = dt;
+  }
   const int delay = std::min(skills_.reaction_delay_cycles, stored_ - 1);
   const Observation& late = ring_[(head_ - delay + n) % n];
 

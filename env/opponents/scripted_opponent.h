@@ -6,7 +6,8 @@
 // unchanged) is
 //   1. delayed by the player's reaction delay (a ring of past views; his
 //      own rods stay current),
-//   2. blurred by his position error (Gaussian noise on the ball),
+//   2. blurred by his position error (Gaussian, correlated over a short
+//      time: a misjudgement drifts, it does not flicker 50 times a second),
 //   3. fed to the opponent's own WorldModel (configs/world.json), which
 //      extrapolates the delayed ball as the robot's does over its camera
 //      latency: smooth rolling is anticipated, a kick is seen late;
@@ -143,6 +144,9 @@ class ScriptedOpponent : public OpponentPolicy {
   std::array<Observation, kMaxReactionDelayCycles + 1> ring_{};
   int head_ = 0, stored_ = 0;
   Observation seen_{};
+  Vec2 error_{};  // the current misjudgement of the ball's position (m)
+  bool error_started_ = false;
+  double period_ = 0.02;  // s between views (the control period)
   std::mt19937_64 rng_;
   int alternate_ = 0;
 };
