@@ -67,7 +67,7 @@ int cmd_play(int argc, char** argv) {
   int goals_for = 0, goals_against = 0, decisions = 0, kicks = 0, truncated = 0, abandoned = 0;
   double seconds = 0;
   std::map<std::string, int> by_module;
-  std::vector<int> visits(kNumMdpStates, 0);
+  std::vector<int> visits(kNumMdpStates, 0);  // states entered (decision points and transition ends)
   Progress bar("play vs " + config.opponent, static_cast<double>(games), "games");
   for (std::int64_t g = 0; g < games; ++g) {
     RandomSelector selector(seed * 1000003ULL + static_cast<std::uint64_t>(g));
@@ -116,6 +116,9 @@ int cmd_play(int argc, char** argv) {
                         {"sim_seconds", seconds},
                         {"states_visited", covered}};
     for (auto& [m, n] : by_module) j["transitions"][m] = n;
+    j["states_not_visited"] = nlohmann::json::array();
+    for (int i = 0; i < kNumMdpStates; ++i)
+      if (!visits[static_cast<std::size_t>(i)]) j["states_not_visited"].push_back(std::string(state_name(MdpState{i})));
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("%lld games vs %s (%s dribble): goals %d for / %d against, %d time limits\n",

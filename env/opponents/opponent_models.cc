@@ -8,9 +8,7 @@
 namespace kicker {
 
 namespace {
-bool is_kick(Play p) {
-  return p == Play::Shoot || p == Play::Pass || p == Play::StrikeShot || p == Play::StrikePass;
-}
+bool is_kick(Play p) { return p == Play::Shoot || p == Play::Pass; }
 RodRole role(int r) { return static_cast<RodRole>(r); }
 }  // namespace
 
@@ -40,21 +38,26 @@ void CenteredOpponent::select(RodChoices& next) {
   }
   // the rod with the ball; a pass begun goes on for a few cycles in which
   // the belief flickers while the ball stays in the rod's reach
-  int r = s.controller == Controller::Robot ? static_cast<int>(s.rod) : -1;
+  int r = s.controller == Controller::Robot && can_reach(s.rod, w.ball().y) ? static_cast<int>(s.rod) : -1;
   if (r >= 0) {
     lost_ = 0;
-  } else if (passing_ >= 0 && is_kick(choices()[passing_].play) &&
-             status(role(passing_)) == ActionStatus::Running && s.controller != Controller::Opponent &&
+  } else if (passing_ >= 0 && status(role(passing_)) == ActionStatus::Running &&
+             s.controller != Controller::Opponent &&
              std::abs(w.dx(role(passing_))) <= table().bands.lock_outer + 2 * w.config().band_margin &&
              ++lost_ <= kGraceCycles) {
     r = passing_;
   }
   if (r >= 0) {
-    // an own rod has the ball: pass it back to the robot, gently
+    // an own rod has the ball: bring it in front, then pass it back to the
+    // robot, gently
+    const bool flicker = s.controller != Controller::Robot;
     const bool begun = passing_ == r && is_kick(choices()[r].play);
-    const bool behind = w.dx(role(r)) < -table().bands.kickable;
-    next[r].play = begun ? choices()[r].play : (behind ? Play::StrikePass : Play::Pass);
-    if (!begun) ++passes_;
+    if (begun) {
+      next[r] = choices()[r];
+    } else if (ready_to_kick(role(r), flicker, next[r])) {
+      next[r] = RodChoice{Play::Pass};
+      ++passes_;
+    }
     passing_ = r;
     last_kicker_ = r;
     clear_until_ = now() + profile().clear_time;
@@ -104,7 +107,7 @@ void BlockedOpponent::select(RodChoices& next) {
   // the rod with the ball. A possession survives a few cycles in which the
   // belief flickers (a blurred frame, a kick's first cycle) while the ball
   // stays in the rod's reach
-  int r = s.controller == Controller::Robot ? static_cast<int>(s.rod) : -1;
+  int r = s.controller == Controller::Robot && can_reach(s.rod, b.y) ? static_cast<int>(s.rod) : -1;
   bool flicker = false;
   const int k = possession_.rod;
   if (r >= 0) {
@@ -128,34 +131,29 @@ void BlockedOpponent::select(RodChoices& next) {
     }
     Possession& p = possession_;
     const RodChoice& prev = choices()[r];
+    if (p.phase == Phase::Kick && !is_kick(prev.play) && w.band(role(r)) == Band::NegativeLock)
+      p.phase = Phase::Control;  // it rolled behind the rod: bring it in front again
     if (p.phase == Phase::Control) {
-      if (s.locked || (flicker && prev.play == Play::Hold)) {
-        if (p.hold_until < 0) p.hold_until = now() + profile().hold_time;
-        next[r].play = Play::Hold;
-        if (now() >= p.hold_until && !flicker) p.phase = Phase::Kick;
-      } else if (flicker) {
-        next[r] = prev;  // whatever it was doing goes on
-      } else if (s.speed == SpeedClass::Still) {
-        p.phase = Phase::Kick;  // still but not pressed: play it as it lies
-      } else {
-        // slow in reach: a LockFast already pressing goes on, else LockSlow
-        const bool pressing = prev.play == Play::LockFast && status(role(r)) == ActionStatus::Running;
-        next[r].play = pressing ? Play::LockFast : Play::LockSlow;
+      if (ready_to_kick(role(r), flicker, next[r])) {
+        if (s.locked) {
+          // a locked ball is held a moment before the shot
+          if (p.hold_until < 0) p.hold_until = now() + profile().hold_time;
+          next[r] = RodChoice{Play::Hold};
+          if (now() >= p.hold_until) p.phase = Phase::Kick;
+        } else {
+          p.phase = Phase::Kick;  // still but not pressed: play it as it lies
+        }
       }
     }
     if (p.phase == Phase::Kick) {
       if (is_kick(prev.play)) {
         next[r] = prev;  // the kick begun goes on
+      } else if (p.shoot) {
+        next[r] = RodChoice{Play::Shoot, p.direction};
+        ++shots_;
       } else {
-        const bool behind = w.dx(role(r)) < -t.bands.kickable;
-        if (p.shoot) {
-          next[r].play = behind ? Play::StrikeShot : Play::Shoot;
-          next[r].direction = p.direction;
-          ++shots_;
-        } else {
-          next[r].play = behind ? Play::StrikePass : Play::Pass;
-          ++passes_;
-        }
+        next[r] = RodChoice{Play::Pass};
+        ++passes_;
       }
       kicking_rod_ = r;
       clear_until_ = now() + profile().clear_time;
@@ -185,7 +183,7 @@ void BlockedOpponent::select(RodChoices& next) {
   for (int o = 0; o < kRodsPerTeam; ++o) {
     const RodChoice& prev = choices()[o];
     if (prev.play == Play::LockFast && status(role(o)) == ActionStatus::Running &&
-        std::abs(w.dx(role(o))) <= t.bands.lock_outer + actions().lock.point) {
+        std::abs(w.dx(role(o))) <= t.bands.lock_outer + actions().lock.point && can_reach(role(o), b.y)) {
       next[o].play = Play::LockFast;  // a press under way
     } else if (ours && own_x(role(o)) > own_x(role(kicking_rod_)) && b.x < own_x(role(o)) + reach) {
       next[o].play = Play::Clear;  // our own shot passes under

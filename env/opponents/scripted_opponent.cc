@@ -19,8 +19,8 @@ const char* play_name(Play p) {
     case Play::LockSlow: return "LockSlow";
     case Play::Shoot: return "Shoot";
     case Play::Pass: return "Pass";
-    case Play::StrikeShot: return "StrikeShot";
-    case Play::StrikePass: return "StrikePass";
+    case Play::BackTap: return "BackTap";
+    case Play::ShortBack: return "ShortBack";
     case Play::Hold: return "Hold";
   }
   return "?";
@@ -35,8 +35,9 @@ struct ScriptedOpponent::RodActions {
               Kick(r, c, KickSpeed::Fast, KickDirection::Left),
               Kick(r, c, KickSpeed::Fast, KickDirection::Right)},
         pass(r, c, KickSpeed::Slow, KickDirection::Forward),
-        strike_shot(r, c, c.kick.fast_speed, c.kick.fast_torque),
-        strike_pass(r, c, c.kick.slow_speed, c.kick.slow_torque),
+        back_tap(r, c, c.kick.slow_speed, c.kick.slow_torque),
+        short_back{LockedPass(r, c, LockedPass::Kind::ShortBack, PassDirection::Left),
+                   LockedPass(r, c, LockedPass::Kind::ShortBack, PassDirection::Right)},
         hold(r) {}
   DefaultAction def;
   Block block, soft;
@@ -46,7 +47,8 @@ struct ScriptedOpponent::RodActions {
   LockSlow lock_slow;
   std::array<Kick, 3> shoot;
   Kick pass;
-  Strike strike_shot, strike_pass;
+  BackTap back_tap;
+  std::array<LockedPass, 2> short_back;  // by PassDirection
   DoNothing hold;
 };
 
@@ -109,6 +111,7 @@ void ScriptedOpponent::reset(std::uint64_t seed) {
   seen_ = Observation{};
   error_ = {};
   error_started_ = false;
+  error_frame_ = -1;
   alternate_ = 0;
   for (int r = 0; r < kRodsPerTeam; ++r) {
     current_[r] = RodChoice{};
@@ -133,10 +136,11 @@ void ScriptedOpponent::perceive(const Observation& late, const Observation& now_
     if (!error_started_) {
       error_ = {unit(rng_) * skills_.position_error, unit(rng_) * skills_.position_error};
       error_started_ = true;
-    } else {
+    } else if (late.ball_time != error_frame_) {  // one error per frame, however often it is seen
       error_.x = rho * error_.x + kick * unit(rng_);
       error_.y = rho * error_.y + kick * unit(rng_);
     }
+    error_frame_ = late.ball_time;
     if (seen_.ball) {
       seen_.ball->x += error_.x;
       seen_.ball->y += error_.y;
@@ -152,6 +156,12 @@ bool ScriptedOpponent::guards(RodRole r) const {
   return own_x(r) < world_.ball().x - table_.bands.lock_outer;
 }
 
+bool ScriptedOpponent::can_reach(RodRole r, double y) const {
+  const int f = figure_for(table_, r, y);
+  const double fy = figure_y(table_, r, f, slide_for(table_, r, f, y));
+  return std::abs(fy - y) <= 0.5 * (table_.figure.width + table_.ball.radius);
+}
+
 std::optional<RodRole> ScriptedOpponent::arriving_rod() const {
   std::optional<RodRole> best;
   double best_t = actions_.block.horizon;
@@ -163,6 +173,39 @@ std::optional<RodRole> ScriptedOpponent::arriving_rod() const {
     best = r;
   }
   return best;
+}
+
+bool ScriptedOpponent::ready_to_kick(RodRole rod, bool flicker, RodChoice& c) const {
+  const int r = static_cast<int>(rod);
+  const Situation& s = world_.situation();
+  const RodChoice& prev = current_[r];
+  const bool running = status_[r] == ActionStatus::Running;
+  if (flicker) {
+    c = prev;
+    return false;
+  }
+  if ((prev.play == Play::ShortBack || prev.play == Play::BackTap) && running) {
+    c = prev;  // the manoeuvre goes on
+    return false;
+  }
+  const bool pressing = prev.play == Play::LockFast && running;
+  if (world_.band(rod) == Band::NegativeLock) {
+    const double y = world_.ball().y;
+    const bool mouth = std::abs(y) < 0.5 * table_.field.goal_width + table_.ball.radius;
+    if (rod != RodRole::Goalkeeper || !mouth) {
+      c = RodChoice{Play::BackTap};  // back to the rod behind, or off the end wall
+    } else if (s.locked) {
+      // in front of the own goal: along the rod, away from the middle
+      c = RodChoice{Play::ShortBack};
+      c.y = y >= 0 ? 1.0 : -1.0;
+    } else {
+      c = RodChoice{pressing ? Play::LockFast : Play::LockSlow};
+    }
+    return false;
+  }
+  if (s.locked || s.speed == SpeedClass::Still) return true;
+  c = RodChoice{pressing ? Play::LockFast : Play::LockSlow};
+  return false;
 }
 
 double ScriptedOpponent::fold(double y) const {
@@ -199,8 +242,8 @@ AtomicAction& ScriptedOpponent::action_for(int r, const RodChoice& c) {
     case Play::LockSlow: return a.lock_slow;
     case Play::Shoot: return a.shoot[static_cast<int>(c.direction)];
     case Play::Pass: return a.pass;
-    case Play::StrikeShot: return a.strike_shot;
-    case Play::StrikePass: return a.strike_pass;
+    case Play::BackTap: return a.back_tap;
+    case Play::ShortBack: return a.short_back[c.y > 0 ? 0 : 1];
     case Play::Hold: return a.hold;
   }
   return a.def;

@@ -35,7 +35,8 @@
 #include "kicker/env/actions/kick_actions.h"
 #include "kicker/env/actions/lock_actions.h"
 #include "kicker/env/opponents/opponent_profile.h"
-#include "kicker/env/opponents/strike.h"
+#include "kicker/env/actions/pass_actions.h"
+#include "kicker/env/opponents/back_tap.h"
 #include "kicker/env/world/opponent_policy.h"
 #include "kicker/env/world/world_model.h"
 
@@ -52,8 +53,8 @@ enum class Play {
   LockSlow,
   Shoot,      // Kick{Fast}{RodChoice::direction} at the player's shot speed
   Pass,       // KickSlowForward at the profile's pass speed
-  StrikeShot, // Strike (a ball behind the rod) at the shot speed
-  StrikePass, // Strike at the pass speed
+  BackTap,    // BackTap at the pass speed: a ball behind the rod rolls back to the rod behind
+  ShortBack,  // LockedPass ShortBack: a ball locked behind the goalkeeper rolls across (or along) the rod
   Hold,       // DoNothing: the last command stays (a held lock)
 };
 const char* play_name(Play p);
@@ -61,7 +62,7 @@ const char* play_name(Play p);
 struct RodChoice {
   Play play = Play::Default;
   KickDirection direction = KickDirection::Forward;  // Shoot
-  double y = 0;                                       // BlockAt (m, own frame)
+  double y = 0;  // BlockAt: the y (m, own frame); ShortBack: its sign is the direction (+: left)
 };
 using RodChoices = std::array<RodChoice, kRodsPerTeam>;
 
@@ -113,8 +114,20 @@ class ScriptedOpponent : public OpponentPolicy {
   double robot_x(RodRole r) const;
   // the own rod lies between the ball and the own goal, beyond the reach of its feet
   bool guards(RodRole r) const;
+  // a figure of the own rod can get to a ball at y (within its travel)
+  bool can_reach(RodRole r, double y) const;
   // the own rod that the moving ball will reach next, within the block horizon
   std::optional<RodRole> arriving_rod() const;
+  // a controlled ball at `rod` brought in front of it and still: a ball
+  // behind the rod is tapped back to the rod behind (BackTap); behind the
+  // goalkeeper, in the goal mouth, it is locked (LockSlow) and rolled along
+  // the rod away from the middle (PassShortBack, thesis §3.3); a moving one
+  // is caught (LockFast / LockSlow).
+  // Writes the manoeuvre into `c` and returns false while one is needed;
+  // true when the ball lies ready to be kicked (still in the kick-able or
+  // positive lock band, or locked there). `flicker`: the belief lost the
+  // control this cycle; whatever the rod does goes on
+  bool ready_to_kick(RodRole rod, bool flicker, RodChoice& c) const;
   // a y on the field: predictions folded at the side walls
   double fold(double y) const;
   // the direction of the next shot: the habit, spoilt by the accuracy
@@ -146,6 +159,7 @@ class ScriptedOpponent : public OpponentPolicy {
   Observation seen_{};
   Vec2 error_{};  // the current misjudgement of the ball's position (m)
   bool error_started_ = false;
+  double error_frame_ = -1;  // the camera time the error was last advanced for
   double period_ = 0.02;  // s between views (the control period)
   std::mt19937_64 rng_;
   int alternate_ = 0;
