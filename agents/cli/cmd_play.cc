@@ -14,6 +14,7 @@
 #include "progress.h"
 #include "kicker/env/gym/mdp_env.h"
 #include "kicker/env/mdp/selector.h"
+#include "kicker/env/opponents/scripted_opponent.h"
 #include "kicker/env/sim/renderer.h"
 #include "kicker/env/sim/video_writer.h"
 #include "kicker/env/world/paths.h"
@@ -28,6 +29,7 @@ int cmd_play(int argc, char** argv) {
                 {"selector", "random", "who decides at the robot's decision points", "random"},
                 {"dribble", "combined|single|targetlist", "the Dribble form", "combined"},
                 {"games", "N", "games to play", "1"},
+                {"players", "K", "scripted opponents: game g meets player g mod K, each with skills drawn from the profile (0: the nominal player)", "0"},
                 {"seed", "S", "random seed (game i uses seed S + i)", "1"},
                 {"seconds", "T", "time limit per game (s of play)", ""},
                 {"video", "FILE", "write the first game as a video (.mp4 or .avi)", ""},
@@ -47,6 +49,8 @@ int cmd_play(int argc, char** argv) {
   std::int64_t games = args.integer("games");
   if (games < 1) throw UsageError("kicker play: --games must be at least 1");
   const std::uint64_t seed = args.seed("seed");
+  const std::int64_t players = args.integer("players");
+  if (players < 0) throw UsageError("kicker play: --players must be >= 0");
 
   MdpEnv env(config);
   std::unique_ptr<Renderer> renderer;
@@ -71,6 +75,11 @@ int cmd_play(int argc, char** argv) {
   Progress bar("play vs " + config.opponent, static_cast<double>(games), "games");
   for (std::int64_t g = 0; g < games; ++g) {
     RandomSelector selector(seed * 1000003ULL + static_cast<std::uint64_t>(g));
+    if (players > 0) {
+      auto* scripted = dynamic_cast<ScriptedOpponent*>(&env.opponent());
+      if (!scripted) throw UsageError("kicker play: --players needs a scripted opponent");
+      scripted->set_player(static_cast<int>(g % players));
+    }
     auto [state, info] = env.reset(seed + static_cast<std::uint64_t>(g));
     ++visits[state];
     for (;;) {

@@ -97,6 +97,7 @@ class MdpEnv {
   const MdpModel& model() const { return model_; }
   SimTable& sim() { return sim_; }
   const Player& player() const { return *player_; }
+  OpponentPolicy& opponent() { return *opponent_; }
   // a frame callback for videos: called after every simulated cycle
   void set_frame_callback(std::function<void(const SimTable&)> f) { on_frame_ = std::move(f); }
 
