@@ -11,9 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
-#include <string>
 
-#include "kicker/env/actions/kick_actions.h"
 #include "kicker/env/world/json_config.h"
 
 namespace kicker {

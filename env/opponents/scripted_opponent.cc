@@ -92,6 +92,9 @@ void ScriptedOpponent::set_player(int index) {
                           player_seed_ + static_cast<std::uint64_t>(index) * 0x9e3779b97f4a7c15ULL,
                           profile_.skills.error_time);
   apply_skills();
+  // the new player starts with an empty delay line (the next reset starts his episode)
+  head_ = 0;
+  stored_ = 0;
   on_new_player();
 }
 
@@ -113,6 +116,7 @@ void ScriptedOpponent::reset(std::uint64_t seed) {
   error_started_ = false;
   error_frame_ = -1;
   alternate_ = 0;
+  last_ = RodCommands{};
   for (int r = 0; r < kRodsPerTeam; ++r) {
     current_[r] = RodChoice{};
     active_[r] = &rods_[r]->def;
@@ -270,6 +274,9 @@ void ScriptedOpponent::act(const Observation& view, RodCommands& commands) {
 
   RodChoices next = current_;
   select(next);
+  // every action writes its rod's command; DoNothing (Hold) keeps the last
+  // one, whatever the caller passed in
+  commands = last_;
   for (int r = 0; r < kRodsPerTeam; ++r) {
     const RodChoice& c = next[r];
     const bool same = c.play == current_[r].play &&
@@ -280,6 +287,7 @@ void ScriptedOpponent::act(const Observation& view, RodCommands& commands) {
     current_[r] = c;
     status_[r] = a.tick(world_, commands);
   }
+  last_ = commands;
 }
 
 }  // namespace kicker

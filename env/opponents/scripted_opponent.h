@@ -20,8 +20,11 @@
 // Episodes and players: reset(seed) starts an episode (the world model, the
 // delay line and the actions start afresh); what a player has learnt about
 // the robot (Dynamic) survives episodes. set_player(k) brings a new player:
-// skills drawn from the profile's skill ranges (seeded by player_seed + k),
-// nothing learnt.
+// skills drawn from the profile's skill ranges (seeded by player_seed and
+// k), nothing learnt.
+//
+// The view is SimTable::opponent_view(): the true ball, mirrored; the
+// player's own delay and error are all the imperfection of his eyes.
 #pragma once
 
 #include <array>
@@ -34,9 +37,9 @@
 #include "kicker/env/actions/block_actions.h"
 #include "kicker/env/actions/kick_actions.h"
 #include "kicker/env/actions/lock_actions.h"
-#include "kicker/env/opponents/opponent_profile.h"
 #include "kicker/env/actions/pass_actions.h"
 #include "kicker/env/opponents/back_tap.h"
+#include "kicker/env/opponents/opponent_profile.h"
 #include "kicker/env/world/opponent_policy.h"
 #include "kicker/env/world/world_model.h"
 
@@ -80,8 +83,10 @@ class ScriptedOpponent : public OpponentPolicy {
   void act(const Observation& view, RodCommands& commands) override;
 
   // a new player: index ≥ 0 draws skills from the profile's skill ranges
-  // (seed player_seed + index; the nominal skills if the profile has none),
-  // index < 0 is the profile's nominal player; what was learnt is forgotten
+  // (seeded by player_seed and index; the nominal skills if the profile has
+  // none), index < 0 is the profile's nominal player; what was learnt is
+  // forgotten. Call it between games: his episode starts at the next reset()
+  // (SimTable::reset calls it)
   void set_player(int index);
   int player() const { return player_; }
   const OpponentSkills& skills() const { return skills_; }
@@ -154,6 +159,7 @@ class ScriptedOpponent : public OpponentPolicy {
   RodChoices current_{};
   std::array<AtomicAction*, kRodsPerTeam> active_{};
   std::array<ActionStatus, kRodsPerTeam> status_{};
+  RodCommands last_{};  // the commands of the last cycle
   std::array<Observation, kMaxReactionDelayCycles + 1> ring_{};
   int head_ = 0, stored_ = 0;
   Observation seen_{};
