@@ -110,7 +110,7 @@ Rate vector(const std::string& opponent, double wall_budget, int n, int k) {
 int main(int argc, char** argv) {
   std::string opponent = "blocked";
   double seconds = 10;
-  int envs = 4, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int envs = 8, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--opponent")) opponent = argv[i + 1];
     else if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);

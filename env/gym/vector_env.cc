@@ -20,6 +20,7 @@ void ThreadPool::run(int n, const std::function<void(int)>& job) {
   std::unique_lock<std::mutex> lock(mutex_);
   job_ = &job;
   n_ = n;
+  next_ = 0;
   pending_ = threads();
   error_ = nullptr;
   ++generation_;
@@ -29,7 +30,7 @@ void ThreadPool::run(int n, const std::function<void(int)>& job) {
   if (error_) std::rethrow_exception(error_);
 }
 
-void ThreadPool::work(int id) {
+void ThreadPool::work(int) {
   std::uint64_t seen = 0;
   for (;;) {
     const std::function<void(int)>* job;
@@ -42,8 +43,11 @@ void ThreadPool::work(int id) {
       job = job_;
       n = n_;
     }
+    // jobs are claimed one at a time: a slow one does not hold up the rest
+    // (each job touches only its own env, so results do not depend on
+    // which thread ran it)
     std::exception_ptr error;
-    for (int i = id; i < n; i += threads()) {
+    for (int i = next_.fetch_add(1); i < n; i = next_.fetch_add(1)) {
       try {
         (*job)(i);
       } catch (...) {

@@ -11,6 +11,7 @@
 // and `autoreset` set.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -29,8 +30,8 @@ inline std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t index, std::u
   return z ^ (z >> 31);
 }
 
-// a fixed pool of threads running one job per index, deterministically
-// assigned (index % threads)
+// a fixed pool of threads running one job per index; threads claim the
+// next index as they become free
 class ThreadPool {
  public:
   explicit ThreadPool(int threads);
@@ -43,12 +44,13 @@ class ThreadPool {
   int threads() const { return static_cast<int>(workers_.size()); }
 
  private:
-  void work(int id);
+  void work(int id);  // id: the worker's index (unused by the schedule)
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(int)>* job_ = nullptr;
   int n_ = 0, pending_ = 0;
+  std::atomic<int> next_{0};
   std::uint64_t generation_ = 0;
   bool stop_ = false;
   std::exception_ptr error_;
