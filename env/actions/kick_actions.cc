@@ -29,8 +29,10 @@ ActionStatus Kick::tick(const WorldModel& world, RodCommands& commands) {
   RodCommand& c = commands[static_cast<int>(rod())];
   const ActionConfig::Kick& k = config_.kick;
   const Band band = world.band(rod());
+  const double dx = world.ball_known() ? world.dx(rod()) : 0.0;
+  const bool in_reach = beyond_bands_ && dx > 0 && dx < rod_reach(world.table());
   // a far ball: the kick is a Block until the ball comes
-  if (!world.ball_known() || (band == Band::None && phase_ == Phase::Ready)) {
+  if (!world.ball_known() || (band == Band::None && !in_reach && phase_ == Phase::Ready)) {
     Block block(rod(), config_);
     block.tick(world, commands);
     reset();
@@ -56,7 +58,7 @@ ActionStatus Kick::tick(const WorldModel& world, RodCommands& commands) {
     }
     c = RodCommand{};
     bool ready = turn_.tick(world, config_, rod(), f, y, wound_, c);
-    const bool kickable = band == Band::Kickable || band == Band::PositiveLock;
+    const bool kickable = band == Band::Kickable || band == Band::PositiveLock || in_reach;
     if (ready && kickable) phase_ = Phase::Swing;
     if (!ready || !kickable) return ActionStatus::Running;
   }

@@ -20,6 +20,9 @@ class Kick final : public AtomicAction {
   Kick(RodRole rod, const ActionConfig& config, KickSpeed speed, KickDirection direction);
   const char* name() const override { return name_; }
   void reset() override;
+  // also swing at a ball ahead of the lock bands but within the feet's
+  // reach (a dead ball between rods: a tap forwards puts it back in play)
+  void set_reach_beyond_bands(bool on) { beyond_bands_ = on; }
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
  private:
@@ -32,6 +35,7 @@ class Kick final : public AtomicAction {
   SafeTurn turn_;
   double wound_ = 0;   // unwrapped wound-up angle of the current attempt
   bool wound_set_ = false;
+  bool beyond_bands_ = false;
 };
 
 }  // namespace kicker

@@ -1,6 +1,8 @@
 #include "kicker/env/gym/mdp_env.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "kicker/env/opponents/registry.h"
@@ -46,7 +48,8 @@ OpponentFactory default_opponent_factory() {
 }
 
 MdpEnv::MdpEnv(const MdpEnvConfig& config, OpponentFactory factory)
-    : config_(config), model_(config.dribble), sim_(config.sim) {
+    : config_(config), model_(config.dribble), sim_(config.sim),
+      trace_(std::getenv("KICKER_PLAYER_TRACE") != nullptr) {
   player_ = std::make_unique<Player>(sim_.table(), config_.world, config_.actions, config_.player, model_);
   if (!factory) factory = default_opponent_factory();
   opponent_ = factory(config_);
@@ -133,6 +136,10 @@ void MdpEnv::play(MdpStepResult& r) {
     const bool robots = player_->world().situation().controller == Controller::Robot;
     if (!at_rest || robots) last_progress_ = sim_.time();
     if (sim_.ball_out_of_play() || sim_.time() - last_progress_ > config_.stall_seconds) {
+      if (trace_)
+        std::fprintf(stderr, "[mdp_env %.2f] serve again: ball %s at (%.3f, %.3f, %.3f)\n", sim_.time(),
+                     sim_.ball_out_of_play() ? "out of play" : "at rest, not the robot's", b.position.x,
+                     b.position.y, b.position.z);
       player_->abandon();
       serve();
     }

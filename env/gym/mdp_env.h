@@ -115,6 +115,7 @@ class MdpEnv {
   std::mt19937_64 rng_;
   double last_progress_ = 0;
   std::function<void(const SimTable&)> on_frame_;
+  bool trace_ = false;  // KICKER_PLAYER_TRACE: serves to stderr
 };
 
 // N MdpEnvs on a thread pool (env/gym/vector_env.h)

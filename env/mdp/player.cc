@@ -29,7 +29,10 @@ Player::RodActions::RodActions(RodRole rod, const ActionConfig& c)
              LockedPass(rod, c, LockedPass::Kind::ShortBack, PassDirection::Right),
              LockedPass(rod, c, LockedPass::Kind::Parallel, PassDirection::Left),
              LockedPass(rod, c, LockedPass::Kind::Parallel, PassDirection::Right)},
-      touches{Touch(rod, c, PassDirection::Left), Touch(rod, c, PassDirection::Right)} {}
+      touches{Touch(rod, c, PassDirection::Left), Touch(rod, c, PassDirection::Right)},
+      tap(rod, c, KickSpeed::Slow, KickDirection::Forward) {
+  tap.set_reach_beyond_bands(true);
+}
 
 Player::Player(const TableConfig& table, const WorldModelConfig& world, const ActionConfig& actions,
                const PlayerConfig& config, const MdpModel& model)
@@ -62,7 +65,8 @@ const char* Player::mode_name() const {
     case Mode::Opponent: return "opponent";
     case Mode::Kick: return "kick";
     case Mode::DoNothing: return "do_nothing";
-    case Mode::Dribble: return "dribble";
+    case Mode::Dribble:
+      return dr_.phase == DribblePhase::Plan ? "dribble/plan" : dr_.phase == DribblePhase::Pass ? "dribble/pass" : "dribble/lock";
     case Mode::Done: return "done";
   }
   return "?";
@@ -161,6 +165,13 @@ void Player::transient() {
     if (config_.transient.lock_fast_medium && to) run(*to, &rods_[index_of(*to)]->lock_fast);
   }
   if (config_.transient.clear_ahead && forwards && s.speed != SpeedClass::Slow) clear_ahead_of(world_.ball().x);
+  // a dead ball: at rest, nobody's, but ahead of a robot rod within reach
+  if (config_.transient.tap_dead_balls && s.speed == SpeedClass::Still && s.controller == Controller::Nobody) {
+    for (RodRole r : kRods) {
+      const double dx = world_.dx(r);
+      if (dx > table_.bands.lock_outer && dx < rod_reach(table_)) run(r, &rods_[index_of(r)]->tap);
+    }
+  }
 }
 
 // ---- modules ---------------------------------------------------------------

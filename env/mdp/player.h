@@ -88,6 +88,7 @@ class Player {
     std::array<Kick, 6> kicks;          // by BasicAction order
     std::array<LockedPass, 6> passes;   // LongBack L/R, ShortBack L/R, Parallel L/R
     std::array<Touch, 2> touches;       // Left, Right
+    Kick tap;                           // KickSlowForward that reaches beyond the bands
   };
 
   void run(RodRole rod, AtomicAction* action);

@@ -14,6 +14,7 @@ PlayerConfig PlayerConfig::read(const JsonConfig::Node& n) {
   c.transient.lock_fast_medium = t.boolean("lock_fast_medium");
   c.transient.lock_slow_slow = t.boolean("lock_slow_slow");
   c.transient.clear_ahead = t.boolean("clear_ahead");
+  c.transient.tap_dead_balls = t.boolean("tap_dead_balls");
   return c;
 }
 
@@ -34,7 +35,8 @@ nlohmann::json PlayerConfig::to_json() const {
            {{"soft_block_fast", transient.soft_block_fast},
             {"lock_fast_medium", transient.lock_fast_medium},
             {"lock_slow_slow", transient.lock_slow_slow},
-            {"clear_ahead", transient.clear_ahead}}}};
+            {"clear_ahead", transient.clear_ahead},
+            {"tap_dead_balls", transient.tap_dead_balls}}}};
 }
 
 }  // namespace kicker

@@ -23,6 +23,7 @@ struct PlayerConfig {
     bool lock_fast_medium = true;  // a medium ball: LockFast on the rod it rolls to
     bool lock_slow_slow = true;    // a slow controlled ball: LockSlow on that rod
     bool clear_ahead = true;       // a ball moving towards the opponent: the rods ahead turn up
+    bool tap_dead_balls = true;    // a ball at rest ahead of a rod, outside its bands but in reach: tapped on
   } transient;
 
   static PlayerConfig load(const std::filesystem::path& file);
