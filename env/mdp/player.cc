@@ -288,7 +288,13 @@ bool Player::tick(const Observation& obs, RodCommands& commands) {
   // a goal ends whatever runs
   if (s.goal_for) {
     MdpState g = *s.goal_for == Team::Robot ? kOpponentGoal : kOwnGoal;
-    if (mode_ != Mode::Free) emit(cur_.module, cur_.start, cur_.action, g);
+    // a dribble's outcomes are its target and the two looses: a goal
+    // during a dribble is the loose in the goal's direction
+    if (mode_ == Mode::Dribble)
+      emit(Module::Dribble, cur_.start, cur_.action,
+           loose_state(cur_.rod, g == kOpponentGoal ? DribbleOutcome::PositiveLoose : DribbleOutcome::NegativeLoose));
+    else if (mode_ != Mode::Free)
+      emit(cur_.module, cur_.start, cur_.action, g);
     terminal_ = g;
     mode_ = Mode::Done;
     all(&RodActions::default_action);
@@ -405,10 +411,6 @@ void Player::tick_dribble(std::optional<MdpState> end) {
     const StateInfo& e = state_info(*end);
     bool ours = e.team == Team::Robot && e.rod == rod;
     if (!ours) {
-      if (e.set == StateSet::Goal) {
-        finish_dribble(*end);
-        return;
-      }
       DribbleOutcome o = world_.ball().x < world_.rod_x(rod) ? DribbleOutcome::NegativeLoose
                                                             : DribbleOutcome::PositiveLoose;
       MdpState loose = loose_state(rod, o);
