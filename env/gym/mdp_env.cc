@@ -1,5 +1,6 @@
 #include "kicker/env/gym/mdp_env.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -34,7 +35,7 @@ MdpEnvConfig MdpEnvConfig::load(const std::filesystem::path& file) {
   auto x = s.numbers<2>("x_range", -0.6, 0.6);
   auto y = s.numbers<2>("y_range", -0.34, 0.34);
   auto v = s.numbers<2>("speed_range", 0.0, 10.0);
-  c.serve = {x[0], x[1], y[0], y[1], v[0], v[1]};
+  c.serve = {x[0], x[1], y[0], y[1], v[0], v[1], s.number("at_rod_fraction", 0.0, 1.0)};
   doc.finish();
   return c;
 }
@@ -72,6 +73,20 @@ std::string_view MdpEnv::action_name(int id) const {
 void MdpEnv::serve() {
   const MdpEnvConfig::Serve& s = config_.serve;
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  const TableConfig& t = sim_.table();
+  if (s.at_rod_fraction > 0 && u(rng_) < s.at_rod_fraction) {
+    // at rest in a robot rod's control range, where one of its figures reaches
+    RodRole rod = static_cast<RodRole>(std::min(kRodsPerTeam - 1, static_cast<int>(u(rng_) * kRodsPerTeam)));
+    const RodTypeConfig& rt = t.rod_type(rod);
+    int f = std::min(rt.figures - 1, static_cast<int>(u(rng_) * rt.figures));
+    double y = figure_y(t, rod, f, 0.0) + (2 * u(rng_) - 1) * rt.travel;
+    const double wall = 0.5 * t.field.width - t.ball.radius;
+    y = std::clamp(y, -wall, wall);
+    double x = rod_x(t, Team::Robot, rod) + (2 * u(rng_) - 1) * (t.bands.lock_outer - 0.005);
+    sim_.place_ball({x, y, t.ball.radius});
+    last_progress_ = sim_.time();
+    return;
+  }
   double x = s.x_lo + (s.x_hi - s.x_lo) * u(rng_);
   double y = s.y_lo + (s.y_hi - s.y_lo) * u(rng_);
   double v = s.speed_lo + (s.speed_hi - s.speed_lo) * u(rng_);

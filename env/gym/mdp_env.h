@@ -51,7 +51,10 @@ struct MdpEnvConfig {
   double step_reward = -0.001, goal_reward = 1.0, own_goal_reward = -1.0;
   struct Serve {
     double x_lo, x_hi, y_lo, y_hi, speed_lo, speed_hi;  // m, m/s; direction uniform
-  } serve{-0.02, 0.02, -0.25, 0.25, 0.2, 1.0};
+    // exploring starts: this fraction of serves sets the ball at rest in
+    // the control range of a random robot rod, anywhere its figures reach
+    double at_rod_fraction = 0;
+  } serve{-0.02, 0.02, -0.25, 0.25, 0.2, 1.0, 0.0};
 
   static MdpEnvConfig load(const std::filesystem::path& file);
 };
