@@ -1,6 +1,8 @@
 // MdpEnv coverage (label `slow`): against Centered with random legal
-// actions, which of the 149 states a bounded seeded run reaches. Prints the
-// coverage and the states never reached.
+// actions, which of the 149 states a bounded seeded run reaches. Half the
+// serves are exploring starts (the ball at rest at a random robot rod,
+// serve.at_rod_fraction), the rest the usual throw-in. Prints the coverage
+// and the states never reached.
 #include "kicker/env/gym/mdp_env.h"
 
 #include <gtest/gtest.h>
@@ -13,14 +15,15 @@
 namespace kicker {
 namespace {
 
-TEST(MdpEnvSlow, RandomPlayAgainstCenteredCoversMostStates) {
+TEST(MdpEnvSlow, RandomPlayAgainstCenteredWithExploringStartsCoversMostStates) {
   MdpEnvConfig c = MdpEnvConfig::load(std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / "mdp_env.json");
   c.opponent = "centered";
   c.episode_seconds = 300;
+  c.serve.at_rod_fraction = 0.5;
   MdpEnv env(c);
   std::vector<int> visits(kNumMdpStates, 0);
   RandomSelector selector(1);
-  for (std::uint64_t game = 0; game < 60; ++game) {
+  for (std::uint64_t game = 0; game < 150; ++game) {
     auto [state, info] = env.reset(1000 + game);
     ++visits[static_cast<std::size_t>(state)];
     for (;;) {
@@ -38,9 +41,9 @@ TEST(MdpEnvSlow, RandomPlayAgainstCenteredCoversMostStates) {
     if (visits[static_cast<std::size_t>(i)]) ++covered;
     else missing += std::string(" ") + std::string(state_name(MdpState{i}));
   }
-  std::printf("coverage: %d of %d states in 60 games against Centered\nnot reached:%s\n", covered, kNumMdpStates,
+  std::printf("coverage: %d of %d states in 150 games against Centered\nnot reached:%s\n", covered, kNumMdpStates,
               missing.c_str());
-  EXPECT_GE(covered, 70);
+  EXPECT_GE(covered, 125);
   // the goals and the opponent states are always among them
   EXPECT_GT(visits[static_cast<std::size_t>(kOpponentGoal.id)], 0);
   for (MdpState s : states_of(StateSet::OpponentStart)) EXPECT_GT(visits[static_cast<std::size_t>(s.id)], 0);
