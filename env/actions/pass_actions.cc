@@ -153,7 +153,7 @@ ActionStatus Touch::tick(const WorldModel& world, RodCommands& commands) {
     // by turning the pushing leg slowly while it touches (friction at the
     // leg's side), so that LockSlow can lock it afterwards
     double turn = 0;
-    if (std::abs(start_dx_) < t.bands.kickable) turn = start_dx_ >= 0 ? config_.touch.turn : -config_.touch.turn;
+    if (roll_ && std::abs(start_dx_) < t.bands.kickable) turn = start_dx_ >= 0 ? config_.touch.turn : -config_.touch.turn;
     c.angle = angle_nearest(world.rod(rod()).angle, angle_ + turn);
     if (turn != 0) c.angle_speed = config_.touch.turn_speed;
     c.slide_speed = config_.touch.speed;

@@ -54,6 +54,10 @@ class Touch final : public AtomicAction {
  public:
   Touch(RodRole rod, const ActionConfig& config, PassDirection direction);
   const char* name() const override { return name_; }
+  // a ball in the kick-able band is also rolled towards the nearer lock
+  // band (touch.turn; on by default) so that LockSlow can lock it; off, it
+  // stays in the kick-able band (a dribble to a Still target)
+  void set_roll_to_lock(bool on) { roll_ = on; }
   void reset() override;
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
@@ -66,6 +70,7 @@ class Touch final : public AtomicAction {
   SafeTurn turn_;
   int figure_ = 0;
   double ball_y_ = 0, angle_ = 0, start_dx_ = 0;
+  bool roll_ = true;
 };
 
 }  // namespace kicker

@@ -30,8 +30,10 @@ Player::RodActions::RodActions(RodRole rod, const ActionConfig& c)
              LockedPass(rod, c, LockedPass::Kind::Parallel, PassDirection::Left),
              LockedPass(rod, c, LockedPass::Kind::Parallel, PassDirection::Right)},
       touches{Touch(rod, c, PassDirection::Left), Touch(rod, c, PassDirection::Right)},
+      flat_touches{Touch(rod, c, PassDirection::Left), Touch(rod, c, PassDirection::Right)},
       tap(rod, c, KickSpeed::Slow, KickDirection::Forward) {
   tap.set_reach_beyond_bands(true);
+  for (Touch& t : flat_touches) t.set_roll_to_lock(false);
 }
 
 Player::Player(const TableConfig& table, const WorldModelConfig& world, const ActionConfig& actions,
@@ -117,7 +119,14 @@ AtomicAction* Player::pass_action(RodRole rod, BasicAction pass) {
   int i = static_cast<int>(pass) - static_cast<int>(kFirstPass);
   RodActions& a = *rods_[index_of(rod)];
   if (i < 6) return &a.passes[static_cast<std::size_t>(i)];
+  // a dribble to a Still target keeps the touched ball in the kick-able band
+  if (mode_ == Mode::Dribble && !dr_.pass && still_target()) return &a.flat_touches[static_cast<std::size_t>(i - 6)];
   return &a.touches[static_cast<std::size_t>(i - 6)];
+}
+
+bool Player::still_target() const {
+  std::span<const MdpState> targets = model_.dribble_targets(cur_.action);
+  return !targets.empty() && state_info(targets.front()).kind == StateKind::Still;
 }
 
 // the next robot rod in the direction the ball rolls

@@ -88,6 +88,7 @@ class Player {
     std::array<Kick, 6> kicks;          // by BasicAction order
     std::array<LockedPass, 6> passes;   // LongBack L/R, ShortBack L/R, Parallel L/R
     std::array<Touch, 2> touches;       // Left, Right
+    std::array<Touch, 2> flat_touches;  // Left, Right, keeping the ball in the kick-able band
     Kick tap;                           // KickSlowForward that reaches beyond the bands
   };
 
@@ -108,6 +109,7 @@ class Player {
   void tick_dribble(std::optional<MdpState> end);
   void finish_dribble(MdpState next);
   std::optional<BasicAction> plan_pass(MdpState at) const;
+  bool still_target() const;  // the dribble's target is a Still state
 
   const TableConfig& table_;
   const ActionConfig& action_config_;

@@ -43,7 +43,7 @@ TEST(MdpEnvSlow, RandomPlayAgainstCenteredWithExploringStartsCoversMostStates) {
   }
   std::printf("coverage: %d of %d states in 150 games against Centered\nnot reached:%s\n", covered, kNumMdpStates,
               missing.c_str());
-  EXPECT_GE(covered, 125);
+  EXPECT_GE(covered, 130);
   // the goals and the opponent states are always among them
   EXPECT_GT(visits[static_cast<std::size_t>(kOpponentGoal.id)], 0);
   for (MdpState s : states_of(StateSet::OpponentStart)) EXPECT_GT(visits[static_cast<std::size_t>(s.id)], 0);
