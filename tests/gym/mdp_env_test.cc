@@ -135,6 +135,23 @@ TEST(MdpEnv, TransitionsObeyTheModulesAndRewardsAddUp) {
   EXPECT_GT(transitions, 20);
 }
 
+TEST(MdpEnv, SingleAndTargetListDribblesEmitOnlyPossibleTransitions) {
+  for (DribbleForm form : {DribbleForm::Single, DribbleForm::TargetList}) {
+    MdpEnvConfig c = config("centered");
+    c.dribble = form;
+    MdpEnv env(c);
+    Played p = play(env, 4, 30);
+    int dribbles = 0;
+    for (const Transition& t : p.transitions) {
+      EXPECT_TRUE(env.model().possible(t.state, t.action, t.next))
+          << dribble_form_name(form) << ": " << state_name(t.state) << " --" << env.model().action_name(t.action)
+          << "--> " << state_name(t.next);
+      dribbles += t.module == Module::Dribble;
+    }
+    EXPECT_GT(dribbles, 0) << dribble_form_name(form);
+  }
+}
+
 TEST(MdpEnv, AVectorEnvGivesTheSameResultsOnOneOrTwoThreads) {
   auto run = [](int threads) {
     MdpVectorEnv venv(3, threads, [](int) { return std::make_unique<MdpEnv>(config()); });
