@@ -80,6 +80,13 @@ TEST(MdpEnv, TheSameSeedPlaysTheSameEpisode) {
   EXPECT_TRUE(pa == pb);
 }
 
+TEST(MdpEnv, TheSameSeedPlaysTheSameEpisodeAgainstEveryScriptedOpponent) {
+  for (const char* opponent : {"centered", "blocked", "dynamic"}) {
+    MdpEnv a(config(opponent)), b(config(opponent));
+    EXPECT_TRUE(play(a, 6, 10) == play(b, 6, 10)) << opponent;
+  }
+}
+
 TEST(MdpEnv, AnActionOutsideTheMaskIsRejectedNamingActionAndState) {
   MdpEnv env(config());
   auto [state, info] = env.reset(5);
