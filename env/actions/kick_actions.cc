@@ -17,7 +17,7 @@ const char* kick_name(KickSpeed s, KickDirection d) {
 
 Kick::Kick(RodRole rod, const ActionConfig& config, KickSpeed speed, KickDirection direction)
     : AtomicAction(rod), config_(config), speed_(speed), direction_(direction),
-      name_(kick_name(speed, direction)) {}
+      name_(kick_name(speed, direction)), block_(rod, config) {}
 
 void Kick::reset() {
   phase_ = Phase::Ready;
@@ -33,8 +33,7 @@ ActionStatus Kick::tick(const WorldModel& world, RodCommands& commands) {
   const bool in_reach = beyond_bands_ && dx > 0 && dx < rod_reach(world.table());
   // a far ball: the kick is a Block until the ball comes
   if (!world.ball_known() || (band == Band::None && !in_reach && phase_ == Phase::Ready)) {
-    Block block(rod(), config_);
-    block.tick(world, commands);
+    block_.tick(world, commands);
     reset();
     return ActionStatus::Running;
   }

@@ -8,6 +8,7 @@
 
 #include "kicker/env/actions/action_config.h"
 #include "kicker/env/actions/atomic_action.h"
+#include "kicker/env/actions/block_actions.h"
 #include "kicker/env/actions/rod_motion.h"
 
 namespace kicker {
@@ -32,6 +33,7 @@ class Kick final : public AtomicAction {
   KickDirection direction_;
   const char* name_;
   Phase phase_ = Phase::Ready;
+  Block block_;  // what the kick does while the ball is far
   SafeTurn turn_;
   double wound_ = 0;   // unwrapped wound-up angle of the current attempt
   bool wound_set_ = false;

@@ -377,7 +377,6 @@ std::optional<BasicAction> Player::plan_pass(MdpState at) const {
 
 void Player::finish_dribble(MdpState next) {
   const bool single = dr_.pass.has_value();
-  std::span<const MdpState> targets = model_.dribble_targets(cur_.action);
   emit(Module::Dribble, cur_.start, cur_.action, next);
   // Combined: the intermediate still states start the same dribble too
   for (MdpState s : dr_.intermediates)
@@ -393,7 +392,6 @@ void Player::finish_dribble(MdpState next) {
           emit(Module::Dribble, cur_.start, a, t, true);
     }
   }
-  (void)targets;
   mode_ = Mode::Free;
   start_from(next);
 }

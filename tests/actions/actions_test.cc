@@ -3,6 +3,8 @@
 // action ever commands beyond the rod's travel or drive limits.
 #include <gtest/gtest.h>
 
+#include "../world/world_test_util.h"
+
 #include <cmath>
 #include <memory>
 #include <random>
@@ -21,9 +23,7 @@
 namespace kicker {
 namespace {
 
-std::filesystem::path config(const char* name) {
-  return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
-}
+using test::config_path;
 
 TEST(RodMotion, AngleAheadTurnsTheAskedWayToTheSameAngleModTwoPi) {
   EXPECT_NEAR(angle_ahead(0.7, -1.2, +1), 2 * M_PI - 1.2, 1e-12);
@@ -40,7 +40,7 @@ TEST(RodMotion, ATurnThroughTheVerticalSweepsTheBallButOneAboveItDoesNot) {
 }
 
 TEST(RodMotion, ContactAngleGrowsWithTheBallsDistanceFromTheAxis) {
-  TableConfig t = TableConfig::load(config("table.json"));
+  TableConfig t = TableConfig::load(config_path("table.json"));
   double a20 = contact_angle(t, 0.02), a45 = contact_angle(t, 0.045);
   EXPECT_GT(a45, a20);
   EXPECT_GT(a20, 0.5);
@@ -50,9 +50,9 @@ TEST(RodMotion, ContactAngleGrowsWithTheBallsDistanceFromTheAxis) {
 class ActionsTest : public ::testing::Test {
  protected:
   ActionsTest()
-      : table_(TableConfig::load(config("table.json"))),
-        actions_(ActionConfig::load(config("actions.json"))),
-        world_(table_, WorldModelConfig::load(config("world.json"))) {}
+      : table_(TableConfig::load(config_path("table.json"))),
+        actions_(ActionConfig::load(config_path("actions.json"))),
+        world_(table_, WorldModelConfig::load(config_path("world.json"))) {}
 
   void see(Vec2 p, const RodStates& rods) {
     Observation o;
@@ -167,7 +167,7 @@ TEST_F(ActionsTest, APassWithoutALockedBallFails) {
 }
 
 TEST(ActionConfigTest, AnOutOfRangeValueIsNamed) {
-  std::ifstream in(config("actions.json"));
+  std::ifstream in(config_path("actions.json"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   auto at = text.find("\"aside\": 0.06");
   ASSERT_NE(at, std::string::npos);

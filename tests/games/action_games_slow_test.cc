@@ -4,24 +4,24 @@
 
 #include <gtest/gtest.h>
 
+#include "../world/world_test_util.h"
+
 namespace kicker {
 namespace {
 
-std::filesystem::path config(const char* name) {
-  return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
-}
+using test::config_path;
 
 GameResult play(GameKind kind, int trials) {
   GameTableConfig c;
-  c.sim = SimConfig::load(config("sim.json"));
-  c.world = WorldModelConfig::load(config("world.json"));
-  c.actions = ActionConfig::load(config("actions.json"));
+  c.sim = SimConfig::load(config_path("sim.json"));
+  c.world = WorldModelConfig::load(config_path("world.json"));
+  c.actions = ActionConfig::load(config_path("actions.json"));
   GameTable table(c);
   GameOptions o;
   o.kind = kind;
   o.trials = trials;
   o.seed = 1;
-  return play_game(table, GameConfig::load(config("games.json")), o);
+  return play_game(table, GameConfig::load(config_path("games.json")), o);
 }
 
 TEST(ActionGamesSlow, PassParallelReachesTheNextRegionAtLeast85Percent) {

@@ -5,20 +5,20 @@
 
 #include <gtest/gtest.h>
 
+#include "../world/world_test_util.h"
+
 #include "kicker/env/world/paths.h"
 
 namespace kicker {
 namespace {
 
-std::filesystem::path config(const char* name) {
-  return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
-}
+using test::config_path;
 
 GameTableConfig table_config() {
   GameTableConfig c;
-  c.sim = SimConfig::load(config("sim.json"));
-  c.world = WorldModelConfig::load(config("world.json"));
-  c.actions = ActionConfig::load(config("actions.json"));
+  c.sim = SimConfig::load(config_path("sim.json"));
+  c.world = WorldModelConfig::load(config_path("world.json"));
+  c.actions = ActionConfig::load(config_path("actions.json"));
   return c;
 }
 
@@ -28,7 +28,7 @@ GameResult play(GameKind kind, int trials, std::uint64_t seed) {
   o.kind = kind;
   o.trials = trials;
   o.seed = seed;
-  return play_game(table, GameConfig::load(config("games.json")), o);
+  return play_game(table, GameConfig::load(config_path("games.json")), o);
 }
 
 TEST(ActionGames, GameNamesRoundTrip) {
@@ -109,7 +109,7 @@ TEST(ActionGames, TouchCountsBothActionsOfTable71) {
 TEST(ActionGames, ThePlotIsWritten) {
   GameResult r = play(GameKind::LockFast, 4, 1);
   std::filesystem::path png = std::filesystem::temp_directory_path() / "kicker_lockfast_test.png";
-  plot_game(r, TableConfig::load(config("table.json")), png);
+  plot_game(r, TableConfig::load(config_path("table.json")), png);
   EXPECT_GT(std::filesystem::file_size(png), 1000u);
   std::filesystem::remove(png);
 }

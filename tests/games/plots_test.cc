@@ -3,6 +3,8 @@
 // maps of Figs. 7.2–7.4, rendered to pixels and written as PNG files.
 #include "kicker/env/games/plots.h"
 
+#include "../world/world_test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,35 +32,7 @@ const TableConfig& table() {
   return t;
 }
 
-// a fresh directory under the system temp directory, removed afterwards
-class ScratchDir {
- public:
-  ScratchDir() {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string stem = std::string("kicker_plots_test_") + info->test_suite_name() + "_" + info->name();
-    std::random_device rd;
-    for (int attempt = 0; attempt < 100; ++attempt) {
-      fs::path candidate = fs::temp_directory_path() / (stem + "_" + std::to_string(rd()));
-      std::error_code ec;
-      if (fs::create_directory(candidate, ec)) {
-        path_ = candidate;
-        return;
-      }
-    }
-    throw std::runtime_error("cannot create a scratch directory");
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  fs::path operator/(const fs::path& p) const { return path_ / p; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::ScratchDir;
 
 std::vector<std::string> entries_of(const fs::path& dir) {
   std::vector<std::string> names;

@@ -5,6 +5,8 @@
 // steadily (no flicker).
 #include <gtest/gtest.h>
 
+#include "../world/world_test_util.h"
+
 #include <cmath>
 #include <random>
 #include <string>
@@ -17,9 +19,7 @@
 namespace kicker {
 namespace {
 
-std::filesystem::path config(const char* name) {
-  return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
-}
+using test::config_path;
 
 // the y a state's region is tested at: its centre, or for the goalkeeper
 // (whose figure reaches ±travel) just inside its region and reach
@@ -40,8 +40,8 @@ class WorldToState : public ::testing::TestWithParam<int> {};
 TEST_P(WorldToState, ABallPlacedAsTheStateDescribesIsClassifiedAsThatState) {
   const MdpState state{GetParam()};
   const StateInfo& info = state_info(state);
-  TableConfig t = TableConfig::load(config("table.json"));
-  WorldModel world(t, WorldModelConfig::load(config("world.json")));
+  TableConfig t = TableConfig::load(config_path("table.json"));
+  WorldModel world(t, WorldModelConfig::load(config_path("world.json")));
   std::mt19937 rng(static_cast<unsigned>(1000 + state.id));
   std::normal_distribution<double> noise(0.0, 0.003);
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "world_test_util.h"
+
 #include <cmath>
 #include <random>
 
@@ -12,15 +14,13 @@
 namespace kicker {
 namespace {
 
-std::filesystem::path config(const char* name) {
-  return std::filesystem::path(KICKER_SOURCE_DIR) / "configs" / name;
-}
+using test::config_path;
 
 class WorldModelTest : public ::testing::Test {
  protected:
   WorldModelTest()
-      : table_(TableConfig::load(config("table.json"))),
-        world_(table_, WorldModelConfig::load(config("world.json"))) {}
+      : table_(TableConfig::load(config_path("table.json"))),
+        world_(table_, WorldModelConfig::load(config_path("world.json"))) {}
 
   // one 20 ms cycle with the ball seen at p (plus camera noise)
   void see(Vec2 p, double sigma = 0.003) {
