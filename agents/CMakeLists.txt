@@ -1,1 +1,8 @@
+# agents/: action selection and learning (DESIGN.md): adp (the ADP agent),
+# baselines (KiRo's decision tree), cli (the `kicker` command line).
+foreach(sub adp baselines)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
 add_subdirectory(cli)

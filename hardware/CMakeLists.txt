@@ -1,1 +1,8 @@
-# hardware/: the real table (CAN, drives, camera, runner) — later issues.
+# hardware/: the real table. One library per subfolder (DESIGN.md):
+# can (frames, transports), drives (CiA 402 master), camera (frame sources,
+# ball detection, calibration), runner (the 50 Hz loop, safety, virtual table).
+foreach(sub can drives camera runner)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
