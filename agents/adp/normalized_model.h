@@ -1,0 +1,74 @@
+// NormalizedModel: the transition probabilities T(s, a, s') that policy
+// iteration works on, made from the counts before each iteration (thesis
+// §5.3, Fig. 5.14; SPEC §6). Two rules, per row (state-action pair):
+//
+// Exploration (Eq. 4.2, 4.3). A row with fewer counts than its module's
+// well-learned threshold N_e is replaced by the optimistic assumption, so
+// that the learner is curious about it (the thesis's R+ made concrete as
+// an outcome, as its normalization program does):
+//   Dribble          → 100% Success: the dribble's Target (a TargetList:
+//                      its targets, equally likely)
+//   KickImmediately,
+//   DribbleKick      → OpponentGoal (every action of the module, DoNothing
+//                      included: it is as untried as a kick)
+//   Opponent         → the ball goes on to the next opponent rod and the
+//                      opponent attacker always scores: OpponentDefender →
+//                      OpponentMidfield → OpponentAttacker → OwnGoal
+//
+// Weighting. Blocked: plain counts, T = N(s,a,s') / N(s,a). Dynamic
+// (§5.3.2): the row's recent next states take a fixed share of its mass,
+// the rest is spread by the counts:
+//   T = (1 − Σ w_i) N(s,a,s') / N(s,a) + Σ_i w_i [recent_i = s']
+// with w = 15%, 10%, 5% for the newest three kick transitions and 3% for
+// each of the last ten Opponent transitions (30% for ten; fewer recent
+// transitions take proportionally less). Dribble rows are never weighted.
+//
+// Storage. A compact sparse matrix: every row owns the slots of its
+// possible next states (as in TransitionTable) and uses the first nnz of
+// them, so a row is renormalized in place without touching the others.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "kicker/agents/adp/adp_config.h"
+#include "kicker/agents/adp/transition_table.h"
+
+namespace kicker {
+
+class NormalizedModel {
+ public:
+  explicit NormalizedModel(const TransitionTable& table);
+
+  // recomputes the rows the table marked dirty, or every row
+  void update_dirty(const TransitionTable& table, const AdpConfig& config);
+  void update_all(const TransitionTable& table, const AdpConfig& config);
+  void update_row(const TransitionTable& table, const AdpConfig& config, int row);
+
+  int num_rows() const { return static_cast<int>(nnz_.size()); }
+  // the row's nonzero next states and their probabilities (sum 1)
+  std::span<const int> next_states(int row) const { return {col_.data() + first_[row], static_cast<std::size_t>(nnz_[row])}; }
+  std::span<const double> probabilities(int row) const { return {p_.data() + first_[row], static_cast<std::size_t>(nnz_[row])}; }
+  // below its threshold: the optimistic assumption stands in for the counts
+  bool optimistic(int row) const { return optimistic_[row] != 0; }
+  std::int64_t nonzeros() const;
+  // raw arrays for the solver's inner loops
+  const int* first() const { return first_.data(); }
+  const int* nnz() const { return nnz_.data(); }
+  const int* cols() const { return col_.data(); }
+  const double* probs() const { return p_.data(); }
+
+ private:
+  void set_optimistic(const TransitionTable& table, int row);
+
+  std::vector<int> first_, nnz_;      // num_rows
+  std::vector<int> col_;              // next-state ids, by row slots
+  std::vector<double> p_;             // probabilities, by row slots
+  std::vector<std::uint8_t> optimistic_;
+};
+
+// the optimistic next state of an Opponent start state (see above)
+MdpState opponent_optimistic_next(MdpState s);
+
+}  // namespace kicker

@@ -1,0 +1,129 @@
+#include "kicker/agents/adp/policy_iteration.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kicker {
+
+PolicyIteration::PolicyIteration(const TransitionTable& table, double gamma, Rewards rewards)
+    : table_(&table), gamma_(gamma) {
+  const int n = table.model().num_states();
+  reward_.resize(n);
+  u_.resize(n);
+  policy_.assign(n, -1);
+  for (MdpState s : all_states()) {
+    reward_[s.id] = rewards.of(s);
+    // terminal states keep U = R; the others start at R with their first action
+    u_[s.id] = reward_[s.id];
+    if (table.row_count(s) > 0) policy_[s.id] = table.first_row(s);
+  }
+}
+
+double PolicyIteration::q(const NormalizedModel& t, int row) const {
+  const int f = t.first()[row], n = t.nnz()[row];
+  const int* c = t.cols() + f;
+  const double* p = t.probs() + f;
+  double sum = 0;
+  for (int k = 0; k < n; ++k) sum += p[k] * u_[c[k]];
+  return sum;
+}
+
+double PolicyIteration::evaluate_sweep(const NormalizedModel& t) {
+  double delta = 0;
+  const int n = static_cast<int>(u_.size());
+  for (int s = 0; s < n; ++s) {
+    const int row = policy_[s];
+    if (row < 0) continue;  // terminal
+    const double v = reward_[s] + gamma_ * q(t, row);
+    delta = std::max(delta, std::abs(v - u_[s]));
+    u_[s] = v;
+  }
+  ++total_sweeps_;
+  return delta;
+}
+
+bool PolicyIteration::improve(const NormalizedModel& t, const std::vector<std::uint8_t>* allowed) {
+  bool changed = false;
+  const int n = static_cast<int>(u_.size());
+  for (int s = 0; s < n; ++s) {
+    int current = policy_[s];
+    if (current < 0) continue;
+    const int first = table_->first_row(MdpState{s});
+    const int last = first + table_->row_count(MdpState{s});
+    const bool current_ok = !allowed || (*allowed)[current];
+    int best = current_ok ? current : -1;
+    double best_q = current_ok ? q(t, current) : -std::numeric_limits<double>::infinity();
+    for (int row = first; row < last; ++row) {
+      if (row == current || (allowed && !(*allowed)[row])) continue;
+      double v = q(t, row);
+      if (v > best_q + 1e-12 || best < 0) {
+        best = row;
+        best_q = v;
+      }
+    }
+    if (best >= 0 && best != current) {
+      policy_[s] = best;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+bool PolicyIteration::plan(const NormalizedModel& t, const PlanBudget& budget, const AdpConfig::Planner& p,
+                           const std::vector<std::uint8_t>* allowed) {
+  std::int64_t work = 0;
+  auto out_of_budget = [&] {
+    if (work >= budget.sweeps) return true;
+    return budget.deadline && std::chrono::steady_clock::now() >= *budget.deadline;
+  };
+  while (!converged_) {
+    if (out_of_budget()) return false;
+    if (!evaluated_) {
+      // evaluation: sweeps until the utilities settle (or the cap)
+      int sweeps = 0;
+      for (;;) {
+        double delta = evaluate_sweep(t);
+        ++work;
+        ++sweeps;
+        if (delta < p.tolerance || sweeps >= p.max_sweeps) {
+          evaluated_ = true;
+          break;
+        }
+        if (out_of_budget()) return false;
+      }
+      continue;
+    }
+    // improvement
+    ++work;
+    ++total_improvements_;
+    bool changed = improve(t, allowed);
+    if (!changed) {
+      converged_ = true;
+      capped_ = false;
+      iterations_since_change_ = 0;
+    } else if (++iterations_since_change_ >= p.max_iterations) {
+      // a cycle the tie rule did not break: stop with this policy
+      converged_ = true;
+      capped_ = true;
+      iterations_since_change_ = 0;
+    } else {
+      evaluated_ = false;
+    }
+  }
+  return true;
+}
+
+SolveStats PolicyIteration::solve(const NormalizedModel& t, const AdpConfig::Planner& p,
+                                  const std::vector<std::uint8_t>* allowed) {
+  auto start = std::chrono::steady_clock::now();
+  const std::int64_t sweeps0 = total_sweeps_, improvements0 = total_improvements_;
+  plan(t, PlanBudget::unlimited(), p, allowed);
+  SolveStats st;
+  st.iterations = static_cast<int>(total_improvements_ - improvements0);
+  st.sweeps = total_sweeps_ - sweeps0;
+  st.converged = converged_ && !capped_;
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return st;
+}
+
+}  // namespace kicker

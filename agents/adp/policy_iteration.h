@@ -1,0 +1,98 @@
+// PolicyIteration: solves the normalized MDP (thesis Fig. 4.3, Eq. 4.2):
+//   U(s) = R(s) + γ Σ_s' T(s, π(s), s') U(s')         evaluation
+//   π(s) = argmax_a Σ_s' T(s, a, s') U(s')             improvement
+// with R(s) the reward of entering s (+1 OpponentGoal, −1 OwnGoal, the step
+// reward otherwise) and goal states terminal (U = R). Evaluation is by
+// in-place (Gauss–Seidel) sweeps until the largest change is below the
+// tolerance; improvement keeps the current action unless another is better
+// by more than 1e-12, so ties never make the policy oscillate, and breaks
+// ties among new actions by the lowest action id: results are reproducible.
+//
+// Dyna-style (§4.3, §6.3.4): plan(budget) does bounded work and resumes
+// where it stopped, so the 20 ms control cycle is never blocked; solve()
+// runs to convergence ("Iterate Offline"). Rows can be excluded from the
+// improvement (the Dynamic model's curiosity limit).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "kicker/agents/adp/adp_config.h"
+#include "kicker/agents/adp/normalized_model.h"
+
+namespace kicker {
+
+// how much planning one call may do: sweeps (an improvement counts as one)
+// and, optionally, a wall-clock deadline checked between sweeps
+struct PlanBudget {
+  std::int64_t sweeps = std::numeric_limits<std::int64_t>::max();
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  static PlanBudget unlimited() { return {}; }
+  static PlanBudget of_sweeps(std::int64_t n) { return {n, std::nullopt}; }
+  static PlanBudget for_time(std::chrono::microseconds t) {
+    return {std::numeric_limits<std::int64_t>::max(), std::chrono::steady_clock::now() + t};
+  }
+};
+
+struct SolveStats {
+  int iterations = 0;           // improvement steps
+  std::int64_t sweeps = 0;      // evaluation sweeps
+  bool converged = false;
+  double seconds = 0;           // wall time
+};
+
+struct Rewards {
+  double opponent_goal = 1.0, own_goal = -1.0, step = -0.001;
+  double of(MdpState s) const { return s == kOpponentGoal ? opponent_goal : s == kOwnGoal ? own_goal : step; }
+};
+
+class PolicyIteration {
+ public:
+  // the table gives the row layout (its model must outlive this)
+  PolicyIteration(const TransitionTable& table, double gamma, Rewards rewards);
+
+  // ---- the two steps
+  // one evaluation sweep under the current policy; the largest |ΔU|
+  double evaluate_sweep(const NormalizedModel& t);
+  // one improvement step over every row; true when the policy changed.
+  // allowed (num_rows, optional): rows the improvement may choose
+  bool improve(const NormalizedModel& t, const std::vector<std::uint8_t>* allowed = nullptr);
+
+  // ---- planning
+  // the model changed: evaluation must run again before the next improvement
+  void invalidate() { converged_ = false; evaluated_ = false; }
+  // bounded, resumable: true once converged for the current model
+  bool plan(const NormalizedModel& t, const PlanBudget& budget, const AdpConfig::Planner& p,
+            const std::vector<std::uint8_t>* allowed = nullptr);
+  // to convergence (or the planner's max_iterations)
+  SolveStats solve(const NormalizedModel& t, const AdpConfig::Planner& p,
+                   const std::vector<std::uint8_t>* allowed = nullptr);
+  bool converged() const { return converged_; }
+
+  // ---- results
+  double utility(MdpState s) const { return u_[s.id]; }
+  const std::vector<double>& utilities() const { return u_; }
+  // Q(row) = Σ T U (the expectation the improvement maximizes)
+  double q(const NormalizedModel& t, int row) const;
+  int policy_row(MdpState s) const { return policy_[s.id]; }  // -1 for goals
+  const std::vector<int>& policy_rows() const { return policy_; }
+  // sets the policy (loading, tests); rows must belong to their states
+  void set_policy_rows(const std::vector<int>& rows) { policy_ = rows; invalidate(); }
+  std::int64_t total_sweeps() const { return total_sweeps_; }
+  std::int64_t total_improvements() const { return total_improvements_; }
+
+ private:
+  const TransitionTable* table_;
+  double gamma_;
+  std::vector<double> reward_;  // num_states
+  std::vector<double> u_;       // num_states
+  std::vector<int> policy_;     // row per state, -1 for terminal
+  bool evaluated_ = false, converged_ = false, capped_ = false;
+  int iterations_since_change_ = 0;
+  std::int64_t total_sweeps_ = 0, total_improvements_ = 0;
+};
+
+}  // namespace kicker
