@@ -1,6 +1,6 @@
 // write_file_atomic: every save in Kicker goes through here. The text is
-// written to a temporary file beside the target, flushed, and renamed over
-// it, so a crash or kill never leaves a damaged or empty file.
+// written to a temporary file beside the target, flushed to disk (fsync), and
+// renamed over it, so a crash or kill never leaves a damaged or empty file.
 #pragma once
 
 #include <filesystem>

@@ -14,13 +14,13 @@ VideoFileSource::VideoFileSource(const std::filesystem::path& file, double fps) 
 
 std::optional<Frame> VideoFileSource::next() {
   if (ended_) return std::nullopt;
-  // the position is that of the frame about to be read
-  double pos_ms = capture_.get(cv::CAP_PROP_POS_MSEC);
   cv::Mat img;
   if (!capture_.read(img) || img.empty()) {
     ended_ = true;
     return std::nullopt;
   }
+  // after a read, the position is the presentation time of that frame
+  double pos_ms = capture_.get(cv::CAP_PROP_POS_MSEC);
   Frame f;
   f.image = to_bgr(img);
   f.index = index_;

@@ -3,6 +3,9 @@
 #include "kicker/agents/adp/table_file.h"
 
 #include <random>
+#include <csignal>
+
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -215,21 +218,31 @@ TEST(TableFile, AMissingFileIsAClearError) {
   }
 }
 
-TEST(TableFile, ASaveThatFailsLeavesTheOldTable) {
+TEST(TableFile, AKillDuringASaveNeverLeavesADamagedTable) {
   test::ScratchDir dir;
-  MdpModel model(DribbleForm::Combined);
+  MdpModel model(DribbleForm::Single);
   AdpAgent agent(model, AdpConfig{}, Rewards{}, 1);
+  fill(agent, 20000, 3);
   auto file = dir.path() / "t.txt";
-  save_table(file, TableData::from_agent(agent, player()));
-  const std::string before = format_table(TableData::from_agent(agent, player()));
-  // the directory becomes read-only: the temporary file cannot be made
-  std::filesystem::permissions(dir.path(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-  fill(agent, 10, 1);
-  if (::geteuid() != 0) {
-    EXPECT_THROW(save_table(file, TableData::from_agent(agent, player())), std::runtime_error);
+  const TableData old_data = TableData::from_agent(agent, player());
+  save_table(file, old_data);
+  fill(agent, 20000, 4);
+  const TableData new_data = TableData::from_agent(agent, player());
+  const std::string old_text = format_table(old_data), new_text = format_table(new_data);
+  // a child saves the new table over and over; it is killed at some moment
+  for (int trial = 0; trial < 5; ++trial) {
+    pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      for (;;) save_table(file, trial % 2 ? old_data : new_data);
+    }
+    ::usleep(static_cast<useconds_t>(20000 + 15000 * trial));
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    // whatever moment it died at, the file is one whole table
+    std::string text = format_table(load_table(file, DribbleForm::Single));
+    EXPECT_TRUE(text == old_text || text == new_text) << "trial " << trial;
   }
-  std::filesystem::permissions(dir.path(), std::filesystem::perms::owner_all);
-  EXPECT_EQ(format_table(load_table(file)), before);
 }
 
 }  // namespace

@@ -1,0 +1,103 @@
+#include "kicker/hardware/camera/ball_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace kicker {
+
+BallDetector::BallDetector(const DetectorConfig& config)
+    : config_(config), background_(config.channel, config.background.mode, config.background.frames) {}
+
+namespace {
+
+// moments of one component inside its bounding box: binary (shape) and
+// weighted by the difference image (position)
+BallCandidate measure(const cv::Mat& labels, const cv::Mat& diff, int label, const cv::Rect& box) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  double w = 0, wx = 0, wy = 0;
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const std::uint8_t* d = diff.ptr<std::uint8_t>(y);
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      if (l[x] != label) continue;
+      const double dx = x - box.x, dy = y - box.y;  // local, for precision
+      n += 1;
+      sx += dx, sy += dy;
+      sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
+      const double v = d[x];
+      w += v, wx += v * dx, wy += v * dy;
+    }
+  }
+  BallCandidate c;
+  c.area = n;
+  c.mean_contrast = w / n;
+  c.pixel = {box.x + wx / w, box.y + wy / w};
+  // second central moments of the binary blob; a pixel is a unit square
+  // (+1/12 per axis), so that a single pixel has a proper extent
+  const double mx = sx / n, my = sy / n;
+  const double cxx = sxx / n - mx * mx + 1.0 / 12, cyy = syy / n - my * my + 1.0 / 12, cxy = sxy / n - mx * my;
+  const double tr = cxx + cyy, det = cxx * cyy - cxy * cxy;
+  const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+  const double l1 = tr / 2 + disc, l2 = std::max(1e-12, tr / 2 - disc);
+  c.aspect = std::sqrt(l1 / l2);
+  c.fill = n / (4 * CV_PI * std::sqrt(l1 * l2));
+  return c;
+}
+
+}  // namespace
+
+std::optional<BallDetection> BallDetector::detect(const cv::Mat& frame) {
+  if (!background_.ready()) throw std::logic_error("BallDetector: the background is not learned yet");
+  cv::Mat c = detector_channel(frame, config_.channel);
+  const cv::Mat& bg = background_.image();
+  if (c.size() != bg.size()) throw std::invalid_argument("BallDetector: frame size differs from the background's");
+
+  // brighter than the background (saturating subtraction), smoothed
+  cv::subtract(c, bg, diff_);
+  if (config_.blur > 0) cv::GaussianBlur(diff_, diff_, cv::Size(config_.blur, config_.blur), 0);
+  cv::threshold(diff_, mask_, config_.threshold, 255, cv::THRESH_BINARY);
+  const int n = cv::connectedComponentsWithStats(mask_, labels_, stats_, centroids_, 8, CV_32S);
+
+  candidates_.clear();
+  const DetectorConfig& k = config_;
+  for (int i = 1; i < n; ++i) {
+    const int area = stats_.at<int>(i, cv::CC_STAT_AREA);
+    cv::Rect box(stats_.at<int>(i, cv::CC_STAT_LEFT), stats_.at<int>(i, cv::CC_STAT_TOP),
+                 stats_.at<int>(i, cv::CC_STAT_WIDTH), stats_.at<int>(i, cv::CC_STAT_HEIGHT));
+    // specks far below the ball's size are noise, not candidates worth listing
+    if (area < k.min_area / 4) continue;
+    BallCandidate cand;
+    if (area <= 4 * k.max_area) {
+      cand = measure(labels_, diff_, i, box);
+    } else {
+      cand.area = area;  // too large to be the ball: not measured
+      cand.pixel = {centroids_.at<double>(i, 0), centroids_.at<double>(i, 1)};
+    }
+    cand.touches_border = box.x == 0 || box.y == 0 || box.x + box.width == c.cols || box.y + box.height == c.rows;
+    cand.accepted = cand.area >= k.min_area && cand.area <= k.max_area && cand.aspect <= k.max_aspect &&
+                    cand.fill >= k.min_fill && !(k.reject_border && cand.touches_border);
+    if (cand.accepted) {
+      const double contrast = std::min(1.0, cand.mean_contrast / k.contrast_full);
+      const double size = std::min(cand.area, k.expected_area) / std::max(cand.area, k.expected_area);
+      const double shape = std::min(1.0, cand.fill) / cand.aspect;
+      cand.confidence = contrast * size * shape;
+    }
+    candidates_.push_back(cand);
+  }
+
+  const BallCandidate* best = nullptr;
+  int accepted = 0;
+  for (const BallCandidate& cand : candidates_) {
+    if (!cand.accepted || cand.confidence < k.min_confidence) continue;
+    ++accepted;
+    if (!best || cand.confidence > best->confidence) best = &cand;
+  }
+  if (!best) return std::nullopt;
+  return BallDetection{best->pixel, best->confidence, best->area, accepted};
+}
+
+}  // namespace kicker
