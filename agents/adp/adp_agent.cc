@@ -41,6 +41,12 @@ SolveStats AdpAgent::iterate_offline() {
   return solver_.solve(normalized_, config_.planner, allowed_rows());
 }
 
+void AdpAgent::reset_planner() {
+  solver_ = PolicyIteration(table_, config_.gamma, rewards_);
+  normalized_.update_all(table_, config_);
+  table_.clear_dirty();
+}
+
 void AdpAgent::observe(const Transition& t) {
   if (!table_.add(t)) ++rejected_;
 }

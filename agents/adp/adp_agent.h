@@ -47,6 +47,11 @@ class AdpAgent final : public Selector {
   SolveStats iterate_offline();
   bool converged() const { return solver_.converged() && table_.dirty_rows().empty(); }
   void set_plan_before_choose(bool on) { plan_before_choose_ = on; }
+  // starts planning afresh (utilities = rewards, first actions), so that a
+  // run resumed from a saved table plans exactly as the uninterrupted one
+  void reset_planner();
+  // the ε-exploration's random numbers
+  void reseed(std::uint64_t seed) { rng_.seed(seed); }
 
   // ---- the opponent model
   // a new opponent: recent lists cleared; Dynamic: the curiosity ranking

@@ -6,8 +6,11 @@
 namespace kicker {
 
 PolicyIteration::PolicyIteration(const TransitionTable& table, double gamma, Rewards rewards)
-    : table_(&table), gamma_(gamma) {
+    : gamma_(gamma) {
   const int n = table.model().num_states();
+  state_rows_.resize(static_cast<std::size_t>(n) + 1);
+  for (int s = 0; s < n; ++s) state_rows_[s] = table.first_row(MdpState{s});
+  state_rows_[n] = table.num_rows();
   reward_.resize(n);
   u_.resize(n);
   policy_.assign(n, -1);
@@ -48,8 +51,7 @@ bool PolicyIteration::improve(const NormalizedModel& t, const std::vector<std::u
   for (int s = 0; s < n; ++s) {
     int current = policy_[s];
     if (current < 0) continue;
-    const int first = table_->first_row(MdpState{s});
-    const int last = first + table_->row_count(MdpState{s});
+    const int first = state_rows_[s], last = state_rows_[s + 1];
     const bool current_ok = !allowed || (*allowed)[current];
     int best = current_ok ? current : -1;
     double best_q = current_ok ? q(t, current) : -std::numeric_limits<double>::infinity();

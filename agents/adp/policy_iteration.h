@@ -51,7 +51,7 @@ struct Rewards {
 
 class PolicyIteration {
  public:
-  // the table gives the row layout (its model must outlive this)
+  // the table gives the row layout (copied: the solver does not keep it)
   PolicyIteration(const TransitionTable& table, double gamma, Rewards rewards);
 
   // ---- the two steps
@@ -85,7 +85,7 @@ class PolicyIteration {
   std::int64_t total_improvements() const { return total_improvements_; }
 
  private:
-  const TransitionTable* table_;
+  std::vector<int> state_rows_;  // first row of each state (num_states + 1)
   double gamma_;
   std::vector<double> reward_;  // num_states
   std::vector<double> u_;       // num_states

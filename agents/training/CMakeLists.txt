@@ -1,0 +1,6 @@
+# agents/training: pretraining and evaluation in simulation — the ADP agent
+# (or a baseline) playing MdpEnv against the scripted opponents.
+file(GLOB KICKER_TRAINING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+kicker_library(kicker_training EXPORT training
+  SOURCES ${KICKER_TRAINING_SOURCES}
+  PUBLIC_DEPS kicker_adp kicker_gym kicker_opponents)

@@ -1,0 +1,63 @@
+#include "kicker/agents/training/evaluator.h"
+
+#include <mutex>
+#include <vector>
+
+#include "kicker/env/opponents/scripted_opponent.h"
+
+namespace kicker {
+
+void play_game(MdpEnv& env, Selector& selector, std::uint64_t seed, int player, PlayStats& stats) {
+  if (player >= 0)
+    if (auto* scripted = dynamic_cast<ScriptedOpponent*>(&env.opponent())) scripted->set_player(player);
+  auto [state, info] = env.reset(seed);
+  ++stats.visits[static_cast<std::size_t>(state)];
+  for (;;) {
+    MdpAction a = selector.choose(MdpState{state}, info.action_mask);
+    MdpStepResult r = env.step(a.id);
+    for (const Transition& t : r.info.transitions) selector.observe(t);
+    stats.add_step(r);
+    state = r.observation;
+    info = std::move(r.info);
+    if (r.terminated || r.truncated) {
+      stats.add_episode(info, r.truncated);
+      return;
+    }
+  }
+}
+
+PlayStats evaluate(const MdpEnvConfig& env, const SelectorFactory& make, const EvalOptions& o,
+                   const std::function<void(int)>& on_game) {
+  auto player = [&](int g) { return o.players > 0 ? g % o.players : -1; };
+  auto game_seed = [&](int g) { return derive_seed(o.seed, static_cast<std::uint64_t>(g)); };
+  PlayStats total;
+  if (o.shared || o.threads <= 1) {
+    MdpEnv e(env);
+    std::unique_ptr<Selector> shared = o.shared ? make(0, derive_seed(o.seed, 0, 1)) : nullptr;
+    for (int g = 0; g < o.games; ++g) {
+      std::unique_ptr<Selector> own = o.shared ? nullptr : make(g, derive_seed(o.seed, static_cast<std::uint64_t>(g), 1));
+      play_game(e, o.shared ? *shared : *own, game_seed(g), player(g), total);
+      if (on_game) on_game(g + 1);
+    }
+    return total;
+  }
+  // independent games over threads, merged in game order
+  std::vector<PlayStats> per_game(static_cast<std::size_t>(o.games));
+  std::mutex mutex;
+  int finished = 0;
+  ThreadPool pool(o.threads);
+  pool.run(o.games, [&](int g) {
+    // a fresh env per game: an opponent's memory (Dynamic) must not
+    // depend on which games a thread played before
+    MdpEnv e(env);
+    std::unique_ptr<Selector> s = make(g, derive_seed(o.seed, static_cast<std::uint64_t>(g), 1));
+    play_game(e, *s, game_seed(g), player(g), per_game[static_cast<std::size_t>(g)]);
+    std::lock_guard<std::mutex> lock(mutex);
+    ++finished;
+    if (on_game) on_game(finished);
+  });
+  for (const PlayStats& s : per_game) total.merge(s);
+  return total;
+}
+
+}  // namespace kicker

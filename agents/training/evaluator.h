@@ -1,0 +1,39 @@
+// evaluate(): plays N MdpEnv games with a selector and counts what happened
+// (SPEC §8, thesis Table 7.3). A game is one episode: from the serve to a
+// goal or the time limit. Game g is seeded by (seed, g) and gets a selector
+// of its own from the factory, so games are independent and spread over
+// threads, and the totals (merged in game order) never depend on thread
+// timing. A learning selector that carries over from game to game (the
+// Dynamic model) plays with threads = 1 and one selector for all games.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "kicker/agents/training/play_stats.h"
+#include "kicker/env/gym/mdp_env.h"
+#include "kicker/env/mdp/selector.h"
+
+namespace kicker {
+
+struct EvalOptions {
+  int games = 10;
+  std::uint64_t seed = 1;
+  int threads = 2;
+  int players = 0;     // scripted opponent: game g meets player g mod players (0: nominal)
+  bool shared = false; // one selector for all games, played in order (learning); threads ignored
+};
+
+// a selector for game g, seeded with `seed`
+using SelectorFactory = std::function<std::unique_ptr<Selector>(int game, std::uint64_t seed)>;
+
+// `on_game(done)` is called after each finished game with the number done
+// (under a lock when threads > 1)
+PlayStats evaluate(const MdpEnvConfig& env, const SelectorFactory& make, const EvalOptions& options,
+                   const std::function<void(int)>& on_game = {});
+
+// plays one game on `env` with `selector` into `stats`; a new player first if players > 0
+void play_game(MdpEnv& env, Selector& selector, std::uint64_t seed, int player, PlayStats& stats);
+
+}  // namespace kicker

@@ -1,0 +1,142 @@
+#include "kicker/agents/training/trainer.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "kicker/env/opponents/scripted_opponent.h"
+
+namespace kicker {
+
+Rewards rewards_of(const MdpEnvConfig& env) {
+  return Rewards{env.goal_reward, env.own_goal_reward, env.step_reward};
+}
+
+Trainer::Trainer(const MdpEnvConfig& env, const AdpConfig& adp, const TrainOptions& options)
+    : env_config_(env), options_(options), model_(env.dribble) {
+  if (options.envs < 1 || options.threads < 1) throw std::invalid_argument("envs and threads must be at least 1");
+  if (!(options.round_seconds > 0)) throw std::invalid_argument("round_seconds must be positive");
+  agent_ = std::make_unique<AdpAgent>(model_, adp, rewards_of(env), options.seed);
+  for (int k = 0; k < options.envs; ++k) envs_.push_back(std::make_unique<MdpEnv>(env));
+  pool_ = std::make_unique<ThreadPool>(std::min(options.threads, options.envs));
+}
+
+Trainer::~Trainer() = default;
+
+void Trainer::resume(const TableData& c) {
+  auto need = [&](const std::string& key, const std::string& want) {
+    auto it = c.info.find(key);
+    std::string have = it == c.info.end() ? "(none)" : it->second;
+    if (have != want)
+      throw std::invalid_argument("the checkpoint was trained with " + key + " = " + have + ", not " + want);
+  };
+  need("trainer.opponent", env_config_.opponent);
+  need("trainer.seed", std::to_string(options_.seed));
+  need("trainer.envs", std::to_string(options_.envs));
+  need("trainer.round_seconds", std::to_string(options_.round_seconds));
+  need("trainer.players", std::to_string(options_.players));
+  if (c.form != model_.form()) throw std::invalid_argument("the checkpoint has another dribble form");
+  agent_ = std::make_unique<AdpAgent>(model_, c.config, c.rewards, options_.seed);
+  c.apply_to(*agent_);
+  rounds_ = std::stoi(c.info.at("trainer.rounds"));
+  stats_ = PlayStats::from_info(c.info, "stats.");
+}
+
+bool Trainer::done() const {
+  if (options_.transitions > 0 && stats_.total_transitions() >= options_.transitions) return true;
+  if (options_.sim_hours > 0 && stats_.hours() >= options_.sim_hours) return true;
+  return options_.transitions <= 0 && options_.sim_hours <= 0;
+}
+
+void Trainer::run(const std::function<bool(const Trainer&)>& on_round) {
+  while (!done()) {
+    play_round();
+    if (on_round && !on_round(*this)) return;
+  }
+}
+
+void Trainer::play_round() {
+  const int n = options_.envs;
+  const std::uint64_t round_seed = derive_seed(options_.seed, static_cast<std::uint64_t>(rounds_), 1);
+  agent_->reset_planner();
+  agent_->reseed(derive_seed(round_seed, 0, 2));
+
+  struct Slot {
+    int state = 0;
+    MdpInfo info;
+    double played = 0;   // sim seconds in this round, finished episodes
+    int episode = 0;
+    bool active = true;
+    MdpAction action;
+    MdpStepResult result;
+  };
+  std::vector<Slot> slots(static_cast<std::size_t>(n));
+  auto start_episode = [&](int k) {
+    Slot& s = slots[static_cast<std::size_t>(k)];
+    MdpEnv& env = *envs_[static_cast<std::size_t>(k)];
+    if (options_.players > 0)
+      if (auto* scripted = dynamic_cast<ScriptedOpponent*>(&env.opponent()))
+        scripted->set_player(static_cast<int>((static_cast<std::int64_t>(rounds_) * n + k) % options_.players));
+    auto [obs, info] = env.reset(derive_seed(round_seed, static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(s.episode)));
+    ++s.episode;
+    s.state = obs;
+    s.info = std::move(info);
+  };
+  for (int k = 0; k < n; ++k) start_episode(k);
+
+  PlayStats round;
+  std::vector<int> active;
+  for (;;) {
+    active.clear();
+    for (int k = 0; k < n; ++k)
+      if (slots[static_cast<std::size_t>(k)].active) active.push_back(k);
+    if (active.empty()) break;
+    // decisions, in env order
+    for (int k : active) {
+      Slot& s = slots[static_cast<std::size_t>(k)];
+      s.action = agent_->choose(MdpState{s.state}, s.info.action_mask);
+    }
+    // play, in parallel
+    pool_->run(static_cast<int>(active.size()), [&](int j) {
+      const int k = active[static_cast<std::size_t>(j)];
+      Slot& s = slots[static_cast<std::size_t>(k)];
+      s.result = envs_[static_cast<std::size_t>(k)]->step(s.action.id);
+    });
+    // learning, in env order
+    for (int k : active) {
+      Slot& s = slots[static_cast<std::size_t>(k)];
+      MdpStepResult& r = s.result;
+      const bool over = s.played + r.info.sim_seconds >= options_.round_seconds;
+      if (over) {
+        // the round's time is up: what is in flight is dropped
+        s.active = false;
+        continue;
+      }
+      for (const Transition& t : r.info.transitions) agent_->observe(t);
+      round.add_step(r);
+      s.state = r.observation;
+      s.info = std::move(r.info);
+      if (r.terminated || r.truncated) {
+        round.add_episode(s.info, r.truncated);
+        s.played += s.info.sim_seconds;
+        start_episode(k);
+      }
+    }
+  }
+  // the round's time, counted whole: every env played round_seconds
+  round.sim_seconds = options_.round_seconds * n;
+  stats_.merge(round);
+  ++rounds_;
+}
+
+TableData Trainer::table() const {
+  std::map<std::string, std::string> info = stats_.to_info("stats.");
+  info["trainer.opponent"] = env_config_.opponent;
+  info["trainer.seed"] = std::to_string(options_.seed);
+  info["trainer.envs"] = std::to_string(options_.envs);
+  info["trainer.round_seconds"] = std::to_string(options_.round_seconds);
+  info["trainer.players"] = std::to_string(options_.players);
+  info["trainer.rounds"] = std::to_string(rounds_);
+  return TableData::from_agent(*agent_, env_config_.player, std::move(info));
+}
+
+}  // namespace kicker

@@ -1,0 +1,80 @@
+// Trainer: pretraining the ADP agent in simulation (SPEC §6, §8; the
+// thesis's 40 hours of real games, replayed). One agent learns from
+// `envs` MdpEnvs played in lockstep: at every round of decisions the agent
+// chooses for each waiting env in index order, the envs play on in
+// parallel, and their transitions are counted in index order — so the
+// table depends on the seed and the number of envs, never on thread
+// timing.
+//
+// Rounds. Training proceeds in rounds: in round r every env plays
+// round_seconds of simulated time from fresh episodes seeded by (seed, r,
+// env), serving again after each goal; what is in flight when the time is
+// up is dropped. After every round the table can be saved (a checkpoint):
+// counts, recent lists, the round number and the totals, and the planner
+// restarts from scratch each round, so a run resumed from a checkpoint is
+// bit for bit the run that was not interrupted.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "kicker/agents/adp/adp_agent.h"
+#include "kicker/agents/adp/table_file.h"
+#include "kicker/agents/training/play_stats.h"
+#include "kicker/env/gym/mdp_env.h"
+
+namespace kicker {
+
+struct TrainOptions {
+  std::int64_t transitions = 0;  // stop after the round that records this many (0: no limit)
+  double sim_hours = 0;          // or that plays this much (0: no limit)
+  int envs = 2;                  // played in lockstep
+  int threads = 2;
+  std::uint64_t seed = 1;
+  double round_seconds = 120;    // simulated seconds per env per round
+  int players = 0;               // scripted opponent: a new player per env and round (0: nominal)
+};
+
+// the rewards the agent plans with: the env's
+Rewards rewards_of(const MdpEnvConfig& env);
+
+class Trainer {
+ public:
+  Trainer(const MdpEnvConfig& env, const AdpConfig& adp, const TrainOptions& options);
+  ~Trainer();
+
+  // continues a checkpoint: its counts, rounds and totals; the options must
+  // match those it was trained with (std::invalid_argument naming them)
+  void resume(const TableData& checkpoint);
+
+  // plays round after round until a target is reached; after each round
+  // `on_round` is called (checkpoints, progress); returning false stops
+  void run(const std::function<bool(const Trainer&)>& on_round = {});
+  // one round
+  void play_round();
+
+  bool done() const;
+  int rounds() const { return rounds_; }
+  const PlayStats& stats() const { return stats_; }
+  const AdpAgent& agent() const { return *agent_; }
+  const MdpModel& model() const { return model_; }
+  const TrainOptions& options() const { return options_; }
+  // the table to save: counts, configs and provenance in [info]
+  TableData table() const;
+
+ private:
+  MdpEnvConfig env_config_;
+  TrainOptions options_;
+  MdpModel model_;
+  std::unique_ptr<AdpAgent> agent_;
+  std::vector<std::unique_ptr<MdpEnv>> envs_;
+  std::unique_ptr<ThreadPool> pool_;
+  int rounds_ = 0;
+  PlayStats stats_;
+};
+
+}  // namespace kicker

@@ -1,0 +1,112 @@
+// FakeCia402Drive: a CANopen CiA 402 servo drive emulated on any
+// CanTransport, the peer the drive master is tested against and what the
+// virtual table puts on its bus. It implements NMT (boot-up, start, stop,
+// resets), an expedited SDO server over its object dictionary, PDOs by the
+// mapping the master configures (synchronous to SYNC), heartbeat produced
+// (0x1017) and consumed (0x1016) with the abort-connection action (0x6007),
+// the 402 state machine, and a motor that moves in cyclic synchronous or
+// profile position within its limits: software limits 0x607D, speed 0x607F
+// (and 0x6081 in pp), acceleration 0x60C5 (0x6083 in pp) and the torque the
+// current limit 0x6073 allows. Faults and EMCY on demand. Time is the
+// transport's clock; call poll() often (every millisecond or so).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "kicker/hardware/can/can_transport.h"
+#include "kicker/hardware/drives/canopen.h"
+#include "kicker/hardware/drives/cia402.h"
+#include "kicker/hardware/drives/drive_config.h"
+#include "kicker/hardware/drives/object_dictionary.h"
+#include "kicker/hardware/drives/trajectory.h"
+
+namespace kicker {
+
+class FakeCia402Drive {
+ public:
+  struct Params {
+    std::uint8_t node_id = 1;
+    // counts/s² gained per ampere of motor current (torque constant over the
+    // load's inertia, in encoder counts)
+    double accel_per_amp = 1e6;
+    double motor_max_speed = std::numeric_limits<double>::infinity();  // counts/s
+    std::int32_t start_position = 0;  // counts at power-on
+    double step = 0.001;              // s, motion integration step
+  };
+  // the emulation of a configured axis moving a load of `inertia` (kg for a
+  // slide, kg m² for a turn, at the rod)
+  static Params params_for(const AxisConfig& axis, double inertia);
+
+  FakeCia402Drive(const Params& params, CanTransport& bus);
+
+  // handles every frame received by now, moves the motor to the clock's
+  // time, produces heartbeats and watches the master's. Sends its boot-up
+  // message on the first call (power-on).
+  void poll();
+
+  // faults on demand: a fault with `error_code` (EMCY sent, state → Fault);
+  // a fault reset succeeds only once the condition is cleared
+  void raise_fault(std::uint16_t error_code);
+  void clear_fault_condition();
+  // heartbeats stop (a node whose heartbeat producer died) or resume
+  void set_heartbeat_silent(bool silent) { heartbeat_silent_ = silent; }
+  // power-on reset: object dictionary to defaults, boot-up again
+  void power_cycle();
+
+  // inspection
+  canopen::NmtState nmt_state() const { return nmt_; }
+  cia402::State state() const { return state_; }
+  double position() const { return motion_.position; }   // counts
+  double velocity() const { return motion_.velocity; }   // counts/s
+  const canopen::ObjectDictionary& objects() const { return od_; }
+  std::uint16_t statusword() const;
+  int emcy_sent() const { return emcy_sent_; }
+  std::uint16_t last_emcy() const { return last_emcy_; }
+  int heartbeat_timeouts() const { return heartbeat_timeouts_; }  // master heartbeats missed
+  int syncs() const { return syncs_; }
+
+ private:
+  void build_dictionary();
+  void boot();
+  void handle(const CanFrame& f);
+  void handle_nmt(canopen::NmtCommand c);
+  void handle_sdo(const CanFrame& f);
+  void on_sync(double t);
+  void apply_rpdo(int pdo, const CanFrame& f);
+  void after_controlword();
+  void send_tpdos();
+  void move_to(double t);
+  void watch_master(double t);
+  void produce_heartbeat(double t);
+  void send_emcy(std::uint16_t code);
+  void publish();  // state, position, velocity, current into the dictionary
+  void send(const CanFrame& f);
+
+  Params params_;
+  CanTransport& bus_;
+  canopen::ObjectDictionary od_;
+  bool powered_ = false;
+  canopen::NmtState nmt_ = canopen::NmtState::BootUp;
+  cia402::State state_ = cia402::State::NotReadyToSwitchOn;
+  std::uint16_t last_controlword_ = 0;
+  // RPDO data received since the last SYNC (synchronous RPDOs), per PDO
+  CanFrame latched_[2]{};
+  bool has_latched_[2] = {false, false};
+  MotionState motion_{};
+  double motion_time_ = 0;
+  double accel_now_ = 0;        // counts/s² in the last step
+  std::int32_t target_ = 0;     // the position being moved to (counts)
+  bool setpoint_ack_ = false;   // pp: statusword bit 12
+  bool fault_condition_ = false;
+  bool heartbeat_silent_ = false;
+  double next_heartbeat_ = 0;
+  bool master_seen_ = false;
+  double master_heartbeat_time_ = 0;
+  int syncs_ = 0;
+  int emcy_sent_ = 0;
+  std::uint16_t last_emcy_ = 0;
+  int heartbeat_timeouts_ = 0;
+};
+
+}  // namespace kicker
