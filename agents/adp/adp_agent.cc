@@ -48,6 +48,7 @@ void AdpAgent::reset_planner() {
 }
 
 void AdpAgent::observe(const Transition& t) {
+  if (!learning_) return;
   if (!table_.add(t)) ++rejected_;
 }
 

@@ -47,6 +47,8 @@ class AdpAgent final : public Selector {
   SolveStats iterate_offline();
   bool converged() const { return solver_.converged() && table_.dirty_rows().empty(); }
   void set_plan_before_choose(bool on) { plan_before_choose_ = on; }
+  // off: observe() ignores transitions (evaluating a fixed table)
+  void set_learning(bool on) { learning_ = on; }
   // starts planning afresh (utilities = rewards, first actions), so that a
   // run resumed from a saved table plans exactly as the uninterrupted one
   void reset_planner();
@@ -89,6 +91,7 @@ class AdpAgent final : public Selector {
   std::vector<std::uint8_t> allowed_;  // num_rows
   bool curiosity_ = false;             // allowed_ restricts
   bool plan_before_choose_ = true;
+  bool learning_ = true;
   std::mt19937_64 rng_;
   std::int64_t rejected_ = 0;
 };

@@ -31,6 +31,8 @@ class CliArgs {
   bool flag(const std::string& name) const;
   bool has(const std::string& name) const;
   std::string str(const std::string& name) const;  // the value or its fallback
+  // the value, or "" when the option was not given and has no fallback
+  std::string optional_str(const std::string& name) const { return has(name) ? str(name) : option(name).fallback; }
   double number(const std::string& name) const;
   std::int64_t integer(const std::string& name) const;
   std::uint64_t seed(const std::string& name) const;

@@ -10,5 +10,9 @@ int cmd_render(int argc, char** argv);
 int cmd_mdp(int argc, char** argv);
 int cmd_game(int argc, char** argv);
 int cmd_play(int argc, char** argv);
+int cmd_train(int argc, char** argv);
+int cmd_eval(int argc, char** argv);
+int cmd_table(int argc, char** argv);
+int cmd_iterate(int argc, char** argv);
 
 }  // namespace kicker::cli

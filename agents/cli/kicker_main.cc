@@ -22,6 +22,10 @@ constexpr Subcommand kCommands[] = {
     {"render", kicker::cli::cmd_render, "render the table from a camera into a PNG"},
     {"mjcf", kicker::cli::cmd_mjcf, "generate assets/table.xml from configs/table.json"},
     {"play", kicker::cli::cmd_play, "play full MDP games (MdpEnv) against a scripted opponent"},
+    {"train", kicker::cli::cmd_train, "pretrain the ADP agent's table in simulation against a scripted opponent"},
+    {"eval", kicker::cli::cmd_eval, "evaluate a table or a baseline selector: goals per hour, time and kicks to score 10"},
+    {"table", kicker::cli::cmd_table, "show a table: counts, well-learned pairs, policy and utilities"},
+    {"iterate", kicker::cli::cmd_iterate, "policy iteration on a table to convergence (Iterate Offline)"},
     {"game", kicker::cli::cmd_game, "play an action game of thesis 6.2.2 and count its outcomes"},
     {"mdp", kicker::cli::cmd_mdp, "describe the MDP: states, actions, modules, transition counts"},
 };

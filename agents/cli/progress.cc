@@ -32,9 +32,9 @@ void Progress::draw(bool final) {
   int filled = static_cast<int>(frac * width);
   std::string bar(filled, '#');
   bar += std::string(width - filled, '.');
-  std::fprintf(stderr, "%s%s [%s] %5.1f%% %.0f/%.0f %s, %.0f %s/s, ETA %.0f s%s", tty_ ? "\r" : "", label_.c_str(),
-               bar.c_str(), 100 * frac, done_, total_, unit_.c_str(), rate, unit_.c_str(), eta,
-               final || !tty_ ? "\n" : "");
+  std::fprintf(stderr, "%s%s [%s] %5.1f%% %.4g/%.4g %s, %.3g %s/s, ETA %.0f s%s%s%s", tty_ ? "\r" : "",
+               label_.c_str(), bar.c_str(), 100 * frac, done_, total_, unit_.c_str(), rate, unit_.c_str(), eta,
+               note_.empty() ? "" : ", ", note_.c_str(), final || !tty_ ? "\n" : "");
   std::fflush(stderr);
 }
 

@@ -11,11 +11,13 @@ class Progress {
  public:
   Progress(std::string label, double total, std::string unit);
   void update(double done);
+  // a short text shown after the ETA (goals, hours, ...)
+  void set_note(std::string note) { note_ = std::move(note); }
   void finish();
 
  private:
   void draw(bool final);
-  std::string label_, unit_;
+  std::string label_, unit_, note_;
   double total_, done_ = 0;
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_;

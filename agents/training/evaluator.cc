@@ -36,7 +36,9 @@ PlayStats evaluate(const MdpEnvConfig& env, const SelectorFactory& make, const E
     std::unique_ptr<Selector> shared = o.shared ? make(0, derive_seed(o.seed, 0, 1)) : nullptr;
     for (int g = 0; g < o.games; ++g) {
       std::unique_ptr<Selector> own = o.shared ? nullptr : make(g, derive_seed(o.seed, static_cast<std::uint64_t>(g), 1));
-      play_game(e, o.shared ? *shared : *own, game_seed(g), player(g), total);
+      Selector& s = o.shared ? *shared : *own;
+      if (o.before_game) o.before_game(s, g);
+      play_game(e, s, game_seed(g), player(g), total);
       if (on_game) on_game(g + 1);
     }
     return total;
@@ -51,6 +53,7 @@ PlayStats evaluate(const MdpEnvConfig& env, const SelectorFactory& make, const E
     // depend on which games a thread played before
     MdpEnv e(env);
     std::unique_ptr<Selector> s = make(g, derive_seed(o.seed, static_cast<std::uint64_t>(g), 1));
+    if (o.before_game) o.before_game(*s, g);
     play_game(e, *s, game_seed(g), player(g), per_game[static_cast<std::size_t>(g)]);
     std::lock_guard<std::mutex> lock(mutex);
     ++finished;

@@ -23,6 +23,8 @@ struct EvalOptions {
   int threads = 2;
   int players = 0;     // scripted opponent: game g meets player g mod players (0: nominal)
   bool shared = false; // one selector for all games, played in order (learning); threads ignored
+  // called before game g with its selector (a learning agent meets a new player)
+  std::function<void(Selector&, int game)> before_game;
 };
 
 // a selector for game g, seeded with `seed`

@@ -16,7 +16,7 @@ Trainer::Trainer(const MdpEnvConfig& env, const AdpConfig& adp, const TrainOptio
   if (options.envs < 1 || options.threads < 1) throw std::invalid_argument("envs and threads must be at least 1");
   if (!(options.round_seconds > 0)) throw std::invalid_argument("round_seconds must be positive");
   agent_ = std::make_unique<AdpAgent>(model_, adp, rewards_of(env), options.seed);
-  for (int k = 0; k < options.envs; ++k) envs_.push_back(std::make_unique<MdpEnv>(env));
+  envs_.resize(static_cast<std::size_t>(options.envs));
   pool_ = std::make_unique<ThreadPool>(std::min(options.threads, options.envs));
 }
 
@@ -59,6 +59,9 @@ void Trainer::play_round() {
   const std::uint64_t round_seed = derive_seed(options_.seed, static_cast<std::uint64_t>(rounds_), 1);
   agent_->reset_planner();
   agent_->reseed(derive_seed(round_seed, 0, 2));
+  // fresh envs: an opponent remembers across episodes (Dynamic, and what
+  // it perceives at a reset), so a round must not depend on earlier ones
+  pool_->run(n, [&](int k) { envs_[static_cast<std::size_t>(k)] = std::make_unique<MdpEnv>(env_config_); });
 
   struct Slot {
     int state = 0;

@@ -6,8 +6,8 @@
 // table depends on the seed and the number of envs, never on thread
 // timing.
 //
-// Rounds. Training proceeds in rounds: in round r every env plays
-// round_seconds of simulated time from fresh episodes seeded by (seed, r,
+// Rounds. Training proceeds in rounds: in round r every env, built afresh,
+// plays round_seconds of simulated time from episodes seeded by (seed, r,
 // env), serving again after each goal; what is in flight when the time is
 // up is dropped. After every round the table can be saved (a checkpoint):
 // counts, recent lists, the round number and the totals, and the planner

@@ -19,10 +19,21 @@ cv::Mat detector_channel(const cv::Mat& frame, DetectorChannel channel) {
   if (channel == DetectorChannel::Gray) {
     cv::cvtColor(bgr, out, cv::COLOR_BGR2GRAY);
   } else {
-    cv::Mat c[3];
+    cv::Mat c[3];  // B, G, R
     cv::split(bgr, c);
-    cv::min(c[0], c[1], out);
-    cv::min(out, c[2], out);
+    if (channel == DetectorChannel::MinRgb) {
+      cv::min(c[1], c[2], out);
+      cv::min(out, c[0], out);
+    } else {
+      // in 16 bits, then saturated to [0, 255]
+      cv::Mat b, g, r, y;
+      c[0].convertTo(b, CV_16S);
+      c[1].convertTo(g, CV_16S);
+      c[2].convertTo(r, CV_16S);
+      cv::Mat rg_min = cv::min(r, g), rg_diff = cv::abs(r - g);
+      y = rg_min - b - rg_diff / 2;
+      y.convertTo(out, CV_8U);
+    }
   }
   return out;
 }

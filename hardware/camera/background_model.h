@@ -12,8 +12,11 @@
 
 namespace kicker {
 
-// the detector's channel of a BGR (or 1-channel) 8-bit frame: grey, or the
-// per-pixel minimum of B, G, R (high for white, low for coloured objects)
+// the detector's channel of a BGR (or 1-channel) 8-bit frame: grey; min_rgb,
+// the per-pixel minimum of B, G, R (high for white, low for coloured
+// objects); or yellow, min(R, G) − B − |R − G| / 2 saturated at 0 (high for
+// a cream or yellow ball; 0 for grey rods, the dark field, red and blue
+// figures)
 cv::Mat detector_channel(const cv::Mat& frame, DetectorChannel channel);
 
 class BackgroundModel {

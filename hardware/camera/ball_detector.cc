@@ -14,11 +14,18 @@ BallDetector::BallDetector(const DetectorConfig& config)
 
 namespace {
 
+// the area of the disc with the same second moments: 4π √det(C) (a uniform
+// disc of radius R gives πR²); a pixel is a unit square (+1/12 per axis)
+double disc_area(double cxx, double cyy, double cxy) {
+  cxx += 1.0 / 12, cyy += 1.0 / 12;
+  return 4 * CV_PI * std::sqrt(std::max(0.0, cxx * cyy - cxy * cxy));
+}
+
 // moments of one component inside its bounding box: binary (shape) and
-// weighted by the difference image (position)
+// weighted by the difference image (position, size)
 BallCandidate measure(const cv::Mat& labels, const cv::Mat& diff, int label, const cv::Rect& box) {
   double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-  double w = 0, wx = 0, wy = 0;
+  double w = 0, wx = 0, wy = 0, wxx = 0, wyy = 0, wxy = 0;
   for (int y = box.y; y < box.y + box.height; ++y) {
     const int* l = labels.ptr<int>(y);
     const std::uint8_t* d = diff.ptr<std::uint8_t>(y);
@@ -30,16 +37,18 @@ BallCandidate measure(const cv::Mat& labels, const cv::Mat& diff, int label, con
       sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
       const double v = d[x];
       w += v, wx += v * dx, wy += v * dy;
+      wxx += v * dx * dx, wyy += v * dy * dy, wxy += v * dx * dy;
     }
   }
   BallCandidate c;
   c.area = n;
   c.mean_contrast = w / n;
-  c.pixel = {box.x + wx / w, box.y + wy / w};
-  // second central moments of the binary blob; a pixel is a unit square
-  // (+1/12 per axis), so that a single pixel has a proper extent
-  const double mx = sx / n, my = sy / n;
-  const double cxx = sxx / n - mx * mx + 1.0 / 12, cyy = syy / n - my * my + 1.0 / 12, cxy = sxy / n - mx * my;
+  const double mx = wx / w, my = wy / w;
+  c.pixel = {box.x + mx, box.y + my};
+  c.disc_area = disc_area(wxx / w - mx * mx, wyy / w - my * my, wxy / w - mx * my);
+  // shape from the binary blob
+  const double bx = sx / n, by = sy / n;
+  const double cxx = sxx / n - bx * bx + 1.0 / 12, cyy = syy / n - by * by + 1.0 / 12, cxy = sxy / n - bx * by;
   const double tr = cxx + cyy, det = cxx * cyy - cxy * cxy;
   const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
   const double l1 = tr / 2 + disc, l2 = std::max(1e-12, tr / 2 - disc);
@@ -74,15 +83,15 @@ std::optional<BallDetection> BallDetector::detect(const cv::Mat& frame) {
     if (area <= 4 * k.max_area) {
       cand = measure(labels_, diff_, i, box);
     } else {
-      cand.area = area;  // too large to be the ball: not measured
+      cand.area = cand.disc_area = area;  // too large to be the ball: not measured
       cand.pixel = {centroids_.at<double>(i, 0), centroids_.at<double>(i, 1)};
     }
     cand.touches_border = box.x == 0 || box.y == 0 || box.x + box.width == c.cols || box.y + box.height == c.rows;
-    cand.accepted = cand.area >= k.min_area && cand.area <= k.max_area && cand.aspect <= k.max_aspect &&
+    cand.accepted = cand.disc_area >= k.min_area && cand.disc_area <= k.max_area && cand.aspect <= k.max_aspect &&
                     cand.fill >= k.min_fill && !(k.reject_border && cand.touches_border);
     if (cand.accepted) {
       const double contrast = std::min(1.0, cand.mean_contrast / k.contrast_full);
-      const double size = std::min(cand.area, k.expected_area) / std::max(cand.area, k.expected_area);
+      const double size = std::min(cand.disc_area, k.expected_area) / std::max(cand.disc_area, k.expected_area);
       const double shape = std::min(1.0, cand.fill) / cand.aspect;
       cand.confidence = contrast * size * shape;
     }
@@ -97,7 +106,7 @@ std::optional<BallDetection> BallDetector::detect(const cv::Mat& frame) {
     if (!best || cand.confidence > best->confidence) best = &cand;
   }
   if (!best) return std::nullopt;
-  return BallDetection{best->pixel, best->confidence, best->area, accepted};
+  return BallDetection{best->pixel, best->confidence, best->disc_area, accepted};
 }
 
 }  // namespace kicker

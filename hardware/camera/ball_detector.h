@@ -1,9 +1,11 @@
 // BallDetector: finds the ball in a frame of the camera under the table
 // (SPEC §9). The ball is where the frame is brighter than the background
 // model by more than a threshold; connected components of that mask are
-// candidates, kept when their size and shape fit a ball (area range,
-// principal-axis aspect, fill of the moment ellipse); the position is the
-// centroid weighted by the difference image (sub-pixel), and each candidate
+// candidates, kept when their size and shape fit a ball (the area of the
+// disc with the blob's contrast-weighted second moments, which does not grow
+// with contrast as the thresholded area does; principal-axis aspect; fill of
+// the moment ellipse); the position is the centroid weighted by the
+// difference image (sub-pixel), and each candidate
 // gets a confidence in [0, 1] = contrast × size × shape. The best candidate
 // above min_confidence is the detection. No MuJoCo, no allocation growth
 // after the first frame of a size.
@@ -22,7 +24,8 @@ namespace kicker {
 
 struct BallCandidate {
   cv::Point2d pixel;        // intensity-weighted centroid (px; pixel centres at integers)
-  double area = 0;          // px²
+  double area = 0;          // px² above the threshold
+  double disc_area = 0;     // px²: 4π √det of the contrast-weighted second moments
   double aspect = 1;        // √(λmax/λmin) of the blob's second moments
   double fill = 1;          // area / (4π √(λmax λmin)): 1 for a disc
   double mean_contrast = 0; // mean difference to the background (grey levels)
@@ -34,7 +37,7 @@ struct BallCandidate {
 struct BallDetection {
   cv::Point2d pixel;        // px
   double confidence = 0;    // [0, 1]
-  double area = 0;          // px²
+  double area = 0;          // px²: disc_area of the candidate
   int candidates = 0;       // accepted candidates in the frame (1 = unambiguous)
 };
 

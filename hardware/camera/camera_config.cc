@@ -43,7 +43,8 @@ DetectorConfig load_detector(const JsonConfig::Node& n) {
   std::string ch = n.string("channel");
   if (ch == "gray") c.channel = DetectorChannel::Gray;
   else if (ch == "min_rgb") c.channel = DetectorChannel::MinRgb;
-  else n.fail("channel", "'" + ch + "' is not one of gray, min_rgb");
+  else if (ch == "yellow") c.channel = DetectorChannel::Yellow;
+  else n.fail("channel", "'" + ch + "' is not one of gray, min_rgb, yellow");
 
   JsonConfig::Node b = n.at("background");
   std::string mode = b.string("mode");

@@ -26,7 +26,7 @@ struct FrameSourceConfig {
   double stall_timeout = 0.2;  // s: no frame for this long = stalled camera
 };
 
-enum class DetectorChannel { Gray, MinRgb };
+enum class DetectorChannel { Gray, MinRgb, Yellow };
 enum class BackgroundMode { Median, Mean, Fixed };
 
 struct DetectorConfig {

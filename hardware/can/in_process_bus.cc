@@ -198,7 +198,8 @@ CanEvent InProcessBus::receive_at(Port& port, double timeout) {
       return e;
     }
     if (s == BusState::BusOff) port.rx_.clear();
-    if (!port.rx_.empty() && port.rx_.front().deliver_at <= now) {
+    // (1 ns of slack: a clock advanced in float steps lands just short)
+    if (!port.rx_.empty() && port.rx_.front().deliver_at <= now + 1e-9) {
       CanEvent e;
       e.kind = CanEvent::Kind::Frame;
       e.frame = port.rx_.front().frame;

@@ -30,6 +30,7 @@ struct SimDetectionStats {
   int misses = 0;            // ball on the field, nothing detected
   int false_detections = 0;  // a detection with no ball, or farther than `wrong_distance` from it
   std::vector<double> errors;  // m, of the correct detections
+  double confidence_sum = 0, area_sum = 0;  // of the correct detections
   double calibration_rms = 0;  // m
 
   double quantile(double q) const {
@@ -38,6 +39,8 @@ struct SimDetectionStats {
     std::sort(e.begin(), e.end());
     return e[static_cast<std::size_t>(q * static_cast<double>(e.size() - 1))];
   }
+  double mean_confidence() const { return confidence_sum / std::max<std::size_t>(1, errors.size()); }
+  double mean_area() const { return area_sum / std::max<std::size_t>(1, errors.size()); }
   double misses_per_1000() const { return 1000.0 * misses / std::max(1, frames_with_ball); }
   double false_per_1000() const { return 1000.0 * false_detections / std::max(1, frames_with_ball + frames_without_ball); }
 };
@@ -72,8 +75,8 @@ inline void debug_frame(const cv::Mat& f, const BallDetector& detector, int k, b
   cv::Point2d tp = cal.to_undistorted_pixel({truth.x, truth.y});
   std::printf("frame %d ball %d truth (%.3f, %.3f) px (%.1f, %.1f)\n", k, ball, truth.x, truth.y, tp.x, tp.y);
   for (const BallCandidate& c : detector.candidates())
-    std::printf("  cand (%.1f, %.1f) area %.0f aspect %.2f fill %.2f contrast %.0f border %d acc %d conf %.2f\n",
-                c.pixel.x, c.pixel.y, c.area, c.aspect, c.fill, c.mean_contrast, c.touches_border, c.accepted,
+    std::printf("  cand (%.1f, %.1f) area %.0f disc %.0f aspect %.2f fill %.2f contrast %.0f border %d acc %d conf %.2f\n",
+                c.pixel.x, c.pixel.y, c.area, c.disc_area, c.aspect, c.fill, c.mean_contrast, c.touches_border, c.accepted,
                 c.confidence);
   cv::imwrite(std::string(dir) + "/frame" + std::to_string(k) + ".png", f);
 }
@@ -90,6 +93,8 @@ inline SimDetectionStats run_sim_detection(int frames, std::uint64_t seed, doubl
   // calibrate on the simulated table, as on the real one
   std::vector<cv::Mat> run = render_calibration_frames(sim, config, config.detector.background.frames);
   for (cv::Mat& f : run) add_pixel_noise(f, pixel_noise, noise_rng);
+  if (const char* dir = std::getenv("KICKER_CAMERA_DEBUG"))
+    for (std::size_t i = 0; i < run.size(); ++i) cv::imwrite(std::string(dir) + "/cal" + std::to_string(i) + ".png", run[i]);
   MatSource calibration_frames(run);
   Calibration cal = calibrate_from_frames(calibration_frames, config);
   SimDetectionStats s;
@@ -140,7 +145,11 @@ inline SimDetectionStats run_sim_detection(int frames, std::uint64_t seed, doubl
     Vec2 p = cal.to_table(d->pixel);
     double e = std::hypot(p.x - truth.x, p.y - truth.y);
     if (e > wrong_distance) ++s.false_detections;
-    else s.errors.push_back(e);
+    else {
+      s.errors.push_back(e);
+      s.confidence_sum += d->confidence;
+      s.area_sum += d->area;
+    }
   }
   return s;
 }

@@ -1,0 +1,124 @@
+// kicker eval: plays N games with a pretrained table (or a baseline
+// selector) against a scripted opponent and prints goals for and against
+// per simulated hour and Table 7.3's time and kicks to score 10.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "progress.h"
+#include "kicker/agents/adp/table_file.h"
+#include "kicker/agents/baselines/decision_tree.h"
+#include "kicker/agents/training/evaluator.h"
+#include "kicker/agents/training/trainer.h"
+#include "kicker/env/world/paths.h"
+
+namespace kicker::cli {
+
+int cmd_eval(int argc, char** argv) {
+  CliArgs args("eval",
+               "Evaluate a table or a baseline: N games (serve to goal or time limit) against a scripted\n"
+               "opponent. A table plays its converged policy without learning unless --learn is given.",
+               {{"table", "FILE", "a table written by kicker train", ""},
+                {"selector", "decision-tree|random|untrained", "a baseline instead of a table", ""},
+                {"opponent", "clear|centered|blocked|dynamic", "the scripted opponent", "blocked"},
+                {"dribble", "combined|single|targetlist", "the Dribble form (a table has its own)", "combined"},
+                {"games", "N", "games to play", "10"},
+                {"players", "K", "game g meets scripted player g mod K (0: the nominal player)", "0"},
+                {"learn", "", "the table goes on learning (one agent, games in order; Dynamic: new_player per game)", ""},
+                {"threads", "K", "threads (independent games)", "2"},
+                {"seconds", "T", "time limit per game (s of play)", ""},
+                {"seed", "S", "random seed", "1"},
+                {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"},
+                {"adp", "FILE", "ADP config for --selector untrained", "configs/adp.json"},
+                {"json", "", "print the results as JSON", ""}});
+  if (!args.parse(argc, argv)) {
+    std::cout << args.help();
+    return 0;
+  }
+  const std::string table_file = args.optional_str("table"), selector = args.optional_str("selector");
+  if (table_file.empty() == selector.empty()) throw UsageError("kicker eval: give either --table FILE or --selector NAME");
+  MdpEnvConfig env = MdpEnvConfig::load(data_path(args.str("config")));
+  env.opponent = args.str("opponent");
+  if (args.has("seconds") && !args.str("seconds").empty()) env.episode_seconds = args.number("seconds");
+  std::optional<DribbleForm> form = dribble_form_from_name(args.str("dribble"));
+  if (!form) throw UsageError("kicker eval: --dribble must be combined, single or targetlist");
+
+  EvalOptions o;
+  o.games = static_cast<int>(args.integer("games"));
+  o.seed = args.seed("seed");
+  o.threads = static_cast<int>(args.integer("threads"));
+  o.players = static_cast<int>(args.integer("players"));
+  o.shared = args.flag("learn");
+  if (o.games < 1) throw UsageError("kicker eval: --games must be at least 1");
+
+  std::optional<TableData> data;
+  if (!table_file.empty()) {
+    data = load_table(table_file);
+    form = data->form;
+  }
+  env.dribble = *form;
+  const MdpModel model(*form);
+
+  // the table's agent, converged once; each game gets a copy (or all one, learning)
+  std::unique_ptr<AdpAgent> trained;
+  std::string what = selector;
+  if (data || selector == "untrained") {
+    AdpConfig config = data ? data->config : AdpConfig::load(data_path(args.str("adp")));
+    trained = std::make_unique<AdpAgent>(model, config, data ? data->rewards : rewards_of(env), o.seed);
+    if (data) {
+      data->apply_to(*trained);
+      env.player = data->player;  // the transient rules saved with the table
+      what = table_file;
+    }
+    trained->iterate_offline();
+    trained->set_learning(o.shared);
+    trained->set_plan_before_choose(o.shared);
+  } else if (selector != "decision-tree" && selector != "random") {
+    throw UsageError("kicker eval: --selector must be decision-tree, random or untrained");
+  }
+  if (o.shared && !trained) throw UsageError("kicker eval: --learn needs --table or --selector untrained");
+  SelectorFactory make = [&](int, std::uint64_t seed) -> std::unique_ptr<Selector> {
+    if (trained) {
+      auto a = std::make_unique<AdpAgent>(*trained);
+      a->reseed(seed);
+      return a;
+    }
+    if (selector == "decision-tree") return std::make_unique<DecisionTreeSelector>(model);
+    return std::make_unique<RandomSelector>(seed);
+  };
+  if (o.shared && o.players > 0)
+    o.before_game = [&](Selector& s, int g) {
+      if (g == 0 || o.players > 1) static_cast<AdpAgent&>(s).new_player();
+    };
+
+  Progress bar("eval vs " + env.opponent, o.games, "games");
+  PlayStats s = evaluate(env, make, o, [&](int done) { bar.update(done); });
+  bar.finish();
+
+  if (args.flag("json")) {
+    nlohmann::json j = s.to_json();
+    j["selector"] = what;
+    j["opponent"] = env.opponent;
+    j["dribble"] = dribble_form_name(*form);
+    j["seed"] = o.seed;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("%s vs %s (%s dribble): %lld games, %.2f simulated hours\n", what.c_str(), env.opponent.c_str(),
+              dribble_form_name(*form), static_cast<long long>(s.games), s.hours());
+  std::printf("  goals %lld for / %lld against: %.1f / %.1f per simulated hour (%lld time limits)\n",
+              static_cast<long long>(s.goals_for), static_cast<long long>(s.goals_against), s.goals_for_per_hour(),
+              s.goals_against_per_hour(), static_cast<long long>(s.truncated));
+  if (s.goals_for > 0)
+    std::printf("  to score 10 (Table 7.3): %.0f s of play, %.0f kicks\n", s.seconds_to_score_10(),
+                s.kicks_to_score_10());
+  else
+    std::printf("  to score 10 (Table 7.3): no goal scored\n");
+  std::printf("  %lld decisions, %lld kicks, %lld transitions\n", static_cast<long long>(s.decisions),
+              static_cast<long long>(s.kicks), static_cast<long long>(s.total_transitions()));
+  return 0;
+}
+
+}  // namespace kicker::cli

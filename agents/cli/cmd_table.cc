@@ -1,0 +1,132 @@
+// kicker table show T: a table's provenance, counts per module, how much is
+// well learned, and the policy and utilities by state name.
+// kicker iterate --table T: policy iteration offline to convergence
+// ("Iterate Offline", thesis §6.3.5), with iterations and time.
+#include <cstdio>
+#include <iostream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "kicker/agents/adp/table_file.h"
+
+namespace kicker::cli {
+namespace {
+
+struct Loaded {
+  TableData data;
+  MdpModel model;
+  AdpAgent agent;
+  explicit Loaded(const std::string& file)
+      : data(load_table(file)), model(data.form), agent(model, data.config, data.rewards, 1) {
+    data.apply_to(agent);
+  }
+};
+
+// rows of a module, and how many have reached its well-learned threshold
+std::pair<int, int> well_learned(const AdpAgent& a, Module m) {
+  int rows = 0, learned = 0;
+  for (int r = 0; r < a.table().num_rows(); ++r) {
+    if (a.table().row_module(r) != m) continue;
+    ++rows;
+    learned += a.table().row_total(r) >= a.config().threshold(m);
+  }
+  return {rows, learned};
+}
+
+nlohmann::json modules_json(const AdpAgent& a) {
+  nlohmann::json j;
+  for (int i = 0; i < kNumModules; ++i) {
+    Module m = static_cast<Module>(i);
+    auto [rows, learned] = well_learned(a, m);
+    j[module_name(m)] = {{"transitions", a.table().module_total(m)},
+                         {"state_action_pairs", rows},
+                         {"well_learned", learned},
+                         {"threshold", a.config().threshold(m)}};
+  }
+  return j;
+}
+
+}  // namespace
+
+int cmd_table(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[0]) != "show") {
+    std::cout << "usage: kicker table show FILE [--json]\n\nPrint a table's provenance, counts per module, the\n"
+                 "well-learned state-action pairs and the converged policy and utilities by state name.\n";
+    return argc >= 1 && (std::string(argv[0]) == "--help" || std::string(argv[0]) == "-h") ? 0 : 2;
+  }
+  const std::string file = argv[1];
+  CliArgs args("table show", "Print a table.", {{"json", "", "print as JSON", ""}});
+  if (!args.parse(argc - 2, argv + 2)) {
+    std::cout << args.help();
+    return 0;
+  }
+  Loaded t(file);
+  SolveStats st = t.agent.iterate_offline();
+  if (args.flag("json")) {
+    nlohmann::json j = {{"table", file}, {"dribble", dribble_form_name(t.data.form)}, {"info", t.data.info},
+                        {"config", t.data.config.to_json()}, {"modules", modules_json(t.agent)}};
+    for (MdpState s : all_states()) {
+      auto a = t.agent.policy(s);
+      j["policy"][std::string(state_name(s))] = {{"action", a ? std::string(t.model.action_name(*a)) : "-"},
+                                                 {"utility", t.agent.utility(s)}};
+    }
+    j["iteration"] = {{"steps", st.iterations}, {"sweeps", st.sweeps}, {"seconds", st.seconds}};
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("%s: %s dribble, %s weighting, gamma %.3f\n", file.c_str(), dribble_form_name(t.data.form),
+              weighting_name(t.data.config.weighting), t.data.config.gamma);
+  for (const auto& [k, v] : t.data.info) std::printf("  %-32s %s\n", k.c_str(), v.c_str());
+  std::printf("\n  module            transitions  pairs  well learned (N_e)\n");
+  for (int i = 0; i < kNumModules; ++i) {
+    Module m = static_cast<Module>(i);
+    auto [rows, learned] = well_learned(t.agent, m);
+    std::printf("  %-16s %12lld %6d  %6d (%d)\n", module_name(m), static_cast<long long>(t.agent.table().module_total(m)),
+                rows, learned, t.agent.config().threshold(m));
+  }
+  std::printf("\n  policy (converged: %d steps, %lld sweeps, %.3f ms)\n", st.iterations,
+              static_cast<long long>(st.sweeps), st.seconds * 1e3);
+  std::printf("  %-30s %-52s %9s\n", "state", "action", "utility");
+  for (MdpState s : all_states()) {
+    auto a = t.agent.policy(s);
+    std::printf("  %-30s %-52s %9.4f\n", std::string(state_name(s)).c_str(),
+                a ? std::string(t.model.action_name(*a)).c_str() : "-", t.agent.utility(s));
+  }
+  return 0;
+}
+
+int cmd_iterate(int argc, char** argv) {
+  CliArgs args("iterate",
+               "Iterate Offline (thesis §6.3.5): policy iteration on a table to convergence; prints the\n"
+               "improvement steps, evaluation sweeps and time. --save writes the policy into the table.",
+               {{"table", "FILE", "the table", ""},
+                {"save", "", "write the table back (atomically) with the converged policy", ""},
+                {"json", "", "print as JSON", ""}});
+  if (!args.parse(argc, argv)) {
+    std::cout << args.help();
+    return 0;
+  }
+  const std::string file = args.str("table");
+  if (file.empty()) throw UsageError("kicker iterate: --table FILE is required");
+  Loaded t(file);
+  SolveStats st = t.agent.iterate_offline();
+  if (args.flag("save")) save_table(file, t.data, &t.agent);
+  if (args.flag("json")) {
+    std::cout << nlohmann::json{{"table", file},
+                                {"steps", st.iterations},
+                                {"sweeps", st.sweeps},
+                                {"seconds", st.seconds},
+                                {"converged", st.converged},
+                                {"nonzeros", t.agent.normalized().nonzeros()}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::printf("%s: policy iteration %s in %d improvement steps, %lld evaluation sweeps, %.3f ms (%lld nonzero transitions)\n",
+                file.c_str(), st.converged ? "converged" : "stopped at the iteration limit", st.iterations,
+                static_cast<long long>(st.sweeps), st.seconds * 1e3,
+                static_cast<long long>(t.agent.normalized().nonzeros()));
+  }
+  return 0;
+}
+
+}  // namespace kicker::cli
