@@ -15,3 +15,8 @@ target_link_libraries(bench_action_cycle PRIVATE kicker::env benchmark::benchmar
 add_executable(bench_mdp_env bench_mdp_env.cc)
 target_compile_options(bench_mdp_env PRIVATE ${KICKER_WARNINGS})
 target_link_libraries(bench_mdp_env PRIVATE kicker::env)
+
+#   build/benchmarks/bench_policy_iteration (a few seconds; thesis Table 7.2 beside this machine)
+add_executable(bench_policy_iteration bench_policy_iteration.cc)
+target_compile_options(bench_policy_iteration PRIVATE ${KICKER_WARNINGS})
+target_link_libraries(bench_policy_iteration PRIVATE kicker_adp benchmark::benchmark)

@@ -41,6 +41,9 @@ AdpConfig AdpConfig::read(const JsonConfig::Node& n) {
     d.fail("kick_recent_mass", "the three shares sum to more than 1");
   c.dynamic.curiosity_kicks = d.integer("curiosity_kicks", 1, kNumKickActions);
   JsonConfig::Node p = n.at("planner");
+  std::string evaluation = p.string("evaluation");
+  if (evaluation != "exact" && evaluation != "sweeps") p.fail("evaluation", "'" + evaluation + "' is not exact or sweeps");
+  c.planner.exact_evaluation = evaluation == "exact";
   c.planner.tolerance = p.positive("tolerance");
   c.planner.max_sweeps = p.integer("max_sweeps", 1, 100000000);
   c.planner.max_iterations = p.integer("max_iterations", 1, 1000000);
@@ -67,7 +70,8 @@ nlohmann::json AdpConfig::to_json() const {
             {"kick_recent_mass", dynamic.kick_recent_mass},
             {"curiosity_kicks", dynamic.curiosity_kicks}}},
           {"planner",
-           {{"tolerance", planner.tolerance},
+           {{"evaluation", planner.exact_evaluation ? "exact" : "sweeps"},
+            {"tolerance", planner.tolerance},
             {"max_sweeps", planner.max_sweeps},
             {"max_iterations", planner.max_iterations}}},
           {"epsilon", epsilon}};

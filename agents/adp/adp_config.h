@@ -33,7 +33,8 @@ struct AdpConfig {
     int curiosity_kicks = 4;             // kick actions tried on a stranger, in Blocked-utility order
   } dynamic;
   struct Planner {
-    double tolerance = 1e-9;  // evaluation converged: largest utility change below this
+    bool exact_evaluation = true;  // "exact": LU of the policy's system; "sweeps": Gauss–Seidel
+    double tolerance = 1e-9;  // sweeps converged: largest utility change below this
     int max_sweeps = 2000;    // per evaluation
     int max_iterations = 200; // evaluation + improvement rounds per solve
   } planner;

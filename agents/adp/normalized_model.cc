@@ -24,6 +24,88 @@ NormalizedModel::NormalizedModel(const TransitionTable& table) {
   }
   col_.assign(slots, 0);
   p_.assign(slots, 0.0);
+  run_count_.assign(rows, 0);
+  run_col_.assign(slots, 0);
+  run_len_.assign(slots, 0);
+  run_val_.assign(slots, 0.0f);
+}
+
+// a gap of at most this many zero entries between consecutive ids is
+// bridged by a run
+constexpr int kBridge = 3;
+
+// runs from the row's sparse entries: consecutive ids, bridging short gaps
+// of ids that are themselves possible next states (`pattern`, sorted), so
+// a row never needs more value slots than it has possible next states
+void NormalizedModel::build_runs(int row, std::span<const MdpState> pattern) {
+  const int f = first_[row], n = nnz_[row];
+  int runs = 0, v = f;  // v: the next value slot
+  std::size_t e = 0;    // position in the pattern
+  int end = -1;         // one past the current run's last id
+  for (int k = 0; k < n; ++k) {
+    const int c = col_[f + k];
+    std::size_t pe = e;
+    while (pattern[pe].id != c) ++pe;
+    const bool extend = runs > 0 && c - end <= kBridge && static_cast<int>(pe - e) == c - end;
+    if (extend) {
+      for (int z = end; z < c; ++z) run_val_[v++] = 0.0f;  // the bridged gap
+      ++run_len_[f + runs - 1];
+      run_len_[f + runs - 1] += c - end;
+    } else {
+      run_col_[f + runs] = c;
+      run_len_[f + runs] = 1;
+      ++runs;
+    }
+    run_val_[v++] = static_cast<float>(p_[f + k]);
+    end = c + 1;
+    e = pe + 1;
+  }
+  run_count_[row] = runs;
+}
+
+// Σ val·x over one run: eight independent lanes, which the compiler turns
+// into vector instructions (in expect(): AVX2 where the CPU has it, chosen
+// at run time)
+[[gnu::always_inline]] inline double run_dot(const float* val, const double* x, int len) {
+  double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int i = 0;
+  for (; i + 8 <= len; i += 8)
+    for (int j = 0; j < 8; ++j) acc[j] += static_cast<double>(val[i + j]) * x[i + j];
+  double sum = ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7]));
+  for (; i < len; ++i) sum += static_cast<double>(val[i]) * x[i];
+  return sum;
+}
+
+[[gnu::always_inline]] inline double NormalizedModel::row_dot(int row, const double* u) const {
+  const int f = first_[row], runs = run_count_[row];
+  const float* val = run_val_.data() + f;
+  double sum = 0;
+  for (int r = 0; r < runs; ++r) {
+    const int len = run_len_[f + r];
+    sum += run_dot(val, u + run_col_[f + r], len);
+    val += len;
+  }
+  return sum;
+}
+
+__attribute__((target_clones("avx2", "default"))) double NormalizedModel::expect(int row, const double* u) const {
+  return row_dot(row, u);
+}
+
+__attribute__((target_clones("avx2", "default"))) void NormalizedModel::expect_rows(int first, int last, const double* u,
+                                                                                     double* q) const {
+  for (int row = first; row < last; ++row) q[row - first] = row_dot(row, u);
+}
+
+void NormalizedModel::scatter(int row, double gamma, double* dense) const {
+  // from the runs: the same single-precision T as expect()
+  const int f = first_[row], runs = run_count_[row];
+  const float* val = run_val_.data() + f;
+  for (int r = 0; r < runs; ++r) {
+    const int len = run_len_[f + r], c = run_col_[f + r];
+    for (int i = 0; i < len; ++i) dense[c + i] += gamma * static_cast<double>(val[i]);
+    val += len;
+  }
 }
 
 void NormalizedModel::set_optimistic(const TransitionTable& table, int row) {
@@ -41,20 +123,21 @@ void NormalizedModel::set_optimistic(const TransitionTable& table, int row) {
         col_[f + static_cast<int>(k)] = targets[k].id;
         p_[f + static_cast<int>(k)] = 1.0 / static_cast<double>(targets.size());
       }
-      return;
+      break;
     }
     case Module::KickImmediately:
     case Module::DribbleKick:
       nnz_[row] = 1;
       col_[f] = kOpponentGoal.id;
       p_[f] = 1.0;
-      return;
+      break;
     case Module::Opponent:
       nnz_[row] = 1;
       col_[f] = opponent_optimistic_next(table.row_state(row)).id;
       p_[f] = 1.0;
-      return;
+      break;
   }
+  build_runs(row, model.row_end_states(row));
 }
 
 void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& config, int row) {
@@ -96,6 +179,7 @@ void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& 
     ++k;
   }
   nnz_[row] = k;
+  build_runs(row, ends);
 }
 
 void NormalizedModel::update_dirty(const TransitionTable& table, const AdpConfig& config) {

@@ -23,9 +23,17 @@
 // each of the last ten Opponent transitions (30% for ten; fewer recent
 // transitions take proportionally less). Dribble rows are never weighted.
 //
-// Storage. A compact sparse matrix: every row owns the slots of its
-// possible next states (as in TransitionTable) and uses the first nnz of
-// them, so a row is renormalized in place without touching the others.
+// Storage. A compact sparse matrix in runs: every row owns the slots of its
+// possible next states (as in TransitionTable) and fills the first of them,
+// so a row is renormalized in place without touching the others. The
+// nonzeros of a row are kept as runs of consecutive state ids (a run may
+// carry a few zeros to bridge a short gap): the next states of a row are
+// mostly whole sets with consecutive ids (a rod's DribbleStart states, the
+// KickEnd sets), so Σ T U is a few dense dot products over contiguous
+// utilities, which vectorize. The planner's T is these run values, in
+// single precision (half the memory traffic of the improvement step, which
+// streams every nonzero), summed in double; next_states()/probabilities()
+// give the double-precision values they were rounded from.
 #pragma once
 
 #include <cstdint>
@@ -47,25 +55,36 @@ class NormalizedModel {
   void update_row(const TransitionTable& table, const AdpConfig& config, int row);
 
   int num_rows() const { return static_cast<int>(nnz_.size()); }
-  // the row's nonzero next states and their probabilities (sum 1)
+  // the row's nonzero next states and their probabilities (sum 1), in state order
   std::span<const int> next_states(int row) const { return {col_.data() + first_[row], static_cast<std::size_t>(nnz_[row])}; }
   std::span<const double> probabilities(int row) const { return {p_.data() + first_[row], static_cast<std::size_t>(nnz_[row])}; }
   // below its threshold: the optimistic assumption stands in for the counts
   bool optimistic(int row) const { return optimistic_[row] != 0; }
   std::int64_t nonzeros() const;
-  // raw arrays for the solver's inner loops
-  const int* first() const { return first_.data(); }
-  const int* nnz() const { return nnz_.data(); }
-  const int* cols() const { return col_.data(); }
-  const double* probs() const { return p_.data(); }
+  std::int64_t nnz(int row) const { return nnz_[row]; }
+
+  // Σ_s' T(row, s') u[s'] (u: num_states), with the single-precision T
+  double expect(int row, const double* u) const;
+  // expect() for rows [first, last) into q (last − first)
+  void expect_rows(int first, int last, const double* u, double* q) const;
+  // adds γ T(row, ·) into a dense row of num_states (the exact evaluation)
+  void scatter(int row, double gamma, double* dense) const;
 
  private:
   void set_optimistic(const TransitionTable& table, int row);
+
+  void build_runs(int row, std::span<const MdpState> pattern);
+  double row_dot(int row, const double* u) const;
 
   std::vector<int> first_, nnz_;      // num_rows
   std::vector<int> col_;              // next-state ids, by row slots
   std::vector<double> p_;             // probabilities, by row slots
   std::vector<std::uint8_t> optimistic_;
+  // runs: row r has run_count_[r] runs from slot first_[r]; run k covers
+  // states run_col_[..] .. + run_len_[..] with values at run_val_[..]
+  std::vector<int> run_count_;        // num_rows
+  std::vector<int> run_col_, run_len_;  // by row slots (a row has at most as many runs as slots)
+  std::vector<float> run_val_;        // by row slots: the run values, zeros included
 };
 
 // the optimistic next state of an Opponent start state (see above)

@@ -11,8 +11,14 @@ PolicyIteration::PolicyIteration(const TransitionTable& table, double gamma, Rew
   state_rows_.resize(static_cast<std::size_t>(n) + 1);
   for (int s = 0; s < n; ++s) state_rows_[s] = table.first_row(MdpState{s});
   state_rows_[n] = table.num_rows();
+  int most = 0;
+  for (int s = 0; s < n; ++s) most = std::max(most, state_rows_[s + 1] - state_rows_[s]);
+  q_.resize(static_cast<std::size_t>(most));
   reward_.resize(n);
   u_.resize(n);
+  a_.resize(n, n);
+  b_.resize(n);
+  dense_.resize(n);
   policy_.assign(n, -1);
   for (MdpState s : all_states()) {
     reward_[s.id] = rewards.of(s);
@@ -22,13 +28,22 @@ PolicyIteration::PolicyIteration(const TransitionTable& table, double gamma, Rew
   }
 }
 
-double PolicyIteration::q(const NormalizedModel& t, int row) const {
-  const int f = t.first()[row], n = t.nnz()[row];
-  const int* c = t.cols() + f;
-  const double* p = t.probs() + f;
-  double sum = 0;
-  for (int k = 0; k < n; ++k) sum += p[k] * u_[c[k]];
-  return sum;
+double PolicyIteration::q(const NormalizedModel& t, int row) const { return t.expect(row, u_.data()); }
+
+void PolicyIteration::evaluate_exact(const NormalizedModel& t) {
+  // (I − γ T_π) U = R, terminal rows U = R
+  const int n = static_cast<int>(u_.size());
+  a_.setIdentity(n, n);
+  for (int s = 0; s < n; ++s) {
+    b_[s] = reward_[s];
+    if (policy_[s] < 0) continue;
+    dense_.setZero(n);
+    t.scatter(policy_[s], gamma_, dense_.data());
+    a_.row(s) -= dense_.transpose();
+  }
+  lu_.compute(a_);
+  Eigen::Map<Eigen::VectorXd>(u_.data(), n) = lu_.solve(b_);
+  ++total_exact_;
 }
 
 double PolicyIteration::evaluate_sweep(const NormalizedModel& t) {
@@ -49,18 +64,20 @@ bool PolicyIteration::improve(const NormalizedModel& t, const std::vector<std::u
   bool changed = false;
   const int n = static_cast<int>(u_.size());
   for (int s = 0; s < n; ++s) {
-    int current = policy_[s];
+    const int current = policy_[s];
     if (current < 0) continue;
     const int first = state_rows_[s], last = state_rows_[s + 1];
+    double* q = q_.data();
+    t.expect_rows(first, last, u_.data(), q);
+    // keep the current action unless another is better by more than 1e-12
     const bool current_ok = !allowed || (*allowed)[current];
     int best = current_ok ? current : -1;
-    double best_q = current_ok ? q(t, current) : -std::numeric_limits<double>::infinity();
+    double best_q = current_ok ? q[current - first] : 0;
     for (int row = first; row < last; ++row) {
       if (row == current || (allowed && !(*allowed)[row])) continue;
-      double v = q(t, row);
-      if (v > best_q + 1e-12 || best < 0) {
+      if (best < 0 || q[row - first] > best_q + 1e-12) {
         best = row;
-        best_q = v;
+        best_q = q[row - first];
       }
     }
     if (best >= 0 && best != current) {
@@ -80,6 +97,13 @@ bool PolicyIteration::plan(const NormalizedModel& t, const PlanBudget& budget, c
   };
   while (!converged_) {
     if (out_of_budget()) return false;
+    if (!evaluated_ && p.exact_evaluation) {
+      // evaluation: the linear system, solved exactly
+      evaluate_exact(t);
+      ++work;
+      evaluated_ = true;
+      continue;
+    }
     if (!evaluated_) {
       // evaluation: sweeps until the utilities settle (or the cap)
       int sweeps = 0;
@@ -118,11 +142,12 @@ bool PolicyIteration::plan(const NormalizedModel& t, const PlanBudget& budget, c
 SolveStats PolicyIteration::solve(const NormalizedModel& t, const AdpConfig::Planner& p,
                                   const std::vector<std::uint8_t>* allowed) {
   auto start = std::chrono::steady_clock::now();
-  const std::int64_t sweeps0 = total_sweeps_, improvements0 = total_improvements_;
+  const std::int64_t sweeps0 = total_sweeps_, improvements0 = total_improvements_, exact0 = total_exact_;
   plan(t, PlanBudget::unlimited(), p, allowed);
   SolveStats st;
   st.iterations = static_cast<int>(total_improvements_ - improvements0);
   st.sweeps = total_sweeps_ - sweeps0;
+  st.exact = total_exact_ - exact0;
   st.converged = converged_ && !capped_;
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return st;

@@ -2,9 +2,10 @@
 //   U(s) = R(s) + γ Σ_s' T(s, π(s), s') U(s')         evaluation
 //   π(s) = argmax_a Σ_s' T(s, a, s') U(s')             improvement
 // with R(s) the reward of entering s (+1 OpponentGoal, −1 OwnGoal, the step
-// reward otherwise) and goal states terminal (U = R). Evaluation is by
-// in-place (Gauss–Seidel) sweeps until the largest change is below the
-// tolerance; improvement keeps the current action unless another is better
+// reward otherwise) and goal states terminal (U = R). Evaluation solves the
+// policy's linear system exactly (the planner's default: 149 states make a
+// small dense LU), or runs in-place (Gauss–Seidel) sweeps until the largest
+// change is below the tolerance; improvement keeps the current action unless another is better
 // by more than 1e-12, so ties never make the policy oscillate, and breaks
 // ties among new actions by the lowest action id: results are reproducible.
 //
@@ -19,6 +20,8 @@
 #include <limits>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "kicker/agents/adp/adp_config.h"
 #include "kicker/agents/adp/normalized_model.h"
@@ -40,6 +43,7 @@ struct PlanBudget {
 struct SolveStats {
   int iterations = 0;           // improvement steps
   std::int64_t sweeps = 0;      // evaluation sweeps
+  std::int64_t exact = 0;       // exact evaluations
   bool converged = false;
   double seconds = 0;           // wall time
 };
@@ -57,6 +61,8 @@ class PolicyIteration {
   // ---- the two steps
   // one evaluation sweep under the current policy; the largest |ΔU|
   double evaluate_sweep(const NormalizedModel& t);
+  // the policy's utilities exactly: (I − γ T_π) U = R by LU (149 × 149)
+  void evaluate_exact(const NormalizedModel& t);
   // one improvement step over every row; true when the policy changed.
   // allowed (num_rows, optional): rows the improvement may choose
   bool improve(const NormalizedModel& t, const std::vector<std::uint8_t>* allowed = nullptr);
@@ -90,9 +96,13 @@ class PolicyIteration {
   std::vector<double> reward_;  // num_states
   std::vector<double> u_;       // num_states
   std::vector<int> policy_;     // row per state, -1 for terminal
+  std::vector<double> q_;       // scratch: the Q of one state's rows
   bool evaluated_ = false, converged_ = false, capped_ = false;
   int iterations_since_change_ = 0;
-  std::int64_t total_sweeps_ = 0, total_improvements_ = 0;
+  std::int64_t total_sweeps_ = 0, total_improvements_ = 0, total_exact_ = 0;
+  Eigen::MatrixXd a_;  // num_states²: I − γ T_π
+  Eigen::VectorXd b_, dense_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 
 }  // namespace kicker

@@ -7,8 +7,7 @@
 // the moment ellipse); the position is the centroid weighted by the
 // difference image (sub-pixel), and each candidate
 // gets a confidence in [0, 1] = contrast × size × shape. The best candidate
-// above min_confidence is the detection. No MuJoCo, no allocation growth
-// after the first frame of a size.
+// above min_confidence is the detection. No MuJoCo.
 #pragma once
 
 #include <optional>

@@ -1,5 +1,6 @@
 #include "kicker/hardware/camera/calibrate.h"
 
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <memory>

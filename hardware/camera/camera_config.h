@@ -30,20 +30,22 @@ enum class DetectorChannel { Gray, MinRgb, Yellow };
 enum class BackgroundMode { Median, Mean, Fixed };
 
 struct DetectorConfig {
-  DetectorChannel channel = DetectorChannel::MinRgb;
+  DetectorChannel channel = DetectorChannel::Yellow;
   struct Background {
     BackgroundMode mode = BackgroundMode::Median;
     int frames = 9;              // learning frames (median, mean)
     std::filesystem::path file;  // the image of the empty table (fixed)
   } background;
   int blur = 3;                  // Gaussian kernel on the difference image (0 = none; odd)
-  double threshold = 30;         // grey levels above the background
-  double min_area = 25, max_area = 260;  // px²
-  double expected_area = 87;     // px²: a ball seen whole
+  double threshold = 8;          // levels of the channel above the background
+  // px²: the area of the disc with the blob's contrast-weighted second
+  // moments (BallCandidate::disc_area)
+  double min_area = 30, max_area = 220;
+  double expected_area = 75;     // px²: a ball seen whole
   double max_aspect = 1.8;       // principal-axis ratio
   double min_fill = 0.6;         // area / area of the moment ellipse
-  double contrast_full = 100;    // mean difference for full contrast confidence
-  double min_confidence = 0.25;  // weaker candidates are not reported
+  double contrast_full = 30;     // mean difference for full contrast confidence
+  double min_confidence = 0.15;  // weaker candidates are not reported
   bool reject_border = true;     // blobs touching the image border (biased centroid)
 };
 

@@ -105,12 +105,13 @@ void DriveMaster::build_configuration(Axis& a) const {
   }
 }
 
-void DriveMaster::send(const CanFrame& f, double now) {
+bool DriveMaster::send(const CanFrame& f, double now) {
   // a frame that cannot be queued within a quarter cycle is late anyway
   SendStatus s = bus_.send(f, now + config_.sync_period * 0.25);
   ++stats_.frames_sent;
   if (s != SendStatus::Sent) ++stats_.send_failures;
   if (s == SendStatus::BusOff) bus_state_ = BusState::BusOff;
+  return s == SendStatus::Sent;
 }
 
 void DriveMaster::start() {
@@ -266,8 +267,8 @@ void DriveMaster::poll() {
   if (phase_ == Phase::Idle) return;
   advance_boot(now);
   // the master's heartbeat (consumed by every drive)
-  if (now >= next_heartbeat_) {
-    send(heartbeat_frame(config_.master_node_id, NmtState::Operational), now);
+  // (one that could not be sent, e.g. while bus-off, is retried at once)
+  if (now >= next_heartbeat_ && send(heartbeat_frame(config_.master_node_id, NmtState::Operational), now)) {
     next_heartbeat_ += config_.master_heartbeat_period;
     if (next_heartbeat_ <= now) next_heartbeat_ = now + config_.master_heartbeat_period;
   }

@@ -153,7 +153,7 @@ class DriveMaster {
   void fail(const std::string& why);
   void update_feedback(Axis& a);
   void command(Axis& a, const AxisSetpoint& sp);
-  void send(const CanFrame& f, double now);
+  bool send(const CanFrame& f, double now);  // true when queued
 
   DrivesConfig config_;
   CanTransport& bus_;

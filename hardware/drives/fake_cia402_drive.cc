@@ -38,6 +38,7 @@ FakeCia402Drive::Params FakeCia402Drive::params_for(const AxisConfig& a, double 
   p.accel_per_amp = a.force_per_amp / inertia * a.counts_per_unit;
   p.motor_max_speed = 1.5 * a.max_speed * a.counts_per_unit;
   p.start_position = a.offset_counts;
+  p.peak_current_permille = static_cast<std::uint16_t>(std::min(65535.0, std::floor(a.peak_current / a.rated_current * 1000.0)));
   return p;
 }
 
@@ -85,7 +86,8 @@ void FakeCia402Drive::build_dictionary() {
   od_.add(od::kModesOfOperationDisplay, 8, false, true, true);
   od_.add(od::kPositionActual, static_cast<std::uint32_t>(params_.start_position), false, true, true);
   od_.add(od::kVelocityActual, 0, false, true, true);
-  od_.add(od::kMaxCurrent, 1000, true, true, false, 0, 65535);
+  od_.add(od::kMaxCurrent, std::min<std::uint32_t>(1000, params_.peak_current_permille), true, true, false, 0,
+          params_.peak_current_permille);
   od_.add(od::kMotorRatedCurrent, 1000, true, false, false, 1, kI32Max);
   od_.add(od::kCurrentActual, 0, false, true, true);
   od_.add(od::kTargetPosition, static_cast<std::uint32_t>(params_.start_position), true, true, true);
@@ -137,8 +139,8 @@ void FakeCia402Drive::poll() {
     if (e.kind == CanEvent::Kind::None) break;
     if (e.kind == CanEvent::Kind::Frame) handle(e.frame);
   }
-  move_to(now);
   watch_master(now);
+  move_to(now);
   produce_heartbeat(now);
 }
 

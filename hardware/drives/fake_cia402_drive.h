@@ -32,6 +32,9 @@ class FakeCia402Drive {
     double accel_per_amp = 1e6;
     double motor_max_speed = std::numeric_limits<double>::infinity();  // counts/s
     std::int32_t start_position = 0;  // counts at power-on
+    // the highest max current (0x6073, ‰ of rated) the power stage accepts:
+    // its peak current; SDO writes above it are aborted (value range)
+    std::uint16_t peak_current_permille = 65535;
     double step = 0.001;              // s, motion integration step
   };
   // the emulation of a configured axis moving a load of `inertia` (kg for a

@@ -30,6 +30,11 @@ void ObjectDictionary::add(const ObjectId& id, std::uint32_t initial, bool writa
 
 bool ObjectDictionary::has(std::uint16_t index, std::uint8_t sub) const { return find(index, sub) != nullptr; }
 
+bool ObjectDictionary::has_index(std::uint16_t index) const {
+  auto it = entries_.lower_bound(key(index, 0));
+  return it != entries_.end() && (it->first >> 8) == index;
+}
+
 const ObjectDictionary::Entry* ObjectDictionary::find(std::uint16_t index, std::uint8_t sub) const {
   auto it = entries_.find(key(index, sub));
   return it == entries_.end() ? nullptr : &it->second;
@@ -56,7 +61,7 @@ void ObjectDictionary::set(const ObjectId& id, std::uint32_t raw) {
 std::uint32_t ObjectDictionary::read(std::uint16_t index, std::uint8_t sub, std::uint32_t& value,
                                      std::uint8_t& size) const {
   const Entry* e = find(index, sub);
-  if (!e) return has(index, 0) ? kSdoAbortNoSubindex : kSdoAbortNoObject;
+  if (!e) return has_index(index) ? kSdoAbortNoSubindex : kSdoAbortNoObject;
   value = e->value;
   size = e->size;
   return 0;
@@ -64,7 +69,7 @@ std::uint32_t ObjectDictionary::read(std::uint16_t index, std::uint8_t sub, std:
 
 std::uint32_t ObjectDictionary::write(std::uint16_t index, std::uint8_t sub, std::uint32_t value, std::uint8_t size) {
   auto it = entries_.find(key(index, sub));
-  if (it == entries_.end()) return has(index, 0) ? kSdoAbortNoSubindex : kSdoAbortNoObject;
+  if (it == entries_.end()) return has_index(index) ? kSdoAbortNoSubindex : kSdoAbortNoObject;
   Entry& e = it->second;
   if (!e.writable) return kSdoAbortReadOnly;
   if (size != 0 && size != e.size) return kSdoAbortLength;

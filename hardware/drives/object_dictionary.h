@@ -32,6 +32,7 @@ class ObjectDictionary {
            std::int64_t max = std::numeric_limits<std::int64_t>::max());
 
   bool has(std::uint16_t index, std::uint8_t sub) const;
+  bool has_index(std::uint16_t index) const;  // any sub-index
   const Entry* find(std::uint16_t index, std::uint8_t sub) const;
   // the value, sign-extended for signed entries (nullopt when absent)
   std::optional<std::int64_t> get(std::uint16_t index, std::uint8_t sub) const;

@@ -21,6 +21,10 @@ MotionState trapezoid_step(MotionState s, double target, double max_speed, doubl
   }
   const double wanted = (d >= 0 ? 1.0 : -1.0) * std::min({max_speed, braking, std::abs(d) / dt});
   const double v = s.velocity + std::clamp(wanted - s.velocity, -dv_max, dv_max);
+  // the last step of a move: a speed that would carry past the target but
+  // could stop within one step lands on it (its change of speed exceeds
+  // max_accel·dt by at most 1/8)
+  if (std::abs(v) * dt > std::abs(d) && v * d > 0 && std::abs(v) <= dv_max) return {target, d / dt};
   return {s.position + v * dt, v};
 }
 

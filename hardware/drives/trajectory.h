@@ -12,8 +12,9 @@ struct MotionState {
 };
 
 // advances `s` by dt towards `target`, never faster than max_speed, never
-// changing speed by more than max_accel·dt, and braking so as to stop at the
-// target (within one step's rounding)
+// changing speed by more than max_accel·dt (by up to 1/8 more in the step
+// that lands on the target), and braking so as to stop at the target
+// without overshoot
 MotionState trapezoid_step(MotionState s, double target, double max_speed, double max_accel, double dt);
 
 }  // namespace kicker

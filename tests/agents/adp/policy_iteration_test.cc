@@ -1,6 +1,9 @@
 // PolicyIteration against small MDPs solved by hand (thesis Fig. 4.3,
 // Eq. 4.2), on the StarKick model with γ = 0.95 and step reward −0.001.
+// The planner keeps T in single precision: values agree to 1e-6.
 #include "kicker/agents/adp/policy_iteration.h"
+
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -12,7 +15,7 @@ namespace {
 using test::A;
 using test::S;
 
-constexpr double g = 0.95, r = -0.001;
+constexpr double g = 0.95, step = -0.001;
 
 struct Fixture {
   MdpModel model{DribbleForm::Combined};
@@ -48,13 +51,13 @@ TEST(PolicyIteration, UntrainedTableIsSolvedByHand) {
   SolveStats st = f.solve();
   EXPECT_TRUE(st.converged);
   // every kick optimistic: a kick start state is one step from the goal
-  const double kick = r + g * 1.0;
+  const double kick = step + g * 1.0;
   EXPECT_NEAR(f.pi.utility(S("StillAttackerMiddle")), kick, 1e-8);
   EXPECT_NEAR(f.pi.utility(S("RollingDefenderLeft0")), kick, 1e-8);
   // a dribble reaches its kick start state for sure: two steps
-  EXPECT_NEAR(f.pi.utility(S("DefenderLeft1NegativeLock")), r + g * kick, 1e-8);
+  EXPECT_NEAR(f.pi.utility(S("DefenderLeft1NegativeLock")), step + g * kick, 1e-8);
   // the opponent's rods pass on and its attacker scores
-  const double att = r + g * -1.0, mid = r + g * att, def = r + g * mid;
+  const double att = step + g * -1.0, mid = step + g * att, def = step + g * mid;
   EXPECT_NEAR(f.pi.utility(S("OpponentAttacker")), att, 1e-8);
   EXPECT_NEAR(f.pi.utility(S("OpponentMidfield")), mid, 1e-8);
   EXPECT_NEAR(f.pi.utility(S("OpponentDefender")), def, 1e-8);
@@ -69,19 +72,19 @@ TEST(PolicyIteration, LearnedKickOddsChooseBetweenKickingAndDribbling) {
   f.add("RollingAttackerMiddle", "KickFastForward", "OpponentAttacker", 4);
   f.add("RollingAttackerMiddle", "DoNothing", "AttackerMiddleKickableStill", 10);
   f.solve();
-  const double att = r + g * -1.0;
+  const double att = step + g * -1.0;
   const double kick_now = 0.6 * 1.0 + 0.4 * att;
-  const double dribble_start = r + g * (r + g * 1.0);
-  EXPECT_NEAR(f.pi.q(f.nm, *f.model.row(S("RollingAttackerMiddle"), A(f.model, "KickFastForward"))), kick_now, 1e-8);
+  const double dribble_start = step + g * (step + g * 1.0);
+  EXPECT_NEAR(f.pi.q(f.nm, *f.model.row(S("RollingAttackerMiddle"), A(f.model, "KickFastForward"))), kick_now, 1e-6);
   EXPECT_EQ(f.policy("RollingAttackerMiddle"), "DoNothing");
-  EXPECT_NEAR(f.pi.utility(S("RollingAttackerMiddle")), r + g * dribble_start, 1e-8);
+  EXPECT_NEAR(f.pi.utility(S("RollingAttackerMiddle")), step + g * dribble_start, 1e-8);
 
   // once the dribbles there are known to lose the ball, kicking at once wins
   for (MdpAction a : f.model.actions(S("AttackerMiddleKickableStill")))
     for (int i = 0; i < 3; ++i) ASSERT_TRUE(f.table.add(S("AttackerMiddleKickableStill"), a, S("OpponentDefender")));
   f.solve();
   EXPECT_EQ(f.policy("RollingAttackerMiddle"), "KickFastForward");
-  EXPECT_NEAR(f.pi.utility(S("RollingAttackerMiddle")), r + g * kick_now, 1e-8);
+  EXPECT_NEAR(f.pi.utility(S("RollingAttackerMiddle")), step + g * kick_now, 1e-6);
 }
 
 TEST(PolicyIteration, ExcludedRowsAreNeverChosen) {
@@ -107,6 +110,64 @@ TEST(PolicyIteration, BoundedPlanningResumesToTheSameSolution) {
   EXPECT_GT(calls, 2) << "the budget really bounded the work";
   EXPECT_EQ(a.pi.policy_rows(), b.pi.policy_rows());
   for (MdpState s : all_states()) EXPECT_NEAR(a.pi.utility(s), b.pi.utility(s), 1e-8);
+}
+
+}  // namespace
+}  // namespace kicker
+
+namespace kicker {
+namespace {
+
+TEST(PolicyIteration, ExactEvaluationAndSweepsAgree) {
+  MdpModel model(DribbleForm::Single);
+  AdpConfig config;
+  TransitionTable table(model, config);
+  std::mt19937_64 rng(9);
+  for (int i = 0; i < 30000; ++i) {
+    int row = static_cast<int>(rng() % static_cast<std::uint64_t>(model.num_rows()));
+    MdpState s = table.row_state(row);
+    MdpAction a = model.actions(s)[static_cast<std::size_t>(row - table.first_row(s))];
+    auto ends = model.row_end_states(row);
+    ASSERT_TRUE(table.add(s, a, ends[rng() % ends.size()]));
+  }
+  NormalizedModel nm(table);
+  nm.update_all(table, config);
+  PolicyIteration exact(table, config.gamma, Rewards{}), sweeps(table, config.gamma, Rewards{});
+  SolveStats se = exact.solve(nm, config.planner);
+  AdpConfig::Planner p = config.planner;
+  p.exact_evaluation = false;
+  SolveStats ss = sweeps.solve(nm, p);
+  EXPECT_TRUE(se.converged && ss.converged);
+  EXPECT_GT(se.exact, 0);
+  EXPECT_EQ(se.sweeps, 0);
+  EXPECT_GT(ss.sweeps, 0);
+  EXPECT_EQ(exact.policy_rows(), sweeps.policy_rows());
+  for (MdpState s : all_states()) EXPECT_NEAR(exact.utility(s), sweeps.utility(s), 1e-7);
+}
+
+TEST(PolicyIteration, ExpectationOverRunsEqualsTheSparseSum) {
+  MdpModel model(DribbleForm::Single);
+  AdpConfig config;
+  TransitionTable table(model, config);
+  std::mt19937_64 rng(4);
+  for (int i = 0; i < 50000; ++i) {
+    int row = static_cast<int>(rng() % static_cast<std::uint64_t>(model.num_rows()));
+    MdpState s = table.row_state(row);
+    MdpAction a = model.actions(s)[static_cast<std::size_t>(row - table.first_row(s))];
+    auto ends = model.row_end_states(row);
+    ASSERT_TRUE(table.add(s, a, ends[rng() % ends.size()]));
+  }
+  NormalizedModel nm(table);
+  nm.update_all(table, config);
+  std::vector<double> u(kNumMdpStates);
+  for (double& x : u) x = std::uniform_real_distribution<double>(-1, 1)(rng);
+  for (int r = 0; r < nm.num_rows(); ++r) {
+    double sparse = 0;
+    auto c = nm.next_states(r);
+    auto p = nm.probabilities(r);
+    for (std::size_t k = 0; k < c.size(); ++k) sparse += p[k] * u[static_cast<std::size_t>(c[k])];
+    ASSERT_NEAR(nm.expect(r, u.data()), sparse, 1e-6) << "row " << r;  // T in single precision
+  }
 }
 
 }  // namespace

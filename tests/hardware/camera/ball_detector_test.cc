@@ -15,8 +15,14 @@ namespace {
 using test::draw_ball;
 using test::synthetic_table;
 
-// the project's detector settings (a 10.5 px ball), with a fixed background
-DetectorConfig detector_config() { return test::project_camera_config().detector; }
+// the project's detector settings, expecting the drawn ball: a uniform disc
+// of radius 5.25 px, blurred by the 3 × 3 kernel, has a moment disc area of
+// 4π (5.25² / 4 + 0.64) ≈ 95 px² (the rendered ball's dim rim gives less)
+DetectorConfig detector_config() {
+  DetectorConfig c = test::project_camera_config().detector;
+  c.expected_area = 95;
+  return c;
+}
 
 BallDetector ready_detector(DetectorConfig c = detector_config()) {
   BallDetector d(c);

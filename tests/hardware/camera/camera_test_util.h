@@ -1,12 +1,11 @@
-// Shared helpers of the camera tests: a scratch folder, a FrameSource over
-// frames held in memory, the project's camera config, and synthetic images
+// Shared helpers of the camera tests: a scratch folder, the project's
+// camera config, and synthetic images
 // (a dark table with bright discs).
 #pragma once
 
 #include <unistd.h>
 
 #include <atomic>
-#include <deque>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,7 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "kicker/hardware/camera/camera_config.h"
-#include "kicker/hardware/camera/frame_source.h"
+#include "kicker/hardware/camera/memory_frame_source.h"
 
 namespace kicker::test {
 
@@ -39,23 +38,7 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-// frames from memory, 50 Hz timestamps; ends after the last
-class MatSource final : public FrameSource {
- public:
-  explicit MatSource(std::vector<cv::Mat> frames) : frames_(frames.begin(), frames.end()) {}
-  std::optional<Frame> next() override {
-    if (frames_.empty()) return std::nullopt;
-    Frame f{frames_.front(), 0.02 * static_cast<double>(index_), index_};
-    ++index_;
-    frames_.pop_front();
-    return f;
-  }
-  bool ended() const override { return frames_.empty(); }
-
- private:
-  std::deque<cv::Mat> frames_;
-  std::int64_t index_ = 0;
-};
+using MatSource = MemoryFrameSource;
 
 inline CameraConfig project_camera_config() {
   return CameraConfig::load(KICKER_SOURCE_DIR "/configs/camera.json");

@@ -39,8 +39,8 @@ struct SimDetectionStats {
     std::sort(e.begin(), e.end());
     return e[static_cast<std::size_t>(q * static_cast<double>(e.size() - 1))];
   }
-  double mean_confidence() const { return confidence_sum / std::max<std::size_t>(1, errors.size()); }
-  double mean_area() const { return area_sum / std::max<std::size_t>(1, errors.size()); }
+  double mean_confidence() const { return confidence_sum / static_cast<double>(std::max<std::size_t>(1, errors.size())); }
+  double mean_area() const { return area_sum / static_cast<double>(std::max<std::size_t>(1, errors.size())); }
   double misses_per_1000() const { return 1000.0 * misses / std::max(1, frames_with_ball); }
   double false_per_1000() const { return 1000.0 * false_detections / std::max(1, frames_with_ball + frames_without_ball); }
 };
@@ -81,8 +81,10 @@ inline void debug_frame(const cv::Mat& f, const BallDetector& detector, int k, b
   cv::imwrite(std::string(dir) + "/frame" + std::to_string(k) + ".png", f);
 }
 
+// `detector`: the detector of play (default: camera.json's; the calibration
+// always uses camera.json's)
 inline SimDetectionStats run_sim_detection(int frames, std::uint64_t seed, double pixel_noise,
-                                           double wrong_distance = 0.02) {
+                                           double wrong_distance = 0.02, const DetectorConfig* detector_config = nullptr) {
   const CameraConfig config = project_camera_config();
   SimTable sim(sim_detection_config());
   sim.reset(seed);
@@ -102,7 +104,7 @@ inline SimDetectionStats run_sim_detection(int frames, std::uint64_t seed, doubl
 
   // the background of play: rods centred and vertical, no ball
   SimFrameSource camera(sim);
-  BallDetector detector(config.detector);
+  BallDetector detector(detector_config ? *detector_config : config.detector);
   for (int i = 0; i < kRodsPerTeam; ++i) {
     sim.place_rod(Team::Robot, static_cast<RodRole>(i), 0, 0);
     sim.place_rod(Team::Opponent, static_cast<RodRole>(i), 0, 0);

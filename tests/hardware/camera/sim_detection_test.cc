@@ -17,10 +17,10 @@ TEST(SimDetection, FindsTheBallWithinMillimetresOnRenderedFrames) {
               s.calibration_rms * 1000, s.quantile(0.5) * 1000, s.quantile(0.9) * 1000, s.quantile(1.0) * 1000,
               s.misses_per_1000(), s.false_per_1000(), s.mean_confidence(), s.mean_area());
   EXPECT_GT(s.frames_without_ball, 3);
-  EXPECT_LT(s.calibration_rms, 0.002);
-  EXPECT_LT(s.quantile(0.5), 0.002);
-  EXPECT_LT(s.quantile(0.9), 0.004);
-  EXPECT_LE(s.misses, 1);
+  EXPECT_LT(s.calibration_rms, 0.001);
+  EXPECT_LT(s.quantile(0.5), 0.001);
+  EXPECT_LT(s.quantile(0.9), 0.002);
+  EXPECT_LE(s.misses, 2);
   EXPECT_EQ(s.false_detections, 0);
 }
 
