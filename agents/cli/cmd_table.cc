@@ -8,6 +8,8 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "kicker/agents/adp/table_file.h"
+#include "kicker/env/games/plots.h"
+#include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
 namespace {
@@ -46,22 +48,56 @@ nlohmann::json modules_json(const AdpAgent& a) {
   return j;
 }
 
+// Fig. 7.5: utilities drawn on the table — the KickImmediatelyStart states
+// (a rolling ball a rod just gained) and the DribbleStart states (the
+// kick-able band's KickableStill, the lock bands' Lock states); the
+// opponent states' utilities in the title. Colour: (U + 1) / 2.
+void plot_utilities(const Loaded& t, const std::filesystem::path& png) {
+  TableConfig table = TableConfig::load(data_path("configs/table.json"));
+  auto entry = [&](RodRole rod, Region region, Band band, MdpState s) {
+    char label[16];
+    std::snprintf(label, sizeof label, "%.2f", t.agent.utility(s));
+    return RegionMap::Entry{RegionCell{rod, region, band}, (t.agent.utility(s) + 1) / 2, label};
+  };
+  RegionMap rolling{"(a) KickImmediatelyStart: a rolling ball just gained", {}, std::nullopt, 1.0};
+  RegionMap dribble{"(b) DribbleStart: locked (lock bands), still (kick-able band)", {}, std::nullopt, 1.0};
+  for (MdpState s : states_of(StateSet::KickImmediatelyStart)) {
+    const StateInfo& i = state_info(s);
+    for (Band b : {Band::NegativeLock, Band::Kickable, Band::PositiveLock})
+      rolling.cells.push_back(entry(*i.rod, *i.region, b, s));
+  }
+  for (MdpState s : states_of(StateSet::DribbleStart)) {
+    const StateInfo& i = state_info(s);
+    if (i.kind == StateKind::NegativeLock) dribble.cells.push_back(entry(*i.rod, *i.region, Band::NegativeLock, s));
+    if (i.kind == StateKind::PositiveLock) dribble.cells.push_back(entry(*i.rod, *i.region, Band::PositiveLock, s));
+    if (i.kind == StateKind::KickableStill) dribble.cells.push_back(entry(*i.rod, *i.region, Band::Kickable, s));
+  }
+  char title[200];
+  std::snprintf(title, sizeof title, "Utilities (Fig. 7.5): OpponentDefender %.2f, OpponentMidfield %.2f, OpponentAttacker %.2f",
+                t.agent.utility(*state_from_name("OpponentDefender")), t.agent.utility(*state_from_name("OpponentMidfield")),
+                t.agent.utility(*state_from_name("OpponentAttacker")));
+  draw_region_maps(table, {rolling, dribble}, title, png);
+}
+
 }  // namespace
 
 int cmd_table(int argc, char** argv) {
   if (argc < 2 || std::string(argv[0]) != "show") {
-    std::cout << "usage: kicker table show FILE [--json]\n\nPrint a table's provenance, counts per module, the\n"
-                 "well-learned state-action pairs and the converged policy and utilities by state name.\n";
+    std::cout << "usage: kicker table show FILE [--json] [--plot F.png]\n\nPrint a table's provenance, counts per module, the\n"
+                 "well-learned state-action pairs and the converged policy and utilities by state name;\n"
+                 "--plot draws the utilities on the table (thesis Fig. 7.5).\n";
     return argc >= 1 && (std::string(argv[0]) == "--help" || std::string(argv[0]) == "-h") ? 0 : 2;
   }
   const std::string file = argv[1];
-  CliArgs args("table show", "Print a table.", {{"json", "", "print as JSON", ""}});
+  CliArgs args("table show", "Print a table.",
+               {{"json", "", "print as JSON", ""}, {"plot", "F.png", "draw the utilities on the table (Fig. 7.5)", ""}});
   if (!args.parse(argc - 2, argv + 2)) {
     std::cout << args.help();
     return 0;
   }
   Loaded t(file);
   SolveStats st = t.agent.iterate_offline();
+  if (!args.optional_str("plot").empty()) plot_utilities(t, args.optional_str("plot"));
   if (args.flag("json")) {
     nlohmann::json j = {{"table", file}, {"dribble", dribble_form_name(t.data.form)}, {"info", t.data.info},
                         {"config", t.data.config.to_json()}, {"modules", modules_json(t.agent)}};
