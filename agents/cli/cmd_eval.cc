@@ -26,7 +26,8 @@ int cmd_eval(int argc, char** argv) {
                 {"dribble", "combined|single|targetlist", "the Dribble form (a table has its own)", "combined"},
                 {"games", "N", "games to play", "10"},
                 {"players", "K", "game g meets scripted player g mod K (0: the nominal player)", "0"},
-                {"learn", "", "the table goes on learning (one agent, games in order; Dynamic: new_player per game)", ""},
+                {"learn", "", "the table goes on learning (one agent, games in order; with --players, new_player per game)", ""},
+                {"weighting", "blocked|dynamic", "override the table's opponent model (Dynamic: recent transitions weigh more)", ""},
                 {"threads", "K", "threads (independent games)", "2"},
                 {"seconds", "T", "time limit per game (s of play)", ""},
                 {"seed", "S", "random seed", "1"},
@@ -66,6 +67,11 @@ int cmd_eval(int argc, char** argv) {
   std::string what = selector;
   if (data || selector == "untrained") {
     AdpConfig config = data ? data->config : AdpConfig::load(data_path(args.str("adp")));
+    if (std::string w = args.optional_str("weighting"); !w.empty()) {
+      std::optional<Weighting> parsed = weighting_from_name(w);
+      if (!parsed) throw UsageError("kicker eval: --weighting must be blocked or dynamic");
+      config.weighting = *parsed;
+    }
     trained = std::make_unique<AdpAgent>(model, config, data ? data->rewards : rewards_of(env), o.seed);
     if (data) {
       data->apply_to(*trained);

@@ -14,5 +14,6 @@ int cmd_train(int argc, char** argv);
 int cmd_eval(int argc, char** argv);
 int cmd_table(int argc, char** argv);
 int cmd_iterate(int argc, char** argv);
+int cmd_compare(int argc, char** argv);
 
 }  // namespace kicker::cli

@@ -26,6 +26,7 @@ constexpr Subcommand kCommands[] = {
     {"eval", kicker::cli::cmd_eval, "evaluate a table or a baseline selector: goals per hour, time and kicks to score 10"},
     {"table", kicker::cli::cmd_table, "show a table: counts, well-learned pairs, policy and utilities"},
     {"iterate", kicker::cli::cmd_iterate, "policy iteration on a table to convergence (Iterate Offline)"},
+    {"compare", kicker::cli::cmd_compare, "eval results side by side: a table and a bar chart of goals per hour"},
     {"game", kicker::cli::cmd_game, "play an action game of thesis 6.2.2 and count its outcomes"},
     {"mdp", kicker::cli::cmd_mdp, "describe the MDP: states, actions, modules, transition counts"},
 };

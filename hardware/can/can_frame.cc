@@ -26,6 +26,11 @@ bool CanFrame::valid() const {
   return true;
 }
 
+int frame_bits_worst_case(const CanFrame& f) {
+  const int data = f.rtr ? 0 : 8 * f.length;
+  return f.extended ? data + 67 + (54 + data - 1) / 4 : data + 47 + (34 + data - 1) / 4;
+}
+
 bool same_content(const CanFrame& a, const CanFrame& b) {
   if (a.id != b.id || a.extended != b.extended || a.rtr != b.rtr || a.length != b.length) return false;
   for (std::size_t i = 0; i < a.length && i < a.data.size(); ++i)

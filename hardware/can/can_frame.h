@@ -26,6 +26,11 @@ struct CanFrame {
   bool valid() const;
 };
 
+// the bits the frame occupies on the wire at worst (with the most stuff
+// bits and the 3-bit interframe space): 8n + 47 + ⌊(34 + 8n − 1)/4⌋ for a
+// standard frame, 8n + 67 + ⌊(54 + 8n − 1)/4⌋ for an extended one
+int frame_bits_worst_case(const CanFrame& f);
+
 // equal id, flags, length and data; the timestamp is not compared
 bool same_content(const CanFrame& a, const CanFrame& b);
 

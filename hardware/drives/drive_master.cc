@@ -266,7 +266,9 @@ void DriveMaster::poll() {
   }
   if (phase_ == Phase::Idle) return;
   advance_boot(now);
-  // the master's heartbeat (consumed by every drive)
+  // the master's heartbeat (consumed by every drive); a failed master falls
+  // silent, so that every drive takes its abort-connection action
+  if (phase_ == Phase::Failed) return;
   // (one that could not be sent, e.g. while bus-off, is retried at once)
   if (now >= next_heartbeat_ && send(heartbeat_frame(config_.master_node_id, NmtState::Operational), now)) {
     next_heartbeat_ += config_.master_heartbeat_period;

@@ -6,7 +6,10 @@
 // control cycle (one SYNC per 20 ms) turns SI setpoints into RPDOs and TPDOs
 // into SI feedback with a health status per axis.
 //
-// Nothing blocks and nothing allocates in cycle(): the time is the
+// When the boot fails or a drive reboots in operation, the master stops
+// commanding and stops its heartbeat: the drives then take their abort-
+// connection action (0x6007, configured to "fault") within their consumer
+// timeout. Nothing blocks and nothing allocates in cycle(): the time is the
 // transport's clock, so tests run it on a ManualClock. Use:
 //   master.start();                       // once
 //   every cycle: master.cycle(setpoints); read master.axis(i).feedback()

@@ -32,6 +32,7 @@ struct SimDetectionStats {
   std::vector<double> errors;  // m, of the correct detections
   double confidence_sum = 0, area_sum = 0;  // of the correct detections
   double calibration_rms = 0;  // m
+  std::vector<Vec2> missed, wrong;  // true ball positions of the misses and of the far-off detections
 
   double quantile(double q) const {
     if (errors.empty()) return NAN;
@@ -142,11 +143,15 @@ inline SimDetectionStats run_sim_detection(int frames, std::uint64_t seed, doubl
     ++s.frames_with_ball;
     if (!d) {
       ++s.misses;
+      s.missed.push_back({truth.x, truth.y});
       continue;
     }
     Vec2 p = cal.to_table(d->pixel);
     double e = std::hypot(p.x - truth.x, p.y - truth.y);
-    if (e > wrong_distance) ++s.false_detections;
+    if (e > wrong_distance) {
+      ++s.false_detections;
+      s.wrong.push_back({truth.x, truth.y});
+    }
     else {
       s.errors.push_back(e);
       s.confidence_sum += d->confidence;

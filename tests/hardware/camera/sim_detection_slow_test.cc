@@ -17,6 +17,12 @@ void print(const char* what, const test::SimDetectionStats& s) {
               what, s.frames_with_ball, s.frames_without_ball, s.calibration_rms * 1000, s.quantile(0.5) * 1000,
               s.quantile(0.25) * 1000, s.quantile(0.75) * 1000, s.quantile(0.9) * 1000, s.quantile(0.99) * 1000,
               s.quantile(1.0) * 1000, s.misses_per_1000(), s.false_per_1000(), s.mean_confidence());
+  for (const auto& [name, list] : {std::pair{"missed", &s.missed}, std::pair{"far off", &s.wrong}}) {
+    if (list->empty()) continue;
+    std::printf("  %s at (m):", name);
+    for (std::size_t i = 0; i < list->size() && i < 12; ++i) std::printf(" (%.3f, %.3f)", (*list)[i].x, (*list)[i].y);
+    std::printf("\n");
+  }
 }
 
 TEST(SimDetectionSlow, TwoThousandFramesAtPixelNoiseThree) {

@@ -67,6 +67,15 @@ TEST(CanFrame, TextFormIsCandumpStyle) {
   EXPECT_EQ(to_string(CanFrame::make(0x80, {})), "080 [0]");
 }
 
+TEST(CanFrame, WorstCaseBitsIncludeStuffingAndInterframeSpace) {
+  EXPECT_EQ(frame_bits_worst_case(CanFrame::make(0x080, {})), 55);           // SYNC
+  EXPECT_EQ(frame_bits_worst_case(CanFrame::make(0x711, {5})), 65);          // heartbeat
+  EXPECT_EQ(frame_bits_worst_case(CanFrame::make(0x221, {1, 2, 3, 4, 5, 6, 7, 8})), 135);
+  CanFrame ext = CanFrame::make(0x1234567, {1, 2, 3, 4, 5, 6, 7, 8});
+  ext.extended = true;
+  EXPECT_EQ(frame_bits_worst_case(ext), 160);
+}
+
 TEST(BusState, NamesAreTheErrorStates) {
   EXPECT_STREQ(bus_state_name(BusState::Active), "active");
   EXPECT_STREQ(bus_state_name(BusState::Warning), "warning");

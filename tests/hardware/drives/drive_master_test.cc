@@ -409,6 +409,13 @@ TEST(DriveMasterHealth, RebootedDriveDuringOperationFailsTheMaster) {
   EXPECT_EQ(r.master->phase(), Phase::Failed);
   EXPECT_NE(r.master->failure().find("defender.slide"), std::string::npos) << r.master->failure();
   EXPECT_EQ(r.axis(kDef, AxisKind::Slide).health(), AxisHealth::ConfigFailed);
+  // the failed master falls silent: every other drive aborts the connection
+  r.run_cycles(10);
+  for (int i = 0; i < kAxes; ++i) {
+    if (i == axis_index(kDef, AxisKind::Slide)) continue;  // rebooted: not watching yet
+    EXPECT_EQ(r.drives[static_cast<std::size_t>(i)]->heartbeat_timeouts(), 1) << r.config.axes[static_cast<std::size_t>(i)].name;
+    EXPECT_EQ(r.drives[static_cast<std::size_t>(i)]->state(), State::Fault);
+  }
 }
 
 }  // namespace
