@@ -31,14 +31,14 @@ PlayStats evaluate(const MdpEnvConfig& env, const SelectorFactory& make, const E
   auto player = [&](int g) { return o.players > 0 ? g % o.players : -1; };
   auto game_seed = [&](int g) { return derive_seed(o.seed, static_cast<std::uint64_t>(g)); };
   PlayStats total;
-  if (o.shared || o.threads <= 1) {
+  if (o.shared) {
+    // one selector and one env for all games, in order: the selector learns
+    // and a scripted opponent remembers from game to game
     MdpEnv e(env);
-    std::unique_ptr<Selector> shared = o.shared ? make(0, derive_seed(o.seed, 0, 1)) : nullptr;
+    std::unique_ptr<Selector> shared = make(0, derive_seed(o.seed, 0, 1));
     for (int g = 0; g < o.games; ++g) {
-      std::unique_ptr<Selector> own = o.shared ? nullptr : make(g, derive_seed(o.seed, static_cast<std::uint64_t>(g), 1));
-      Selector& s = o.shared ? *shared : *own;
-      if (o.before_game) o.before_game(s, g);
-      play_game(e, s, game_seed(g), player(g), total);
+      if (o.before_game) o.before_game(*shared, g);
+      play_game(e, *shared, game_seed(g), player(g), total);
       if (on_game) on_game(g + 1);
     }
     return total;

@@ -3,8 +3,10 @@
 // goal or the time limit. Game g is seeded by (seed, g) and gets a selector
 // of its own from the factory, so games are independent and spread over
 // threads, and the totals (merged in game order) never depend on thread
-// timing. A learning selector that carries over from game to game (the
-// Dynamic model) plays with threads = 1 and one selector for all games.
+// timing (each game has a fresh env: an opponent's memory never leaks
+// between independent games). A learning selector that carries over from
+// game to game (shared) plays all games in order on one env, so a scripted
+// opponent remembers too, as one player over a match of several goals.
 #pragma once
 
 #include <cstdint>

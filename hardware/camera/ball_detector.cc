@@ -69,6 +69,9 @@ std::optional<BallDetection> BallDetector::detect(const cv::Mat& frame) {
   cv::subtract(c, bg, diff_);
   if (config_.blur > 0) cv::GaussianBlur(diff_, diff_, cv::Size(config_.blur, config_.blur), 0);
   cv::threshold(diff_, mask_, config_.threshold, 255, cv::THRESH_BINARY);
+  if (config_.close > 0)
+    cv::morphologyEx(mask_, mask_, cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(config_.close, config_.close)));
   const int n = cv::connectedComponentsWithStats(mask_, labels_, stats_, centroids_, 8, CV_32S);
 
   candidates_.clear();

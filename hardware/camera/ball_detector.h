@@ -1,6 +1,7 @@
 // BallDetector: finds the ball in a frame of the camera under the table
 // (SPEC §9). The ball is where the frame is brighter than the background
-// model by more than a threshold; connected components of that mask are
+// model by more than a threshold; connected components of that mask (closed
+// morphologically, so that an edge behind the ball does not cut it) are
 // candidates, kept when their size and shape fit a ball (the area of the
 // disc with the blob's contrast-weighted second moments, which does not grow
 // with contrast as the thresholded area does; principal-axis aspect; fill of

@@ -58,6 +58,8 @@ DetectorConfig load_detector(const JsonConfig::Node& n) {
   c.blur = n.integer("blur", 0, 15);
   if (c.blur != 0 && c.blur % 2 == 0) n.fail("blur", "must be 0 or odd");
   c.threshold = n.number("threshold", 1, 254);
+  c.close = n.integer("close", 0, 15);
+  if (c.close != 0 && c.close % 2 == 0) n.fail("close", "must be 0 or odd");
   c.min_area = n.number("min_area", 1, 1e6);
   c.max_area = n.number("max_area", 1, 1e6);
   if (c.max_area < c.min_area) n.fail("max_area", "is below min_area");

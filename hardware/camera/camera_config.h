@@ -38,6 +38,8 @@ struct DetectorConfig {
   } background;
   int blur = 3;                  // Gaussian kernel on the difference image (0 = none; odd)
   double threshold = 8;          // levels of the channel above the background
+  int close = 3;                 // morphological closing of the mask (0 = none; odd): rejoins a ball
+                                 // that an edge behind it cut in two
   // px²: the area of the disc with the blob's contrast-weighted second
   // moments (BallCandidate::disc_area)
   double min_area = 30, max_area = 220;

@@ -1,0 +1,35 @@
+#include "kicker/hardware/drives/rod_axes.h"
+
+namespace kicker {
+
+AxisSetpoints axis_setpoints(const RodCommands& commands) {
+  AxisSetpoints out{};
+  for (int r = 0; r < kRodsPerTeam; ++r) {
+    const RodCommand& c = commands[static_cast<std::size_t>(r)];
+    const auto role = static_cast<RodRole>(r);
+    out[static_cast<std::size_t>(axis_index(role, AxisKind::Slide))] = {c.slide, c.slide_speed, c.slide_accel,
+                                                                         c.force_limit};
+    out[static_cast<std::size_t>(axis_index(role, AxisKind::Turn))] = {c.angle, c.angle_speed, c.angle_accel,
+                                                                        c.torque_limit};
+  }
+  return out;
+}
+
+RodStates rod_states(const DriveMaster& master) {
+  RodStates out{};
+  for (int r = 0; r < kRodsPerTeam; ++r) {
+    const auto role = static_cast<RodRole>(r);
+    const AxisFeedback& s = master.axis(role, AxisKind::Slide).feedback();
+    const AxisFeedback& t = master.axis(role, AxisKind::Turn).feedback();
+    out[static_cast<std::size_t>(r)] = {s.position, t.position, s.velocity, t.velocity};
+  }
+  return out;
+}
+
+bool all_axes_ok(const DriveMaster& master) {
+  for (int i = 0; i < kAxes; ++i)
+    if (master.axis(i).health() != AxisHealth::Ok) return false;
+  return true;
+}
+
+}  // namespace kicker
