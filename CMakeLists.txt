@@ -21,7 +21,7 @@ include(GNUInstallDirs)
 find_package(mujoco REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_package(Threads REQUIRED)
@@ -80,6 +80,8 @@ endif()
 # installation: headers under include/kicker/, data under share/kicker/,
 # and a CMake package so that find_package(kicker CONFIG) works
 install(DIRECTORY env/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kicker/env FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY agents/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kicker/agents FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY hardware/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kicker/hardware FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY configs assets DESTINATION ${CMAKE_INSTALL_DATADIR}/kicker)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/kickerConfig.cmake.in

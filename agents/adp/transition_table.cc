@@ -121,6 +121,16 @@ void TransitionTable::clear_recent() {
     }
 }
 
+int TransitionTable::module_rows(Module m) const {
+  return static_cast<int>(std::count(row_module_.begin(), row_module_.end(), m));
+}
+
+int TransitionTable::well_learned_rows(Module m, std::int64_t threshold) const {
+  int n = 0;
+  for (int row = 0; row < num_rows(); ++row) n += row_module_[row] == m && row_total_[row] >= threshold;
+  return n;
+}
+
 void TransitionTable::clear_dirty() {
   for (int row : dirty_) is_dirty_[row] = 0;
   dirty_.clear();

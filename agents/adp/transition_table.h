@@ -48,6 +48,9 @@ class TransitionTable {
   std::span<const std::int64_t> row_counts(int row) const;
   // all counts of a module
   std::int64_t module_total(Module m) const { return module_total_[static_cast<int>(m)]; }
+  // the module's rows, and those with at least `threshold` counts (well learned)
+  int module_rows(Module m) const;
+  int well_learned_rows(Module m, std::int64_t threshold) const;
 
   // ---- recent lists (Dynamic weighting)
   int recent_capacity(int row) const { return recent_cap_[row]; }

@@ -8,6 +8,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "kicker/agents/adp/table_file.h"
+#include "kicker/agents/training/trainer.h"
 #include "kicker/env/games/plots.h"
 #include "kicker/env/world/paths.h"
 
@@ -26,13 +27,7 @@ struct Loaded {
 
 // rows of a module, and how many have reached its well-learned threshold
 std::pair<int, int> well_learned(const AdpAgent& a, Module m) {
-  int rows = 0, learned = 0;
-  for (int r = 0; r < a.table().num_rows(); ++r) {
-    if (a.table().row_module(r) != m) continue;
-    ++rows;
-    learned += a.table().row_total(r) >= a.config().threshold(m);
-  }
-  return {rows, learned};
+  return {a.table().module_rows(m), a.table().well_learned_rows(m, a.config().threshold(m))};
 }
 
 nlohmann::json modules_json(const AdpAgent& a) {
@@ -81,9 +76,47 @@ void plot_utilities(const Loaded& t, const std::filesystem::path& png) {
 
 }  // namespace
 
+// kicker table curve T... --plot F.png: Fig. 7.7 from the tables' training
+// curves (the fraction of Dribble pairs well learned vs dribbles recorded)
+int table_curve(int argc, char** argv) {
+  std::vector<std::string> files;
+  int k = 0;
+  while (k < argc && std::string(argv[k]).rfind("--", 0) != 0) files.push_back(argv[k++]);
+  CliArgs args("table curve", "Fig. 7.7: well-learned Dribble pairs vs dribbles, from tables written by kicker train.",
+               {{"plot", "F.png", "the chart", ""}});
+  if (!args.parse(argc - k, argv + k)) {
+    std::cout << args.help();
+    return 0;
+  }
+  if (files.empty()) throw UsageError("kicker table curve: give one or more tables");
+  LineChart chart{"Fig. 7.7: well-learned Dribble state-action pairs", "Dribble transitions recorded",
+                  "fraction well learned", {}, 1.0, 1.0};
+  for (const std::string& f : files) {
+    TableData d = load_table(f);
+    auto it = d.info.find("curve.dribble");
+    if (it == d.info.end()) throw UsageError(f + ": no training curve (not written by kicker train)");
+    LineChart::Series ser{std::string(dribble_form_name(d.form)) + " (N_e " + std::to_string(d.config.threshold(Module::Dribble)) + ")", {0}, {0}};
+    for (const Trainer::CurvePoint& p : parse_curve(it->second)) {
+      ser.x.push_back(static_cast<double>(p.dribbles));
+      ser.y.push_back(p.well_learned);
+      std::printf("%s %lld %.4f\n", f.c_str(), static_cast<long long>(p.dribbles), p.well_learned);
+      chart.x_max = std::max(chart.x_max, static_cast<double>(p.dribbles));
+    }
+    chart.series.push_back(std::move(ser));
+  }
+  double top = 0;
+  for (const auto& ser : chart.series)
+    for (double y : ser.y) top = std::max(top, y);
+  chart.y_max = std::max(0.05, std::min(1.0, top * 1.2));
+  if (!args.optional_str("plot").empty()) draw_line_chart(chart, args.optional_str("plot"));
+  return 0;
+}
+
 int cmd_table(int argc, char** argv) {
+  if (argc >= 1 && std::string(argv[0]) == "curve") return table_curve(argc - 1, argv + 1);
   if (argc < 2 || std::string(argv[0]) != "show") {
-    std::cout << "usage: kicker table show FILE [--json] [--plot F.png]\n\nPrint a table's provenance, counts per module, the\n"
+    std::cout << "usage: kicker table show FILE [--json] [--plot F.png]\n"
+                 "       kicker table curve FILE... [--plot F.png]   (Fig. 7.7 from training curves)\n\nPrint a table's provenance, counts per module, the\n"
                  "well-learned state-action pairs and the converged policy and utilities by state name;\n"
                  "--plot draws the utilities on the table (thesis Fig. 7.5).\n";
     return argc >= 1 && (std::string(argv[0]) == "--help" || std::string(argv[0]) == "-h") ? 0 : 2;

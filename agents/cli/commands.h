@@ -15,5 +15,6 @@ int cmd_eval(int argc, char** argv);
 int cmd_table(int argc, char** argv);
 int cmd_iterate(int argc, char** argv);
 int cmd_compare(int argc, char** argv);
+int cmd_calibrate(int argc, char** argv);
 
 }  // namespace kicker::cli

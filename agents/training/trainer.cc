@@ -39,6 +39,7 @@ void Trainer::resume(const TableData& c) {
   c.apply_to(*agent_);
   rounds_ = std::stoi(c.info.at("trainer.rounds"));
   stats_ = PlayStats::from_info(c.info, "stats.");
+  curve_ = parse_curve(c.info.count("curve.dribble") ? c.info.at("curve.dribble") : "[]");
 }
 
 bool Trainer::done() const {
@@ -129,6 +130,28 @@ void Trainer::play_round() {
   round.sim_seconds = options_.round_seconds * n;
   stats_.merge(round);
   ++rounds_;
+  const TransitionTable& t = agent_->table();
+  const int pairs = t.module_rows(Module::Dribble);
+  curve_.push_back({t.module_total(Module::Dribble),
+                    pairs > 0 ? static_cast<double>(t.well_learned_rows(Module::Dribble, agent_->config().threshold(Module::Dribble))) / pairs : 0.0});
+}
+
+std::vector<Trainer::CurvePoint> parse_curve(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_array()) throw std::invalid_argument("curve.dribble is not a JSON array");
+  std::vector<Trainer::CurvePoint> out;
+  for (const auto& p : j) {
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number_integer() || !p[1].is_number())
+      throw std::invalid_argument("curve.dribble: expected [dribbles, fraction] pairs");
+    out.push_back({p[0].get<std::int64_t>(), p[1].get<double>()});
+  }
+  return out;
+}
+
+std::string format_curve(const std::vector<Trainer::CurvePoint>& curve) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& p : curve) j.push_back({p.dribbles, p.well_learned});
+  return j.dump();
 }
 
 TableData Trainer::table() const {
@@ -139,6 +162,7 @@ TableData Trainer::table() const {
   info["trainer.round_seconds"] = std::to_string(options_.round_seconds);
   info["trainer.players"] = std::to_string(options_.players);
   info["trainer.rounds"] = std::to_string(rounds_);
+  info["curve.dribble"] = format_curve(curve_);
   return TableData::from_agent(*agent_, env_config_.player, std::move(info));
 }
 

@@ -58,6 +58,13 @@ class Trainer {
   void play_round();
 
   bool done() const;
+  // Fig. 7.7: after each round, the Dribble transitions recorded so far and
+  // the fraction of Dribble state-action pairs that are well learned
+  struct CurvePoint {
+    std::int64_t dribbles = 0;
+    double well_learned = 0;
+  };
+  const std::vector<CurvePoint>& curve() const { return curve_; }
   int rounds() const { return rounds_; }
   const PlayStats& stats() const { return stats_; }
   const AdpAgent& agent() const { return *agent_; }
@@ -75,6 +82,11 @@ class Trainer {
   std::unique_ptr<ThreadPool> pool_;
   int rounds_ = 0;
   PlayStats stats_;
+  std::vector<CurvePoint> curve_;
 };
+
+// the learning curve as stored in [info] "curve.dribble", and back
+std::string format_curve(const std::vector<Trainer::CurvePoint>& curve);
+std::vector<Trainer::CurvePoint> parse_curve(const std::string& text);
 
 }  // namespace kicker

@@ -278,6 +278,83 @@ void draw_bar_chart(const BarChart& chart, const std::filesystem::path& png, int
   save_png(render_bar_chart(chart, width, height), png);
 }
 
+// ---- line charts ------------------------------------------------------------------
+
+Image render_line_chart(const LineChart& chart, int width, int height) {
+  if (width < 200 || height < 150)
+    throw std::invalid_argument("line chart: size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " is below 200x150");
+  if (!(chart.x_max > 0) || !(chart.y_max > 0))
+    throw std::invalid_argument("line chart '" + chart.title + "': x_max and y_max must be positive");
+  for (const LineChart::Series& ser : chart.series)
+    if (ser.x.size() != ser.y.size())
+      throw std::invalid_argument("line chart '" + chart.title + "': series '" + ser.name + "' has " +
+                                  std::to_string(ser.x.size()) + " x and " + std::to_string(ser.y.size()) + " y");
+  cv::Mat img(height, width, CV_8UC3, kWhite);
+  const double s = std::min(width / 800.0, height / 500.0);
+  const double fs = std::max(0.35, 0.5 * s);
+  const int th = s >= 1.5 ? 2 : 1;
+  const double ystep = nice_step(chart.y_max, 5), xstep = nice_step(chart.x_max, 6);
+  const int ydec = decimals_for(ystep), xdec = decimals_for(xstep);
+  int tick_w = 0;
+  for (double v = 0; v <= chart.y_max * (1 + 1e-9); v += ystep)
+    tick_w = std::max(tick_w, measure(format(v, ydec), fs, th).width);
+  const int px0 = ri(18 * s + measure("Xg", fs, th).height + 14 * s + tick_w + 8 * s);
+  const int px1 = width - ri(20 * s), py0 = ri(90 * s), py1 = height - ri(70 * s);
+  auto x_of = [&](double v) { return px0 + std::clamp(v / chart.x_max, 0.0, 1.0) * (px1 - px0); };
+  auto y_of = [&](double v) { return py1 - std::clamp(v / chart.y_max, 0.0, 1.0) * (py1 - py0); };
+
+  text_centred(img, chart.title, 0.5 * width, 24 * s, std::max(0.45, 0.75 * s), kBlack, th + 1);
+  const std::array<std::array<std::uint8_t, 3>, 4> colours = {kValueBarRgb, kReferenceBarRgb,
+                                                              std::array<std::uint8_t, 3>{44, 160, 44},
+                                                              std::array<std::uint8_t, 3>{214, 39, 40}};
+  // legend
+  {
+    int x = px0 + ri(10 * s);
+    const int yc = ri(54 * s), box = ri(14 * s);
+    for (std::size_t i = 0; i < chart.series.size(); ++i) {
+      cv::rectangle(img, cv::Rect(x, yc - box / 2, box, box), rgb(colours[i % colours.size()]), cv::FILLED);
+      x += box + ri(6 * s);
+      const int w = measure(chart.series[i].name, fs, th).width;
+      text_centred(img, chart.series[i].name, x + 0.5 * w, yc, fs, kBlack, th);
+      x += w + ri(18 * s);
+    }
+  }
+  // grid, ticks, labels
+  for (double v = 0; v <= chart.y_max * (1 + 1e-9); v += ystep) {
+    int y = ri(y_of(v));
+    if (v > 0) cv::line(img, cv::Point(px0, y), cv::Point(px1, y), kLight, 1);
+    std::string lbl = format(v, ydec);
+    TextSize ts = measure(lbl, fs, th);
+    text(img, lbl, cv::Point(px0 - ri(8 * s) - ts.width, y + ts.height / 2), fs, kBlack, th);
+  }
+  for (double v = 0; v <= chart.x_max * (1 + 1e-9); v += xstep) {
+    int x = ri(x_of(v));
+    cv::line(img, cv::Point(x, py1), cv::Point(x, py1 + ri(5 * s)), kBlack, 1);
+    text_centred(img, format(v, xdec), x, py1 + 18 * s, fs, kBlack, th);
+  }
+  text_vertical(img, chart.y_label, 14 * s + 0.5 * measure("Xg", fs, th).height, 0.5 * (py0 + py1), fs, kBlack, th);
+  text_centred(img, chart.x_label, 0.5 * (px0 + px1), py1 + 44 * s, fs, kBlack, th);
+  cv::line(img, cv::Point(px0, py0), cv::Point(px0, py1), kBlack, 1);
+  cv::line(img, cv::Point(px0, py1), cv::Point(px1, py1), kBlack, 1);
+  // the series
+  for (std::size_t i = 0; i < chart.series.size(); ++i) {
+    const LineChart::Series& ser = chart.series[i];
+    std::vector<cv::Point> pts;
+    for (std::size_t k = 0; k < ser.x.size(); ++k) pts.emplace_back(ri(x_of(ser.x[k])), ri(y_of(ser.y[k])));
+    if (pts.size() >= 2)
+      cv::polylines(img, pts, false, rgb(colours[i % colours.size()]), std::max(2, 2 * th), cv::LINE_AA);
+    else if (pts.size() == 1)
+      cv::circle(img, pts[0], ri(3 * s), rgb(colours[i % colours.size()]), cv::FILLED);
+  }
+  if (chart.series.empty()) text_centred(img, "no data", 0.5 * (px0 + px1), 0.5 * (py0 + py1), fs, kGrey, th);
+  return to_image(img);
+}
+
+void draw_line_chart(const LineChart& chart, const std::filesystem::path& png, int width, int height) {
+  save_png(render_line_chart(chart, width, height), png);
+}
+
 // ---- region geometry ------------------------------------------------------------
 
 bool valid_cell(const RegionCell& cell) {

@@ -47,6 +47,24 @@ Image render_bar_chart(const BarChart& chart, int width = 800, int height = 500)
 void draw_bar_chart(const BarChart& chart, const std::filesystem::path& png, int width = 800,
                     int height = 500);
 
+// ---- line charts (Figs. 7.7, 7.8) -----------------------------------------------
+
+struct LineChart {
+  std::string title, x_label, y_label;
+  struct Series {
+    std::string name;
+    std::vector<double> x, y;  // same length, x increasing
+  };
+  std::vector<Series> series;  // drawn in the bar colours, then further ones
+  double x_max = 1.0, y_max = 1.0;  // the axes run from 0; points beyond are clipped
+};
+
+// the chart as pixels; throws std::invalid_argument for a size below
+// 200 × 150, an axis maximum ≤ 0, or a series whose x and y differ in length
+Image render_line_chart(const LineChart& chart, int width = 800, int height = 500);
+void draw_line_chart(const LineChart& chart, const std::filesystem::path& png, int width = 800,
+                     int height = 500);
+
 // ---- region maps (Figs. 7.2–7.4) ------------------------------------------------
 
 // one robot-rod region × band: where a DribbleStartState's ball is
