@@ -148,6 +148,29 @@ TEST(BallDetector, IgnoresWhatIsInTheBackground) {
   EXPECT_NEAR(r->pixel.y, 140, 0.3);
 }
 
+TEST(BallDetector, RejoinsABallThatAnEdgeBehindItCutsInTwo) {
+  // a 2 px line behind the ball as yellow as the ball itself (from below:
+  // the edge of the goal's crossbar): the difference is 0 along it
+  cv::Mat table = synthetic_table();
+  cv::rectangle(table, cv::Rect(149, 0, 2, 288), cv::Scalar(150, 190, 190), cv::FILLED);
+  cv::Mat f = table.clone();
+  draw_ball(f, {149.5, 100}, kBallRadius);
+  // the ball's pixels on the line differ from the background by nothing
+  cv::rectangle(f, cv::Rect(149, 0, 2, 288), cv::Scalar(150, 190, 190), cv::FILLED);
+  DetectorConfig c = detector_config();
+  BallDetector closed(c);
+  closed.background().set_fixed(table);
+  auto r = closed.detect(f);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->pixel.x, 149.5, 0.3);
+  EXPECT_NEAR(r->pixel.y, 100, 0.3);
+  c.close = 0;
+  BallDetector open(c);
+  open.background().set_fixed(table);
+  EXPECT_FALSE(open.detect(f)) << "without the closing the two halves are not ball-shaped";
+  EXPECT_EQ(open.candidates().size(), 2u);
+}
+
 TEST(BallDetector, ConfidenceFallsWithContrast) {
   BallDetector d = ready_detector();
   cv::Mat bright = synthetic_table(), faint = synthetic_table();

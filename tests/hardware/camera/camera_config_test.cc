@@ -52,6 +52,9 @@ TEST(CameraConfig, NamesTheKeyOfABadValue) {
   j["detector"]["blur"] = 4;
   EXPECT_NE(error_of(j).find("detector.blur"), std::string::npos);
   j = project_json();
+  j["detector"]["close"] = 2;
+  EXPECT_NE(error_of(j).find("detector.close"), std::string::npos);
+  j = project_json();
   j["detector"]["max_area"] = 10;
   EXPECT_NE(error_of(j).find("detector.max_area"), std::string::npos);
   j = project_json();
