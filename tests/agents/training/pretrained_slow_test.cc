@@ -1,0 +1,58 @@
+// A table pretrained against Blocked beats an untrained one against
+// Blocked (issue 5): both go on learning over the same 100 seeded games,
+// the way the robot would start from them. The pretrained table is
+// assets/tables/blocked_combined_30h.table (kicker train --opponent blocked
+// --sim-hours 30 --envs 8 --seed 1; README "Learning results").
+// Measured with seed 4: pretrained 56:44 goals, 5.8 kicks per goal;
+// untrained 49:51, 8.3 kicks per goal (seed 5: 52:48 and 5.4; 46:54 and 7.4).
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "../../world/world_test_util.h"
+#include "kicker/agents/adp/table_file.h"
+#include "kicker/agents/training/evaluator.h"
+#include "kicker/agents/training/trainer.h"
+
+namespace kicker {
+namespace {
+
+PlayStats play(const MdpEnvConfig& env, const MdpModel& model, const AdpAgent& start) {
+  SelectorFactory make = [&](int, std::uint64_t) { return std::make_unique<AdpAgent>(start); };
+  EvalOptions o;
+  o.games = 100;
+  o.seed = 4;
+  o.shared = true;
+  (void)model;
+  return evaluate(env, make, o);
+}
+
+TEST(PretrainedTable, BeatsAnUntrainedOneAgainstBlocked) {
+  MdpEnvConfig env = MdpEnvConfig::load(test::config_path("mdp_env.json"));
+  env.opponent = "blocked";
+  TableData data = load_table(test::source_dir() / "assets/tables/blocked_combined_30h.table", DribbleForm::Combined);
+  MdpModel model(DribbleForm::Combined);
+  AdpAgent pretrained(model, data.config, data.rewards, 1), untrained(model, data.config, data.rewards, 1);
+  data.apply_to(pretrained);
+
+  PlayStats with, without;
+  std::thread a([&] { with = play(env, model, pretrained); });
+  std::thread b([&] { without = play(env, model, untrained); });
+  a.join();
+  b.join();
+
+  auto share = [](const PlayStats& s) {
+    return static_cast<double>(s.goals_for) / static_cast<double>(std::max<std::int64_t>(1, s.goals_for + s.goals_against));
+  };
+  std::printf("pretrained %lld:%lld (%.0f kicks to score 10), untrained %lld:%lld (%.0f)\n",
+              static_cast<long long>(with.goals_for), static_cast<long long>(with.goals_against), with.kicks_to_score_10(),
+              static_cast<long long>(without.goals_for), static_cast<long long>(without.goals_against),
+              without.kicks_to_score_10());
+  EXPECT_GE(share(with), share(without) + 0.03);
+  ASSERT_GT(with.goals_for, 0);
+  ASSERT_GT(without.goals_for, 0);
+  EXPECT_LE(with.kicks_to_score_10(), 0.85 * without.kicks_to_score_10());
+}
+
+}  // namespace
+}  // namespace kicker
