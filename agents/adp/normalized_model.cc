@@ -67,6 +67,12 @@ void NormalizedModel::build_runs(int row, std::span<const MdpState> pattern) {
 // into vector instructions (in expect(): AVX2 where the CPU has it, chosen
 // at run time)
 [[gnu::always_inline]] inline double run_dot(const float* val, const double* x, int len) {
+  if (len < 8) {
+    // a short run (most are single states): no lanes to set up and sum
+    double sum = 0;
+    for (int i = 0; i < len; ++i) sum += static_cast<double>(val[i]) * x[i];
+    return sum;
+  }
   double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   int i = 0;
   for (; i + 8 <= len; i += 8)
