@@ -2,7 +2,7 @@
      change the config and regenerate (a test fails when they disagree). -->
 <mujoco model="kicker_table">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="Euler" cone="elliptic" impratio="50" gravity="0 0 -9.81"/>
+  <option timestep="0.002" integrator="Euler" cone="elliptic" impratio="50" collision="predefined" jacobian="sparse" gravity="0 0 -9.81"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
     <quality shadowsize="0"/>
@@ -12,7 +12,7 @@
       <geom contype="2" conaffinity="1" condim="3" friction="0.2 0.01 0.0001" solref="0.02 0.25" rgba="0.45 0.3 0.18 1"/>
     </default>
     <default class="figure">
-      <geom contype="4" conaffinity="1" condim="3" solref="0.004 1"/>
+      <geom contype="4" conaffinity="1" condim="3" friction="1 0.005 0.0001" solref="0.004 1"/>
     </default>
   </default>
   <worldbody>
@@ -145,6 +145,45 @@
       <site name="opponent_attacker_figure2_head" type="sphere" pos="0 -0.205 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
   </worldbody>
+  <contact>
+    <pair geom1="surface" geom2="ball" condim="6" friction="0.5 0.5 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="wall_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="wall_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="end_robot_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="end_robot_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="crossbar_robot" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="goal_robot_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="goal_robot_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="goal_robot_back" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="end_opponent_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="end_opponent_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="crossbar_opponent" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="goal_opponent_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="goal_opponent_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="goal_opponent_back" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
+    <pair geom1="robot_goalkeeper_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_defender_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_defender_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_midfield_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_midfield_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_midfield_figure2" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_midfield_figure3" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_midfield_figure4" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_attacker_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_attacker_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="robot_attacker_figure2" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_goalkeeper_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_defender_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_defender_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_midfield_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_midfield_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_midfield_figure2" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_midfield_figure3" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_midfield_figure4" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_attacker_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_attacker_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="opponent_attacker_figure2" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+  </contact>
   <actuator>
     <general name="robot_goalkeeper_slide" joint="robot_goalkeeper_slide" gainprm="36517.5" biastype="affine" biasprm="0 -36517.5 -464.956" forcerange="-40 40"/>
     <general name="robot_goalkeeper_hinge" joint="robot_goalkeeper_hinge" gainprm="50.7722" biastype="affine" biasprm="0 -50.7722 -0.404033" forcerange="-2 2"/>
