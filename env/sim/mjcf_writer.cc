@@ -189,7 +189,7 @@ std::string table_mjcf(const TableConfig& t) {
 
   // side walls and the goals' back walls are planes (cheap to collide, and
   // the ball can never get behind them); the rest are boxes with small
-  // bounding spheres, so the broadphase rejects them away from the goals
+  // bounding spheres, so their pair tests stop there away from the goals
   for (int s : {-1, 1}) {
     std::string n = s > 0 ? "wall_left" : "wall_right";
     o << "    <geom name=\"" << n << "\" class=\"world\" type=\"plane\" pos=\"" << nums(0.0, s * W / 2, wh / 2)

@@ -8,6 +8,11 @@
 //   defender|midfield|attacker; free joint "ball"; sites "goal_robot" (the
 //   robot's own goal, x < 0) and "goal_opponent"; cameras "below" (the
 //   under-table camera, 384×288) and "top" (for people).
+//
+// Collisions: only the ball's pairs listed in <contact> are ever tested
+// (collision="predefined", no broadphase): with the surface, the walls, the
+// goals and every figure, each with the parameters MuJoCo would itself mix
+// from the two geoms (larger condim and friction, mean solref).
 #pragma once
 
 #include <string>
