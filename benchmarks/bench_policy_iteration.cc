@@ -31,7 +31,7 @@ struct Full {
     TransitionTable& t = agent.mutable_table();
     for (int row = 0; row < t.num_rows(); ++row) {
       MdpState s = t.row_state(row);
-      MdpAction a = model.actions(s)[static_cast<std::size_t>(row - t.first_row(s))];
+      MdpAction a = t.row_action(row);
       for (MdpState n : model.row_end_states(row)) t.set_count(s, a, n, 20 + static_cast<std::int64_t>(rng() % 50));
     }
     agent.iterate_offline();

@@ -17,10 +17,7 @@ AdpAgent::AdpAgent(const MdpModel& model, const AdpConfig& config, Rewards rewar
   table_.clear_dirty();
 }
 
-MdpAction AdpAgent::row_action(int row) const {
-  MdpState s = table_.row_state(row);
-  return model_->actions(s)[static_cast<std::size_t>(row - table_.first_row(s))];
-}
+MdpAction AdpAgent::row_action(int row) const { return table_.row_action(row); }
 
 const std::vector<std::uint8_t>* AdpAgent::allowed_rows() const { return curiosity_ ? &allowed_ : nullptr; }
 

@@ -121,8 +121,7 @@ void NormalizedModel::set_optimistic(const TransitionTable& table, int row) {
   switch (table.row_module(row)) {
     case Module::Dribble: {
       // the row's action: rows of a state are its actions in id order
-      MdpState s = table.row_state(row);
-      MdpAction a = model.actions(s)[static_cast<std::size_t>(row - table.first_row(s))];
+      MdpAction a = table.row_action(row);
       std::span<const MdpState> targets = model.dribble_targets(a);
       nnz_[row] = static_cast<int>(targets.size());
       for (std::size_t k = 0; k < targets.size(); ++k) {

@@ -157,7 +157,7 @@ TableData TableData::from_agent(const AdpAgent& agent, const PlayerConfig& playe
   const MdpModel& m = agent.model();
   for (int row = 0; row < t.num_rows(); ++row) {
     MdpState s = t.row_state(row);
-    MdpAction a = m.actions(s)[static_cast<std::size_t>(row - t.first_row(s))];
+    MdpAction a = t.row_action(row);
     std::span<const MdpState> ends = m.row_end_states(row);
     std::span<const std::int64_t> counts = t.row_counts(row);
     for (std::size_t k = 0; k < ends.size(); ++k)

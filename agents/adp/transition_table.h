@@ -33,6 +33,10 @@ class TransitionTable {
   // the first row of a state and how many it has (its applicable actions)
   int first_row(MdpState s) const { return state_rows_[s.id]; }
   int row_count(MdpState s) const { return state_rows_[s.id + 1] - state_rows_[s.id]; }
+  // the row's action (a state's rows are its applicable actions in id order)
+  MdpAction row_action(int row) const {
+    return model_->actions(row_state_[row])[static_cast<std::size_t>(row - state_rows_[row_state_[row].id])];
+  }
 
   // ---- counting
   // records s --a--> next once (counts and, where kept, the recent list);

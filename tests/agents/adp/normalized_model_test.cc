@@ -131,14 +131,8 @@ TEST(NormalizedModel, DribbleRowsAreNeverWeighted) {
 TEST(NormalizedModel, EveryRowSumsToOne) {
   Fixture f;
   f.config.weighting = Weighting::Dynamic;
-  std::mt19937_64 rng(3);
-  for (int i = 0; i < 20000; ++i) {
-    int row = static_cast<int>(rng() % static_cast<std::uint64_t>(f.model.num_rows()));
-    auto ends = f.model.row_end_states(row);
-    MdpState s = f.table.row_state(row);
-    MdpAction a = f.model.actions(s)[static_cast<std::size_t>(row - f.table.first_row(s))];
-    ASSERT_TRUE(f.table.add(s, a, ends[rng() % ends.size()]));
-  }
+  test::random_transitions(f.model, f.table, 20000, 3,
+                           [&](MdpState s, MdpAction a, MdpState n) { ASSERT_TRUE(f.table.add(s, a, n)); });
   f.nm.update_all(f.table, f.config);
   for (int r = 0; r < f.nm.num_rows(); ++r) {
     double sum = 0;

@@ -32,9 +32,7 @@ struct Fixture {
     return pi.solve(nm, config.planner);
   }
   std::string policy(std::string_view s) {
-    int row = pi.policy_row(S(s));
-    MdpState st = S(s);
-    return std::string(model.action_name(model.actions(st)[static_cast<std::size_t>(row - table.first_row(st))]));
+    return std::string(model.action_name(table.row_action(pi.policy_row(S(s)))));
   }
 };
 
@@ -122,14 +120,7 @@ TEST(PolicyIteration, ExactEvaluationAndSweepsAgree) {
   MdpModel model(DribbleForm::Single);
   AdpConfig config;
   TransitionTable table(model, config);
-  std::mt19937_64 rng(9);
-  for (int i = 0; i < 30000; ++i) {
-    int row = static_cast<int>(rng() % static_cast<std::uint64_t>(model.num_rows()));
-    MdpState s = table.row_state(row);
-    MdpAction a = model.actions(s)[static_cast<std::size_t>(row - table.first_row(s))];
-    auto ends = model.row_end_states(row);
-    ASSERT_TRUE(table.add(s, a, ends[rng() % ends.size()]));
-  }
+  test::random_transitions(model, table, 30000, 9, [&](MdpState s, MdpAction a, MdpState n) { ASSERT_TRUE(table.add(s, a, n)); });
   NormalizedModel nm(table);
   nm.update_all(table, config);
   PolicyIteration exact(table, config.gamma, Rewards{}), sweeps(table, config.gamma, Rewards{});
@@ -149,14 +140,8 @@ TEST(PolicyIteration, ExpectationOverRunsEqualsTheSparseSum) {
   MdpModel model(DribbleForm::Single);
   AdpConfig config;
   TransitionTable table(model, config);
+  test::random_transitions(model, table, 50000, 4, [&](MdpState s, MdpAction a, MdpState n) { ASSERT_TRUE(table.add(s, a, n)); });
   std::mt19937_64 rng(4);
-  for (int i = 0; i < 50000; ++i) {
-    int row = static_cast<int>(rng() % static_cast<std::uint64_t>(model.num_rows()));
-    MdpState s = table.row_state(row);
-    MdpAction a = model.actions(s)[static_cast<std::size_t>(row - table.first_row(s))];
-    auto ends = model.row_end_states(row);
-    ASSERT_TRUE(table.add(s, a, ends[rng() % ends.size()]));
-  }
   NormalizedModel nm(table);
   nm.update_all(table, config);
   std::vector<double> u(kNumMdpStates);

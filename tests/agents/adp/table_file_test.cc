@@ -21,15 +21,9 @@ using test::S;
 
 // an agent of `form` that saw n random possible transitions
 void fill(AdpAgent& agent, int n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const MdpModel& m = agent.model();
-  for (int i = 0; i < n; ++i) {
-    int row = static_cast<int>(rng() % static_cast<std::uint64_t>(m.num_rows()));
-    MdpState s = agent.table().row_state(row);
-    MdpAction a = m.actions(s)[static_cast<std::size_t>(row - agent.table().first_row(s))];
-    auto ends = m.row_end_states(row);
-    agent.observe(Transition{*module_of(s), s, a, ends[rng() % ends.size()], 1.0, 0, false});
-  }
+  test::random_transitions(agent.model(), agent.table(), n, seed, [&](MdpState s, MdpAction a, MdpState next) {
+    agent.observe(Transition{*module_of(s), s, a, next, 1.0, 0, false});
+  });
 }
 
 PlayerConfig player() { return PlayerConfig::load(test::config_dir() + "/player.json"); }
