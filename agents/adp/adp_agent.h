@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -55,6 +56,12 @@ class AdpAgent final : public Selector {
   // the ε-exploration's random numbers
   void reseed(std::uint64_t seed) { rng_.seed(seed); }
 
+  // ---- restricting the actions (the thesis's small game, §7.2)
+  // only rows whose (state, action) satisfy `keep` may be chosen, by the
+  // policy, the fallback and ε-exploration; states left with no allowed
+  // action keep all of theirs
+  void restrict_actions(const std::function<bool(MdpState, MdpAction)>& keep);
+
   // ---- the opponent model
   // a new opponent: recent lists cleared; Dynamic: the curiosity ranking
   // from the Blocked model
@@ -88,7 +95,10 @@ class AdpAgent final : public Selector {
   TransitionTable table_;
   NormalizedModel normalized_;
   PolicyIteration solver_;
-  std::vector<std::uint8_t> allowed_;  // num_rows
+  void combine_allowed();
+
+  std::vector<std::uint8_t> allowed_;  // num_rows: restricted_ and the curiosity limit
+  std::vector<std::uint8_t> restricted_, curious_;  // num_rows
   bool curiosity_ = false;             // allowed_ restricts
   bool plan_before_choose_ = true;
   bool learning_ = true;

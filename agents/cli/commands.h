@@ -16,5 +16,6 @@ int cmd_table(int argc, char** argv);
 int cmd_iterate(int argc, char** argv);
 int cmd_compare(int argc, char** argv);
 int cmd_calibrate(int argc, char** argv);
+int cmd_smallgame(int argc, char** argv);
 
 }  // namespace kicker::cli

@@ -28,6 +28,7 @@ constexpr Subcommand kCommands[] = {
     {"iterate", kicker::cli::cmd_iterate, "policy iteration on a table to convergence (Iterate Offline)"},
     {"compare", kicker::cli::cmd_compare, "eval results side by side: a table and a bar chart of goals per hour"},
     {"calibrate", kicker::cli::cmd_calibrate, "camera-to-table homography from frames of the ball on known marks"},
+    {"smallgame", kicker::cli::cmd_smallgame, "the thesis's small game (attacker only): success over episodes, Fig. 7.8"},
     {"game", kicker::cli::cmd_game, "play an action game of thesis 6.2.2 and count its outcomes"},
     {"mdp", kicker::cli::cmd_mdp, "describe the MDP: states, actions, modules, transition counts"},
 };

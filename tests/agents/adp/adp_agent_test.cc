@@ -137,3 +137,32 @@ TEST(AdpAgent, DynamicCuriosityTriesOnlyTheBlockedModelsBestFourKicks) {
 
 }  // namespace
 }  // namespace kicker
+
+namespace kicker {
+namespace {
+
+TEST(AdpAgent, RestrictedActionsAreNeverChosen) {
+  MdpModel model(DribbleForm::Single);
+  AdpConfig config;
+  config.epsilon = 0.5;
+  AdpAgent agent(model, config, Rewards{}, 3);
+  // the small game's rules: KickImmediately → DoNothing, DribbleKick → KickFastForward only
+  agent.restrict_actions([](MdpState s, MdpAction a) {
+    Module m = *module_of(s);
+    if (m == Module::KickImmediately) return a == to_action(BasicAction::DoNothing);
+    if (m == Module::DribbleKick) return a == to_action(BasicAction::KickFastForward);
+    return true;
+  });
+  for (int i = 0; i < 50; ++i) {
+    EXPECT_EQ(agent.choose(S("RollingAttackerMiddle"), model.mask(S("RollingAttackerMiddle"))),
+              to_action(BasicAction::DoNothing));
+    EXPECT_EQ(agent.choose(S("StillAttackerLeft0"), model.mask(S("StillAttackerLeft0"))),
+              to_action(BasicAction::KickFastForward));
+  }
+  // a rule that leaves a state nothing keeps all of its actions
+  agent.restrict_actions([](MdpState, MdpAction) { return false; });
+  EXPECT_TRUE(agent.allowed(*model.row(S("RollingAttackerMiddle"), to_action(BasicAction::KickFastForward))));
+}
+
+}  // namespace
+}  // namespace kicker
