@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "progress.h"
 #include "kicker/agents/adp/table_file.h"
+#include "kicker/agents/baselines/clear_model.h"
 #include "kicker/agents/baselines/decision_tree.h"
 #include "kicker/agents/training/evaluator.h"
 #include "kicker/agents/training/trainer.h"
@@ -21,7 +22,7 @@ int cmd_eval(int argc, char** argv) {
                "Evaluate a table or a baseline: N games (serve to goal or time limit) against a scripted\n"
                "opponent. A table plays its converged policy without learning unless --learn is given.",
                {{"table", "FILE", "a table written by kicker train", ""},
-                {"selector", "decision-tree|random|untrained", "a baseline instead of a table", ""},
+                {"selector", "decision-tree|clear-model|random|untrained", "a baseline instead of a table", ""},
                 {"opponent", "clear|centered|blocked|dynamic", "the scripted opponent", "blocked"},
                 {"dribble", "combined|single|targetlist", "the Dribble form (a table has its own)", "combined"},
                 {"games", "N", "games to play", "10"},
@@ -81,8 +82,8 @@ int cmd_eval(int argc, char** argv) {
     trained->iterate_offline();
     trained->set_learning(o.shared);
     trained->set_plan_before_choose(o.shared);
-  } else if (selector != "decision-tree" && selector != "random") {
-    throw UsageError("kicker eval: --selector must be decision-tree, random or untrained");
+  } else if (selector != "decision-tree" && selector != "clear-model" && selector != "random") {
+    throw UsageError("kicker eval: --selector must be decision-tree, clear-model, random or untrained");
   }
   if (o.shared && !trained) throw UsageError("kicker eval: --learn needs --table or --selector untrained");
   SelectorFactory make = [&](int, std::uint64_t seed) -> std::unique_ptr<Selector> {
@@ -92,6 +93,7 @@ int cmd_eval(int argc, char** argv) {
       return a;
     }
     if (selector == "decision-tree") return std::make_unique<DecisionTreeSelector>(model);
+    if (selector == "clear-model") return std::make_unique<ClearModelSelector>(model);
     return std::make_unique<RandomSelector>(seed);
   };
   if (o.shared && o.players > 0)
