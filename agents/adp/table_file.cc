@@ -181,6 +181,12 @@ void TableData::apply_to(AdpAgent& agent) const {
       if (!t.push_recent(r.state, r.action, n)) throw std::invalid_argument("impossible recent transition");
 }
 
+AdpAgent TableData::make_agent(const MdpModel& model, std::uint64_t seed) const {
+  AdpAgent agent(model, config, rewards, seed);
+  apply_to(agent);
+  return agent;
+}
+
 // ---- format ------------------------------------------------------------------------
 
 std::string format_table(const TableData& d, const AdpAgent* agent) {

@@ -52,6 +52,9 @@ struct TableData {
                               std::map<std::string, std::string> info = {});
   // puts the counts and recent lists into an agent of the same form
   void apply_to(AdpAgent& agent) const;
+  // an agent of this table's config and rewards holding its counts; model:
+  // of the table's form, outlives the agent
+  AdpAgent make_agent(const MdpModel& model, std::uint64_t seed) const;
 };
 
 // the file's text (the agent's policy and utilities are written for reading)

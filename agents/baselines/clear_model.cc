@@ -1,5 +1,7 @@
 #include "kicker/agents/baselines/clear_model.h"
 
+#include "kicker/agents/baselines/dribble_choice.h"
+
 namespace kicker {
 
 MdpAction ClearModelSelector::choose(MdpState state, const ActionMask& mask) {
@@ -9,25 +11,13 @@ MdpAction ClearModelSelector::choose(MdpState state, const ActionMask& mask) {
   if (m == Module::DribbleKick && mask.test(kick)) return kick;
   if (m == Module::Dribble) {
     // the best target: Middle and Still (0), Middle and LowSpeed (1)
-    std::optional<MdpAction> best;
-    int best_rank = 2;
-    for (MdpAction a : model_->actions(state)) {
-      if (!mask.test(a)) continue;
-      for (MdpState t : model_->dribble_targets(a)) {
-        const StateInfo& i = state_info(t);
-        if (i.region != Region::Middle) continue;
-        const int rank = i.kind == StateKind::Still ? 0 : 1;
-        if (rank < best_rank) {
-          best_rank = rank;
-          best = a;
-        }
-      }
-    }
+    auto best = cheapest_dribble(*model_, state, mask, [](const StateInfo& t) -> std::optional<int> {
+      if (t.region != Region::Middle) return std::nullopt;
+      return t.kind == StateKind::Still ? 0 : 1;
+    });
     if (best) return *best;
   }
-  for (MdpAction a : model_->actions(state))
-    if (mask.test(a)) return a;
-  return MdpAction{0};
+  return first_allowed(*model_, state, mask);
 }
 
 }  // namespace kicker

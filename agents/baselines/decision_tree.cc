@@ -1,7 +1,8 @@
 #include "kicker/agents/baselines/decision_tree.h"
 
 #include <cstdlib>
-#include <limits>
+
+#include "kicker/agents/baselines/dribble_choice.h"
 
 namespace kicker {
 namespace {
@@ -25,26 +26,11 @@ MdpAction DecisionTreeSelector::choose(MdpState state, const ActionMask& mask) {
   if (m && (*m == Module::KickImmediately || *m == Module::DribbleKick) && mask.test(kick)) return kick;
   if (m && *m == Module::Dribble) {
     const StateInfo& at = state_info(state);
-    int best_cost = std::numeric_limits<int>::max();
-    std::optional<MdpAction> best;
-    for (MdpAction a : model_->actions(state)) {
-      if (!mask.test(a)) continue;
-      std::span<const MdpState> targets = model_->dribble_targets(a);
-      if (targets.empty()) continue;
-      // a target list: its nearest target
-      int c = std::numeric_limits<int>::max();
-      for (MdpState t : targets) c = std::min(c, cost(at, state_info(t)));
-      if (c < best_cost) {
-        best_cost = c;
-        best = a;
-      }
-    }
+    auto best = cheapest_dribble(*model_, state, mask, [&](const StateInfo& t) -> std::optional<int> { return cost(at, t); });
     if (best) return *best;
   }
   // anything else: the first action the mask allows
-  for (MdpAction a : model_->actions(state))
-    if (mask.test(a)) return a;
-  return MdpAction{0};
+  return first_allowed(*model_, state, mask);
 }
 
 }  // namespace kicker

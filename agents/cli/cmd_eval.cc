@@ -7,6 +7,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "env_args.h"
 #include "progress.h"
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/agents/baselines/clear_model.h"
@@ -41,11 +42,7 @@ int cmd_eval(int argc, char** argv) {
   }
   const std::string table_file = args.optional_str("table"), selector = args.optional_str("selector");
   if (table_file.empty() == selector.empty()) throw UsageError("kicker eval: give either --table FILE or --selector NAME");
-  MdpEnvConfig env = MdpEnvConfig::load(data_path(args.str("config")));
-  env.opponent = args.str("opponent");
-  if (args.has("seconds") && !args.str("seconds").empty()) env.episode_seconds = args.number("seconds");
-  std::optional<DribbleForm> form = dribble_form_from_name(args.str("dribble"));
-  if (!form) throw UsageError("kicker eval: --dribble must be combined, single or targetlist");
+  MdpEnvConfig env = mdp_env_from_args(args, "eval", true);
 
   EvalOptions o;
   o.games = static_cast<int>(args.integer("games"));
@@ -58,10 +55,9 @@ int cmd_eval(int argc, char** argv) {
   std::optional<TableData> data;
   if (!table_file.empty()) {
     data = load_table(table_file);
-    form = data->form;
+    env.dribble = data->form;
   }
-  env.dribble = *form;
-  const MdpModel model(*form);
+  const MdpModel model(env.dribble);
 
   // the table's agent, converged once; each game gets a copy (or all one, learning)
   std::unique_ptr<AdpAgent> trained;
@@ -109,13 +105,13 @@ int cmd_eval(int argc, char** argv) {
     nlohmann::json j = s.to_json();
     j["selector"] = what;
     j["opponent"] = env.opponent;
-    j["dribble"] = dribble_form_name(*form);
+    j["dribble"] = dribble_form_name(env.dribble);
     j["seed"] = o.seed;
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::printf("%s vs %s (%s dribble): %lld games, %.2f simulated hours\n", what.c_str(), env.opponent.c_str(),
-              dribble_form_name(*form), static_cast<long long>(s.games), s.hours());
+              dribble_form_name(env.dribble), static_cast<long long>(s.games), s.hours());
   std::printf("  goals %lld for / %lld against: %.1f / %.1f per simulated hour (%lld time limits)\n",
               static_cast<long long>(s.goals_for), static_cast<long long>(s.goals_against), s.goals_for_per_hour(),
               s.goals_against_per_hour(), static_cast<long long>(s.truncated));

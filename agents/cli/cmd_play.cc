@@ -11,6 +11,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "env_args.h"
 #include "progress.h"
 #include "kicker/env/gym/mdp_env.h"
 #include "kicker/env/mdp/selector.h"
@@ -39,12 +40,7 @@ int cmd_play(int argc, char** argv) {
     std::cout << args.help();
     return 0;
   }
-  MdpEnvConfig config = MdpEnvConfig::load(data_path(args.str("config")));
-  config.opponent = args.str("opponent");
-  std::optional<DribbleForm> form = dribble_form_from_name(args.str("dribble"));
-  if (!form) throw UsageError("kicker play: --dribble must be combined, single or targetlist");
-  config.dribble = *form;
-  if (args.has("seconds") && !args.str("seconds").empty()) config.episode_seconds = args.number("seconds");
+  MdpEnvConfig config = mdp_env_from_args(args, "play", true);
   if (args.str("selector") != "random") throw UsageError("kicker play: --selector must be random (for now)");
   std::int64_t games = args.integer("games");
   if (games < 1) throw UsageError("kicker play: --games must be at least 1");

@@ -9,6 +9,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "env_args.h"
 #include "progress.h"
 #include "kicker/agents/training/small_game.h"
 #include "kicker/agents/training/trainer.h"
@@ -39,18 +40,13 @@ int cmd_smallgame(int argc, char** argv) {
     std::cout << args.help();
     return 0;
   }
-  MdpEnvConfig env = MdpEnvConfig::load(data_path(args.str("config")));
-  env.opponent = args.str("opponent");
-  std::optional<DribbleForm> form = dribble_form_from_name(args.str("dribble"));
-  if (!form) throw UsageError("kicker smallgame: --dribble must be combined, single or targetlist");
-  env.dribble = *form;
-  env = small_game_env(env, args.number("seconds"));
+  MdpEnvConfig env = small_game_env(mdp_env_from_args(args, "smallgame", false), args.number("seconds"));
   const AdpConfig adp = AdpConfig::load(data_path(args.str("adp")));
   const int episodes = static_cast<int>(args.integer("episodes")), pretrain = static_cast<int>(args.integer("pretrain"));
   const int repeats = static_cast<int>(args.integer("repeats")), window = static_cast<int>(args.integer("window"));
   if (episodes < 1 || pretrain < 0 || repeats < 1 || window < 1) throw UsageError("kicker smallgame: counts must be positive");
   const std::uint64_t seed = args.seed("seed");
-  const MdpModel model(*form);
+  const MdpModel model(env.dribble);
 
   std::vector<SmallGameRun> scratch(static_cast<std::size_t>(repeats)), pretrained(scratch.size());
   Progress bar("small game", repeats, "repeats");
@@ -103,7 +99,7 @@ int cmd_smallgame(int argc, char** argv) {
   };
   const std::vector<double> cs = curve(scratch), cp = curve(pretrained);
   if (!args.optional_str("plot").empty()) {
-    LineChart chart{"Fig. 7.8: the small game (attacker only), " + std::string(dribble_form_name(*form)) + " dribble",
+    LineChart chart{"Fig. 7.8: the small game (attacker only), " + std::string(dribble_form_name(env.dribble)) + " dribble",
                     "episode", "success rate (moving, " + std::to_string(window) + " episodes)", {}, static_cast<double>(episodes), 0.0};
     LineChart::Series a{"from scratch", {}, cs}, b{"after " + std::to_string(pretrain) + " episodes of pretraining", {}, cp};
     for (int e = 0; e < episodes; ++e) {
@@ -118,13 +114,13 @@ int cmd_smallgame(int argc, char** argv) {
     draw_line_chart(chart, args.optional_str("plot"));
   }
   if (args.flag("json")) {
-    std::cout << nlohmann::json{{"dribble", dribble_form_name(*form)}, {"opponent", env.opponent}, {"episodes", episodes},
+    std::cout << nlohmann::json{{"dribble", dribble_form_name(env.dribble)}, {"opponent", env.opponent}, {"episodes", episodes},
                                 {"pretrain", pretrain}, {"repeats", repeats}, {"scratch_success", total(scratch)},
                                 {"pretrained_success", total(pretrained)}, {"scratch_curve", cs}, {"pretrained_curve", cp}}
                      .dump(2)
               << "\n";
   } else {
-    std::printf("small game (%s dribble) vs %s, %d repeats of %d episodes\n", dribble_form_name(*form),
+    std::printf("small game (%s dribble) vs %s, %d repeats of %d episodes\n", dribble_form_name(env.dribble),
                 env.opponent.c_str(), repeats, episodes);
     std::printf("  success rate from scratch: %.3f (last %d episodes %.3f)\n", total(scratch), window, cs.back());
     std::printf("  after %d pretraining episodes: %.3f (last %d episodes %.3f); thesis: about 0.3 after 60 episodes\n",

@@ -20,9 +20,7 @@ struct Loaded {
   MdpModel model;
   AdpAgent agent;
   explicit Loaded(const std::string& file)
-      : data(load_table(file)), model(data.form), agent(model, data.config, data.rewards, 1) {
-    data.apply_to(agent);
-  }
+      : data(load_table(file)), model(data.form), agent(data.make_agent(model, 1)) {}
 };
 
 // rows of a module, and how many have reached its well-learned threshold

@@ -9,6 +9,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "env_args.h"
 #include "progress.h"
 #include "kicker/agents/training/trainer.h"
 #include "kicker/env/world/paths.h"
@@ -43,11 +44,7 @@ int cmd_train(int argc, char** argv) {
     std::cout << args.help();
     return 0;
   }
-  MdpEnvConfig env = MdpEnvConfig::load(data_path(args.str("config")));
-  env.opponent = args.str("opponent");
-  std::optional<DribbleForm> form = dribble_form_from_name(args.str("dribble"));
-  if (!form) throw UsageError("kicker train: --dribble must be combined, single or targetlist");
-  env.dribble = *form;
+  MdpEnvConfig env = mdp_env_from_args(args, "train", false);
 
   TrainOptions o;
   if (args.has("transitions") && !args.str("transitions").empty()) o.transitions = args.integer("transitions");
@@ -65,7 +62,7 @@ int cmd_train(int argc, char** argv) {
 
   Trainer trainer(env, AdpConfig::load(data_path(args.str("adp"))), o);
   if (!resume.empty()) {
-    trainer.resume(load_table(resume, *form));
+    trainer.resume(load_table(resume, env.dribble));
     std::fprintf(stderr, "resuming %s: %d rounds, %lld transitions, %.2f sim hours\n", resume.c_str(),
                  trainer.rounds(), static_cast<long long>(trainer.stats().total_transitions()),
                  trainer.stats().hours());
@@ -95,11 +92,11 @@ int cmd_train(int argc, char** argv) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
-  // the final table, with its converged policy for reading
-  AdpAgent final_agent(trainer.model(), trainer.agent().config(), trainer.agent().rewards(), o.seed);
-  TableData data = trainer.table();
-  data.apply_to(final_agent);
+  // the final table, with its converged policy (planned afresh) for reading
+  AdpAgent final_agent = trainer.agent();
+  final_agent.reset_planner();
   SolveStats st = final_agent.iterate_offline();
+  const TableData data = trainer.table();
   save_table(out, data, &final_agent);
 
   const PlayStats& s = trainer.stats();

@@ -35,8 +35,7 @@ void Trainer::resume(const TableData& c) {
   need("trainer.round_seconds", std::to_string(options_.round_seconds));
   need("trainer.players", std::to_string(options_.players));
   if (c.form != model_.form()) throw std::invalid_argument("the checkpoint has another dribble form");
-  agent_ = std::make_unique<AdpAgent>(model_, c.config, c.rewards, options_.seed);
-  c.apply_to(*agent_);
+  agent_ = std::make_unique<AdpAgent>(c.make_agent(model_, options_.seed));
   rounds_ = std::stoi(c.info.at("trainer.rounds"));
   stats_ = PlayStats::from_info(c.info, "stats.");
   curve_ = parse_curve(c.info.count("curve.dribble") ? c.info.at("curve.dribble") : "[]");

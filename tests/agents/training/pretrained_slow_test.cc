@@ -17,13 +17,12 @@
 namespace kicker {
 namespace {
 
-PlayStats play(const MdpEnvConfig& env, const MdpModel& model, const AdpAgent& start) {
+PlayStats play(const MdpEnvConfig& env, const AdpAgent& start) {
   SelectorFactory make = [&](int, std::uint64_t) { return std::make_unique<AdpAgent>(start); };
   EvalOptions o;
   o.games = 100;
   o.seed = 4;
   o.shared = true;
-  (void)model;
   return evaluate(env, make, o);
 }
 
@@ -32,12 +31,11 @@ TEST(PretrainedTable, BeatsAnUntrainedOneAgainstBlocked) {
   env.opponent = "blocked";
   TableData data = load_table(test::source_dir() / "assets/tables/blocked_combined_30h.table", DribbleForm::Combined);
   MdpModel model(DribbleForm::Combined);
-  AdpAgent pretrained(model, data.config, data.rewards, 1), untrained(model, data.config, data.rewards, 1);
-  data.apply_to(pretrained);
+  AdpAgent pretrained = data.make_agent(model, 1), untrained(model, data.config, data.rewards, 1);
 
   PlayStats with, without;
-  std::thread a([&] { with = play(env, model, pretrained); });
-  std::thread b([&] { without = play(env, model, untrained); });
+  std::thread a([&] { with = play(env, pretrained); });
+  std::thread b([&] { without = play(env, untrained); });
   a.join();
   b.join();
 
