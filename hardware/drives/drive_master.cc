@@ -295,6 +295,7 @@ void DriveMaster::update_feedback(Axis& a) {
   fb.timestamp = a.tpdo_time_;
   fb.fresh = a.tpdo_fresh_;
   a.tpdo_fresh_ = false;
+  fb.statusword = a.statusword_;
   fb.state = cia402::decode_statusword(a.statusword_);
   const bool faulted = fb.state == State::Fault || fb.state == State::FaultReactionActive || a.emcy_active_;
   fb.error_code = faulted ? (a.emcy_active_ ? a.emcy_code_ : a.drive_error_code_) : 0;
@@ -331,8 +332,10 @@ void DriveMaster::command(Axis& a, const AxisSetpoint& sp) {
     cw = cia402::kCwDisableVoltage;
     a.fault_reset_step_ = 0;
     a.emcy_active_ = false;  // a drive that still has the fault says so again
+  } else if (quick_stop_ && enabled_ && (s == State::OperationEnabled || s == State::QuickStopActive)) {
+    cw = cia402::kCwQuickStop;
   } else {
-    cw = cia402::controlword_towards(s, enabled_);
+    cw = cia402::controlword_towards(s, enabled_ && !quick_stop_);
   }
   // the setpoint: clipped to travel; interpolated (csp) or handed to the
   // drive's profile (pp); held at the actual position until enabled
@@ -340,7 +343,7 @@ void DriveMaster::command(Axis& a, const AxisSetpoint& sp) {
   if (c.position_limited) goal = std::clamp(goal, c.min_position, c.max_position);
   const double vmax = std::min(std::abs(sp.speed_limit), c.max_speed);
   const double amax = std::min(std::abs(sp.accel_limit), c.max_accel);
-  const bool following = s == State::OperationEnabled && enabled_;
+  const bool following = s == State::OperationEnabled && enabled_ && !quick_stop_;
   std::int32_t target;
   if (config_.mode == DrivesConfig::Mode::CyclicSynchronousPosition) {
     if (following) {
@@ -371,19 +374,27 @@ void DriveMaster::command(Axis& a, const AxisSetpoint& sp) {
   send(encode(c.node_id, Rpdo1{cw, target, current_limit_permille(c, sp.force_limit)}), now);
 }
 
-void DriveMaster::cycle(std::span<const AxisSetpoint> setpoints) {
+void DriveMaster::read() {
   poll();
   ++stats_.cycles;
-  const double now = bus_.clock().now();
   const bool tracking = phase_ == Phase::Operational || phase_ == Phase::Starting;
   for (Axis& a : axes_) {
     if (tracking) ++a.cycles_since_heartbeat_;
     update_feedback(a);
   }
+}
+
+void DriveMaster::write(std::span<const AxisSetpoint> setpoints) {
   if (phase_ != Phase::Operational) return;
+  const double now = bus_.clock().now();
   for (std::size_t i = 0; i < axes_.size(); ++i)
     command(axes_[i], i < setpoints.size() ? setpoints[i] : AxisSetpoint{axes_[i].feedback_.position});
   send(sync_frame(), now);
+}
+
+void DriveMaster::cycle(std::span<const AxisSetpoint> setpoints) {
+  read();
+  write(setpoints);
 }
 
 }  // namespace kicker

@@ -13,6 +13,7 @@
 // transport's clock, so tests run it on a ManualClock. Use:
 //   master.start();                       // once
 //   every cycle: master.cycle(setpoints); read master.axis(i).feedback()
+//   (or master.read(); use the feedback; master.write(setpoints))
 //   between cycles (optional, speeds the boot up): master.poll();
 #pragma once
 
@@ -63,6 +64,7 @@ struct AxisFeedback {
   AxisHealth health = AxisHealth::Booting;
   std::uint16_t error_code = 0;      // Fault: the EMCY / 0x603F code
   std::uint8_t error_register = 0;   // Fault: 0x1001 from the EMCY
+  std::uint16_t statusword = 0;                          // as received (TPDO1)
   cia402::State state = cia402::State::Unknown;         // from the statusword
   canopen::NmtState nmt = canopen::NmtState::BootUp;   // from the heartbeat
 };
@@ -129,13 +131,26 @@ class DriveMaster {
   void start();
   // handles received frames, advances the boot and checks its timeouts
   void poll();
-  // one control cycle: poll, feedback, then RPDOs and SYNC. `setpoints` has
-  // one entry per axis (axis_index order); ignored until Operational.
+  // one control cycle: read() then write(). `setpoints` has one entry per
+  // axis (axis_index order); ignored until Operational.
   void cycle(std::span<const AxisSetpoint> setpoints);
+  // the two halves of a cycle, for a loop that runs its controllers in
+  // between (ros2_control's read → update → write): read() takes what was
+  // received (the TPDOs answering the previous SYNC) into the feedback;
+  // write() sends the RPDOs and this cycle's SYNC. Once each per cycle.
+  void read();
+  void write(std::span<const AxisSetpoint> setpoints);
 
   // asks for Operation enabled on every axis (or for Switch on disabled)
   void set_enabled(bool enabled) { enabled_ = enabled; }
   bool enabled() const { return enabled_; }
+  // quick stop (CiA 402 transition 11): every enabled axis brakes with its
+  // quick-stop deceleration and stays in Quick stop active, setpoints
+  // ignored, until cleared; with set_enabled(false) the axes then go to
+  // Switch on disabled. Clearing it (with enabled) resumes Operation
+  // enabled from where the rods stand (transition 16).
+  void set_quick_stop(bool on) { quick_stop_ = on; }
+  bool quick_stop() const { return quick_stop_; }
   // a fault reset (rising edge of controlword bit 7) on one axis, or every
   // faulted axis with −1
   void reset_fault(int axis = -1);
@@ -165,6 +180,7 @@ class DriveMaster {
   Phase phase_ = Phase::Idle;
   std::string failure_;
   bool enabled_ = false;
+  bool quick_stop_ = false;
   BusState bus_state_ = BusState::Active;
   double boot_deadline_ = 0;
   double next_heartbeat_ = 0;

@@ -16,6 +16,10 @@ using AxisSetpoints = std::array<AxisSetpoint, kAxes>;
 
 AxisSetpoints axis_setpoints(const RodCommands& commands);
 RodStates rod_states(const DriveMaster& master);
+// the same, each position extrapolated from its TPDO's arrival to `now` with
+// the reported velocity (at most `max_age` s): the feedback answers the
+// previous cycle's SYNC, one period old when the loop reads it
+RodStates rod_states_at(const DriveMaster& master, double now, double max_age);
 // true when every axis is AxisHealth::Ok
 bool all_axes_ok(const DriveMaster& master);
 

@@ -1,0 +1,218 @@
+#include "kicker/hardware/runner/runner.h"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "kicker/hardware/drives/rod_axes.h"
+
+namespace kicker {
+
+Runner::Runner(const RunnerConfig& config, const MdpModel& model, DriveMaster& master, BallSensor& camera,
+               const Clock& clock, Selector& selector, AdpAgent* agent, RunLog* log)
+    : config_(config),
+      model_(model),
+      master_(master),
+      clock_(clock),
+      body_(master, camera, clock, config_.camera_latency, config_.encoder_max_age),
+      player_(config_.table, config_.world, config_.actions, config_.player, model),
+      selector_(selector),
+      agent_(agent),
+      log_(log),
+      supervisor_(config_.safety, config_.drives),
+      policy_(kNumMdpStates) {
+  if (agent_) {
+    agent_->set_plan_before_choose(config_.planning.converge_at_decision);
+    for (int s = 0; s < kNumMdpStates; ++s) policy_[s] = agent_->policy(MdpState{s});
+  }
+}
+
+void Runner::start() {
+  master_.set_enabled(true);
+  master_.set_quick_stop(false);
+  master_.start();
+  if (log_) log_->write(clock_.now(), "start", {{"drives", kAxes}, {"period", config_.period}});
+}
+
+SafetyInputs Runner::inputs(const Observation& obs) const {
+  SafetyInputs in;
+  in.time = obs.time;
+  const BallReading& r = body_.camera();
+  in.last_frame = r.last_frame;
+  in.last_ball = r.last_ball;
+  in.bus = master_.bus_state();
+  for (int i = 0; i < kAxes; ++i) {
+    const AxisFeedback& f = master_.axis(i).feedback();
+    in.health[static_cast<std::size_t>(i)] = f.health;
+    if (voltage_lost(f)) in.emergency_stop = true;
+  }
+  in.rods = obs.rods;
+  return in;
+}
+
+bool Runner::update(const Observation& obs) {
+  try {
+    if (player_.tick(obs, commands_)) {
+      const MdpState s = player_.decision_state();
+      const MdpAction a = selector_.choose(s, player_.mask());
+      player_.decide(a);
+      ++stats_.decisions;
+      if (log_)
+        log_->write(obs.time, "decision",
+                    {{"state", std::string(state_name(s))}, {"action", std::string(model_.action_name(a))},
+                     {"module", module_name(player_.decision_module())}});
+    }
+    for (const Transition& t : player_.transitions()) {
+      selector_.observe(t);
+      ++stats_.transitions;
+      if (log_)
+        log_->write(obs.time, "transition",
+                    {{"module", module_name(t.module)}, {"state", std::string(state_name(t.state))},
+                     {"action", std::string(model_.action_name(t.action))}, {"next", std::string(state_name(t.next))},
+                     {"duration", t.duration}, {"kicks", t.kicks}, {"credited", t.credited}});
+    }
+    player_.clear_transitions();
+    if (std::optional<MdpState> goal = player_.terminal()) {
+      const bool ours = *goal == kOpponentGoal;
+      (ours ? stats_.goals_for : stats_.goals_against) += 1;
+      if (log_) log_->write(obs.time, "goal", {{"for", ours ? "robot" : "opponent"}});
+      kicks_done_ += player_.kicks();
+      player_.reset();  // the next episode starts when the ball is back
+    }
+    stats_.kicks = kicks_done_ + player_.kicks();
+    return true;
+  } catch (const std::exception& e) {
+    ++stats_.player_errors;
+    if (log_) log_->write(obs.time, "error", {{"what", e.what()}});
+    return false;
+  }
+}
+
+void Runner::plan() {
+  if (!agent_ || config_.planning.sweeps_per_cycle <= 0) return;
+  if (!agent_->plan(PlanBudget::of_sweeps(config_.planning.sweeps_per_cycle))) return;
+  // converged: which states' actions changed (the thesis's policy log)
+  for (int s = 0; s < kNumMdpStates; ++s) {
+    const std::optional<MdpAction> now = agent_->policy(MdpState{s});
+    if (now == policy_[s]) continue;
+    ++stats_.policy_changes;
+    if (log_)
+      log_->write(clock_.now(), "policy",
+                  {{"state", std::string(state_name(MdpState{s}))},
+                   {"from", policy_[s] ? std::string(model_.action_name(*policy_[s])) : "none"},
+                   {"to", now ? std::string(model_.action_name(*now)) : "none"},
+                   {"utility", agent_->utility(MdpState{s})}});
+    policy_[s] = now;
+  }
+}
+
+void Runner::log_observation(const Observation& obs) {
+  if (!log_ || !config_.log_observations) return;
+  nlohmann::json rods = nlohmann::json::array();
+  for (const RodState& r : obs.rods) rods.push_back({r.slide, r.angle});
+  nlohmann::json ball = obs.ball ? nlohmann::json{obs.ball->x, obs.ball->y} : nlohmann::json(nullptr);
+  log_->write(obs.time, "obs",
+              {{"ball", ball}, {"rods", rods}, {"mode", player_.mode_name()},
+               {"safety", safety_state_name(last_decision_.state)}});
+}
+
+void Runner::cycle() {
+  const Observation obs = body_.read();
+
+  // the boot: the drives hold where they stand until every axis is enabled
+  if (!playing_) {
+    ++stats_.boot_cycles;
+    if (master_.phase() == DriveMaster::Phase::Failed)
+      throw std::runtime_error("the drives failed to boot: " + master_.failure());
+    if (all_axes_ok(master_)) {
+      playing_ = true;
+      player_.reset();
+      if (log_) log_->write(obs.time, "playing", {{"boot_cycles", stats_.boot_cycles}});
+    } else if (stats_.boot_cycles > config_.boot_cycles) {
+      std::string why;
+      for (int i = 0; i < kAxes; ++i)
+        why += std::string(i ? ", " : "") + master_.axis(i).config().name + " " +
+               axis_health_name(master_.axis(i).health());
+      throw std::runtime_error("the drives are not enabled after " + std::to_string(config_.boot_cycles) +
+                               " cycles: " + why);
+    }
+    RodCommands hold{};
+    for (int i = 0; i < kRodsPerTeam; ++i) hold[i] = {obs.rods[i].slide, obs.rods[i].angle};
+    body_.write(hold);
+    return;
+  }
+
+  ++stats_.cycles;
+  const SafetyInputs in = inputs(obs);
+  const bool fresh = update(obs);
+  const SafetyState before = supervisor_.state();
+  last_decision_ = supervisor_.supervise(fresh ? &commands_ : nullptr, in);
+  if (last_decision_.state != before) {
+    ++stats_.safety_events;
+    if (log_)
+      log_->write(obs.time, "safety",
+                  {{"from", safety_state_name(before)}, {"to", safety_state_name(last_decision_.state)},
+                   {"cause", safety_cause_name(last_decision_.cause)}});
+  }
+  // the ball gone from view (a goal, a hand, a stalled camera): whatever
+  // module ran is dropped without a transition
+  if (last_decision_.ball_unknown && !ball_unknown_) player_.abandon();
+  ball_unknown_ = last_decision_.ball_unknown;
+  master_.set_quick_stop(last_decision_.quick_stop);
+  master_.set_enabled(last_decision_.enable);
+  body_.write(last_decision_.commands);
+  plan();
+  log_observation(obs);
+  stats_.played_seconds += config_.period;
+}
+
+void Runner::run(const std::atomic<bool>& stop, double seconds, const std::function<void()>& between) {
+  using namespace std::chrono;
+  const bool real_time = clock_.real_time();
+  const auto period = duration_cast<steady_clock::duration>(duration<double>(config_.period));
+  auto next = steady_clock::now();
+  const double start = stats_.played_seconds;
+  while (!stop.load() && (seconds < 0 || stats_.played_seconds - start < seconds - 1e-9)) {
+    const auto t0 = steady_clock::now();
+    cycle();
+    const double work = duration<double>(steady_clock::now() - t0).count();
+    stats_.cycle_seconds.push_back(work);
+    if (between) between();
+    if (!real_time) continue;
+    next += period;
+    const auto now = steady_clock::now();
+    if (now > next) {
+      ++stats_.overruns;
+      next = now;  // late: keep the period from here, do not catch up
+    } else {
+      std::this_thread::sleep_until(next);
+    }
+  }
+}
+
+void Runner::stop_rods(int max_cycles, const std::function<void()>& between) {
+  master_.set_quick_stop(true);
+  for (int i = 0; i < max_cycles; ++i) {
+    const Observation obs = body_.read();
+    RodCommands hold{};
+    for (int r = 0; r < kRodsPerTeam; ++r) hold[r] = {obs.rods[r].slide, obs.rods[r].angle};
+    bool stopped = true;
+    for (int a = 0; a < kAxes; ++a) {
+      const cia402::State s = master_.axis(a).feedback().state;
+      if (s == cia402::State::OperationEnabled) stopped = false;
+    }
+    if (stopped || i >= 2) master_.set_enabled(false);
+    body_.write(hold);
+    if (between) between();
+    if (stopped && !master_.enabled()) break;
+  }
+  playing_ = false;
+  if (log_) {
+    log_->write(clock_.now(), "stopped", {{"cycles", stats_.cycles}, {"goals_for", stats_.goals_for},
+                                           {"goals_against", stats_.goals_against}});
+    log_->flush();
+  }
+}
+
+}  // namespace kicker
