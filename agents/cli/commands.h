@@ -17,5 +17,7 @@ int cmd_iterate(int argc, char** argv);
 int cmd_compare(int argc, char** argv);
 int cmd_calibrate(int argc, char** argv);
 int cmd_smallgame(int argc, char** argv);
+int cmd_run(int argc, char** argv);
+int cmd_virtual_table(int argc, char** argv);
 
 }  // namespace kicker::cli

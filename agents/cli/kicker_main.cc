@@ -29,6 +29,7 @@ constexpr Subcommand kCommands[] = {
     {"compare", kicker::cli::cmd_compare, "eval results side by side: a table and a bar chart of goals per hour"},
     {"calibrate", kicker::cli::cmd_calibrate, "camera-to-table homography from frames of the ball on known marks"},
     {"smallgame", kicker::cli::cmd_smallgame, "the thesis's small game (attacker only): success over episodes, Fig. 7.8"},
+    {"run", kicker::cli::cmd_run, "play on the real table: camera in, CAN out, a pretrained table or a baseline"},
     {"game", kicker::cli::cmd_game, "play an action game of thesis 6.2.2 and count its outcomes"},
     {"mdp", kicker::cli::cmd_mdp, "describe the MDP: states, actions, modules, transition counts"},
 };

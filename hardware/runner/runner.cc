@@ -42,6 +42,7 @@ SafetyInputs Runner::inputs(const Observation& obs) const {
   in.last_frame = r.last_frame;
   in.last_ball = r.last_ball;
   in.bus = master_.bus_state();
+  in.transmit_failed = master_.stats().send_failures > send_failures_;
   for (int i = 0; i < kAxes; ++i) {
     const AxisFeedback& f = master_.axis(i).feedback();
     in.health[static_cast<std::size_t>(i)] = f.health;
@@ -145,6 +146,7 @@ void Runner::cycle() {
 
   ++stats_.cycles;
   const SafetyInputs in = inputs(obs);
+  send_failures_ = master_.stats().send_failures;
   const bool fresh = update(obs);
   const SafetyState before = supervisor_.state();
   last_decision_ = supervisor_.supervise(fresh ? &commands_ : nullptr, in);

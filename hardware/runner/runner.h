@@ -104,7 +104,8 @@ class Runner {
   RodCommands commands_{};
   bool playing_ = false;
   bool ball_unknown_ = true;
-  std::int64_t kicks_done_ = 0;  // kicks of the Player's finished episodes
+  std::int64_t kicks_done_ = 0;
+  std::uint64_t send_failures_ = 0;  // the master's count at the last cycle  // kicks of the Player's finished episodes
   std::vector<std::optional<MdpAction>> policy_;  // the policy last logged, by state id
   RunnerStats stats_;
 };

@@ -13,6 +13,7 @@ SafetyConfig load_safety(const JsonConfig::Node& n) {
   SafetyConfig s;
   s.command_timeout_cycles = n.integer("command_timeout_cycles", 1, 50);
   s.hold_cycles = n.integer("hold_cycles", 0, 50);
+  s.transmit_fail_cycles = n.integer("transmit_fail_cycles", 1, 50);
   s.camera_stale = n.positive("camera_stale");
   s.stop_seconds = n.positive("stop_seconds");
   s.safe_slide = n.number("safe_slide", -1, 1);

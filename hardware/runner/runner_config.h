@@ -21,6 +21,7 @@ namespace kicker {
 struct SafetyConfig {
   int command_timeout_cycles = 2;  // cycles without a fresh Player command → hold
   int hold_cycles = 2;             // then this many cycles holding → quick stop
+  int transmit_fail_cycles = 2;    // cycles in a row with frames refused by the transport → quick stop
   double camera_stale = 0.1;       // s without a camera frame → ball unknown, safe pose
   double stop_seconds = 0.5;       // s of quick stop before the drives are disabled
   double safe_slide = 0;           // m: the safe pose, every rod (figures hanging down)

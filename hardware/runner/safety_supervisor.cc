@@ -23,6 +23,7 @@ const char* safety_cause_name(SafetyCause c) {
     case SafetyCause::CameraStale: return "camera_stale";
     case SafetyCause::BallLost: return "ball_lost";
     case SafetyCause::BusOff: return "bus_off";
+    case SafetyCause::TransmitFailed: return "transmit_failed";
     case SafetyCause::HeartbeatLost: return "heartbeat_lost";
     case SafetyCause::DriveFault: return "drive_fault";
     case SafetyCause::EmergencyStop: return "emergency_stop";
@@ -70,6 +71,7 @@ std::optional<RodCommand> SafetySupervisor::clamp(RodRole rod, const RodCommand&
 SafetyCause SafetySupervisor::hard_fault(const SafetyInputs& in) const {
   if (in.emergency_stop) return SafetyCause::EmergencyStop;
   if (in.bus == BusState::BusOff) return SafetyCause::BusOff;
+  if (refused_ >= config_.transmit_fail_cycles) return SafetyCause::TransmitFailed;
   for (AxisHealth h : in.health) {
     if (h == AxisHealth::BusOff) return SafetyCause::BusOff;
     if (h == AxisHealth::HeartbeatLost) return SafetyCause::HeartbeatLost;
@@ -136,6 +138,8 @@ SafetyDecision SafetySupervisor::supervise(const RodCommands* wanted, const Safe
   } else {
     ++missed_;
   }
+
+  refused_ = in.transmit_failed ? refused_ + 1 : 0;
 
   // hard faults: quick stop, then disabled; left only by recover()
   const SafetyCause fault = hard_fault(in);

@@ -10,9 +10,11 @@
 //   - camera stale, or the ball not seen, for more than camera_stale → the
 //     ball is unknown and the rods go to the safe pose, slowly; play resumes
 //     when the camera sees the ball again;
-//   - bus-off, a lost heartbeat, a drive fault, or the emergency stop
-//     (hard-wired; only observed, as the drives losing their voltage) →
-//     quick stop, and after stop_seconds the drives are disabled.
+//   - bus-off, frames refused by the transport for transmit_fail_cycles
+//     cycles in a row (a full transmit queue), a lost heartbeat, a drive
+//     fault, or the emergency stop (hard-wired; only observed, as the
+//     drives losing their voltage) → quick stop, and after stop_seconds the
+//     drives are disabled.
 // A quick stop or a disabled state is left only by recover() (an operator's
 // decision), and only once the cause is gone. Pure logic: no I/O, no clock
 // of its own, no allocation; the runner and the tests drive it.
@@ -43,7 +45,7 @@ const char* safety_state_name(SafetyState s);
 
 // why the supervisor left Active (logged once, when it happens)
 enum class SafetyCause {
-  None, CommandTimeout, CameraStale, BallLost, BusOff, HeartbeatLost, DriveFault, EmergencyStop, Recovered,
+  None, CommandTimeout, CameraStale, BallLost, BusOff, TransmitFailed, HeartbeatLost, DriveFault, EmergencyStop, Recovered,
 };
 const char* safety_cause_name(SafetyCause c);
 
@@ -55,6 +57,7 @@ struct SafetyInputs {
   BusState bus = BusState::Active;
   std::array<AxisHealth, kAxes> health{};  // by axis_index
   bool emergency_stop = false;        // observed: the drives' power stage lost its voltage
+  bool transmit_failed = false;       // frames were refused by the CAN transport since the last cycle
   RodStates rods{};                   // measured, by RodRole
 };
 
@@ -92,7 +95,7 @@ class SafetySupervisor {
   const SafetyConfig& config() const { return config_; }
 
  private:
-  SafetyCause hard_fault(const SafetyInputs& in) const;
+  SafetyCause hard_fault(const SafetyInputs& in) const;  // uses refused_
   RodCommands hold_at(const RodStates& rods) const;
   RodCommands safe_pose() const;
   void enter(SafetyState s, SafetyCause cause, double t, SafetyDecision& d);
@@ -102,6 +105,7 @@ class SafetySupervisor {
   SafetyState state_ = SafetyState::Active;
   SafetyCause last_cause_ = SafetyCause::None;
   int missed_ = 0;            // consecutive cycles without a fresh command
+  int refused_ = 0;           // consecutive cycles with refused frames
   RodCommands last_{};        // the last clamped command
   bool have_last_ = false;
   RodCommands held_{};        // Holding: where the rods were held

@@ -1,0 +1,73 @@
+// kicker run: the hardware runner on the real table (issue 6 §4): the
+// camera (V4L2) and the drives (CAN) of configs/hardware.json, the
+// calibration `kicker calibrate` saved, and a pretrained table (or a
+// baseline). Ctrl-C or SIGTERM stops the rods and saves a learning table.
+#include <iostream>
+#include <memory>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "robot_args.h"
+#include "run_report.h"
+#include "kicker/env/world/paths.h"
+#include "kicker/hardware/camera/ball_locator.h"
+#include "kicker/hardware/camera/open_frame_source.h"
+#include "kicker/hardware/can/can_config.h"
+#include "kicker/hardware/runner/runner.h"
+
+namespace kicker::cli {
+
+int cmd_run(int argc, char** argv) {
+  std::vector<CliArgs::Option> options = {
+      {"config", "FILE", "the hardware config (CAN, drives, camera, runner)", "configs/hardware.json"},
+      {"seconds", "T", "stop after T s of play (default: until Ctrl-C)", ""},
+      {"json", "", "print the report as JSON", ""}};
+  for (CliArgs::Option& o : robot_options()) options.push_back(o);
+  CliArgs args("run",
+               "Play on the real table: camera in, CAN out, the same world model, Player and actions as in\n"
+               "simulation, with the SafetySupervisor between the Player and the drives.",
+               options);
+  if (!args.parse(argc, argv)) {
+    std::cout << args.help();
+    return 0;
+  }
+  const std::filesystem::path config_file = data_path(args.str("config"));
+  RunnerConfig config = RunnerConfig::load(config_file);
+  RobotPlayer player = robot_player_from_args(args, config, "run");
+
+  // the hardware: CAN first (it says clearly when this machine has none),
+  // then the camera and its calibration
+  SteadyClock clock;
+  std::unique_ptr<CanTransport> can = open_can_transport(CanConfig::load(config_file), clock);
+  const std::filesystem::path calibration_file = config.camera.calibration.file;
+  if (!std::filesystem::exists(calibration_file))
+    throw std::runtime_error(calibration_file.string() + ": no camera calibration; run kicker calibrate first");
+  BallLocator locator(config.camera.detector, Calibration::load(calibration_file));
+  std::unique_ptr<FrameSource> camera = open_frame_source(config.camera.source);
+  CameraThread sensor(*camera, locator, clock);
+  DriveMaster master(config.drives, *can);
+
+  std::unique_ptr<RunLog> log;
+  if (std::string f = args.optional_str("log"); !f.empty()) log = std::make_unique<RunLog>(f);
+  Runner runner(config, *player.model, master, sensor, clock, player.selector(), player.agent.get(), log.get());
+  StopOnSignal stop;
+  runner.start();
+  std::cerr << "kicker run: " << player.what << " on the table; Ctrl-C stops\n";
+  const double seconds = args.optional_str("seconds").empty() ? -1 : args.number("seconds");
+  try {
+    runner.run(stop.flag(), seconds);
+  } catch (const std::exception& e) {
+    std::cerr << "kicker run: " << e.what() << "\n";
+    runner.stop_rods();
+    save_learned(player, std::cerr);
+    return 1;
+  }
+  runner.stop_rods();
+  save_learned(player, std::cerr);
+  nlohmann::ordered_json report = run_report(runner);
+  if (args.flag("json")) std::cout << report.dump(2) << "\n";
+  else print_run_report(report);
+  return 0;
+}
+
+}  // namespace kicker::cli

@@ -1,0 +1,78 @@
+#include "robot_args.h"
+
+#include <csignal>
+#include <ostream>
+
+#include "kicker/agents/baselines/clear_model.h"
+#include "kicker/agents/baselines/decision_tree.h"
+
+namespace kicker::cli {
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+StopOnSignal::StopOnSignal() {
+  g_stop = false;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+StopOnSignal::~StopOnSignal() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+const std::atomic<bool>& StopOnSignal::flag() const { return g_stop; }
+
+std::vector<CliArgs::Option> robot_options() {
+  return {{"table", "FILE", "a pretrained table (kicker train); it plays its converged policy", ""},
+          {"selector", "decision-tree|clear-model|random", "a baseline instead of a table", ""},
+          {"learn", "blocked|dynamic", "the table goes on learning with this opponent weighting; saved at the end", ""},
+          {"save", "FILE", "where a learning table is saved (default: the --table file itself)", ""},
+          {"log", "FILE", "the run log, one JSON object per line (appended)", ""},
+          {"seed", "S", "random seed (exploration, the virtual table)", "1"}};
+}
+
+RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, const std::string& command) {
+  const std::string table = args.optional_str("table"), selector = args.optional_str("selector");
+  if (table.empty() == selector.empty()) throw UsageError("kicker " + command + ": give either --table FILE or --selector NAME");
+  const std::string learn = args.optional_str("learn");
+  if (!learn.empty() && table.empty()) throw UsageError("kicker " + command + ": --learn needs --table");
+  RobotPlayer p;
+  const std::uint64_t seed = args.seed("seed");
+  if (!table.empty()) {
+    p.data = load_table(table);
+    p.model = std::make_unique<MdpModel>(p.data->form);
+    AdpConfig adp = p.data->config;
+    if (!learn.empty()) {
+      std::optional<Weighting> w = weighting_from_name(learn);
+      if (!w) throw UsageError("kicker " + command + ": --learn must be blocked or dynamic");
+      adp.weighting = *w;
+    }
+    p.agent = std::make_unique<AdpAgent>(*p.model, adp, p.data->rewards, seed);
+    p.data->apply_to(*p.agent);
+    p.agent->iterate_offline();
+    p.agent->set_learning(!learn.empty());
+    config.player = p.data->player;  // the transient rules saved with the table
+    config.adp = adp;
+    p.what = table;
+    if (!learn.empty()) p.save_to = args.optional_str("save").empty() ? table : args.str("save");
+  } else {
+    p.model = std::make_unique<MdpModel>(DribbleForm::Combined);
+    if (selector == "decision-tree") p.baseline = std::make_unique<DecisionTreeSelector>(*p.model);
+    else if (selector == "clear-model") p.baseline = std::make_unique<ClearModelSelector>(*p.model);
+    else if (selector == "random") p.baseline = std::make_unique<RandomSelector>(seed);
+    else throw UsageError("kicker " + command + ": --selector must be decision-tree, clear-model or random");
+    p.what = selector;
+  }
+  return p;
+}
+
+void save_learned(const RobotPlayer& p, std::ostream& out) {
+  if (!p.agent || p.save_to.empty()) return;
+  TableData data = TableData::from_agent(*p.agent, p.data->player, p.data->info);
+  save_table(p.save_to, data, p.agent.get());
+  out << "saved the learned table to " << p.save_to.string() << "\n";
+}
+
+}  // namespace kicker::cli

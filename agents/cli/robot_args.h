@@ -1,0 +1,52 @@
+// What `kicker run` and `kicker virtual-table` share: the selector that
+// plays on the table (a pretrained table's AdpAgent, learning on with
+// --learn, or a baseline), the run log, and saving a learned table
+// atomically when the run ends (also on Ctrl-C / SIGTERM).
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli_args.h"
+#include "kicker/agents/adp/adp_agent.h"
+#include "kicker/agents/adp/table_file.h"
+#include "kicker/env/mdp/mdp_model.h"
+#include "kicker/env/mdp/selector.h"
+#include "kicker/hardware/runner/runner_config.h"
+
+namespace kicker::cli {
+
+// --table, --selector, --learn, --save, --log, --seed
+std::vector<CliArgs::Option> robot_options();
+
+struct RobotPlayer {
+  std::unique_ptr<MdpModel> model;
+  std::optional<TableData> data;     // the table loaded
+  std::unique_ptr<AdpAgent> agent;   // with a table
+  std::unique_ptr<Selector> baseline;  // without
+  std::string what;                  // the table's file or the baseline's name
+  std::filesystem::path save_to;     // where a learning table is saved (empty: not learning)
+
+  Selector& selector() { return agent ? static_cast<Selector&>(*agent) : *baseline; }
+};
+
+// builds the player from the options; a table's own transient rules
+// replace config.player (what was pretrained is what plays)
+RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, const std::string& command);
+// saves the learning table (if any) and says so on `out`
+void save_learned(const RobotPlayer& p, std::ostream& out);
+
+// SIGINT and SIGTERM set the flag while an instance lives
+class StopOnSignal {
+ public:
+  StopOnSignal();
+  ~StopOnSignal();
+  const std::atomic<bool>& flag() const;
+};
+
+}  // namespace kicker::cli
