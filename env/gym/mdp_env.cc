@@ -69,31 +69,33 @@ std::string_view MdpEnv::action_name(int id) const {
   return model_.action_name(MdpAction{id});
 }
 
-// the ball thrown in near the centre line
-void MdpEnv::serve() {
-  const MdpEnvConfig::Serve& s = config_.serve;
+void serve_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& sim) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const TableConfig& t = sim_.table();
-  if (s.at_rod_fraction > 0 && u(rng_) < s.at_rod_fraction) {
+  const TableConfig& t = sim.table();
+  if (s.at_rod_fraction > 0 && u(rng) < s.at_rod_fraction) {
     // at rest in a robot rod's control range, where one of its figures reaches
-    RodRole rod = static_cast<RodRole>(std::min(kRodsPerTeam - 1, static_cast<int>(u(rng_) * kRodsPerTeam)));
+    RodRole rod = static_cast<RodRole>(std::min(kRodsPerTeam - 1, static_cast<int>(u(rng) * kRodsPerTeam)));
     const RodTypeConfig& rt = t.rod_type(rod);
-    int f = std::min(rt.figures - 1, static_cast<int>(u(rng_) * rt.figures));
-    double y = figure_y(t, rod, f, 0.0) + (2 * u(rng_) - 1) * rt.travel;
+    int f = std::min(rt.figures - 1, static_cast<int>(u(rng) * rt.figures));
+    double y = figure_y(t, rod, f, 0.0) + (2 * u(rng) - 1) * rt.travel;
     const double wall = 0.5 * t.field.width - t.ball.radius;
     y = std::clamp(y, -wall, wall);
-    double x = rod_x(t, Team::Robot, rod) + (2 * u(rng_) - 1) * (t.bands.lock_outer - 0.005);
-    sim_.place_ball({x, y, t.ball.radius});
-    last_progress_ = sim_.time();
+    double x = rod_x(t, Team::Robot, rod) + (2 * u(rng) - 1) * (t.bands.lock_outer - 0.005);
+    sim.place_ball({x, y, t.ball.radius});
     return;
   }
-  double x = s.x_lo + (s.x_hi - s.x_lo) * u(rng_);
-  double y = s.y_lo + (s.y_hi - s.y_lo) * u(rng_);
-  double v = s.speed_lo + (s.speed_hi - s.speed_lo) * u(rng_);
-  double a = 2 * M_PI * u(rng_);
-  const double r = sim_.table().ball.radius;
+  double x = s.x_lo + (s.x_hi - s.x_lo) * u(rng);
+  double y = s.y_lo + (s.y_hi - s.y_lo) * u(rng);
+  double v = s.speed_lo + (s.speed_hi - s.speed_lo) * u(rng);
+  double a = 2 * M_PI * u(rng);
+  const double r = t.ball.radius;
   double vx = v * std::cos(a), vy = v * std::sin(a);
-  sim_.place_ball({x, y, r}, {vx, vy, 0}, {-vy / r, vx / r, 0});
+  sim.place_ball({x, y, r}, {vx, vy, 0}, {-vy / r, vx / r, 0});
+}
+
+// the ball thrown in near the centre line (serve_ball)
+void MdpEnv::serve() {
+  serve_ball(config_.serve, rng_, sim_);
   last_progress_ = sim_.time();
 }
 

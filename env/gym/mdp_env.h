@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -80,6 +81,12 @@ struct MdpStepResult {
 using OpponentFactory =
     std::function<std::shared_ptr<OpponentPolicy>(const MdpEnvConfig& config)>;
 OpponentFactory default_opponent_factory();
+
+// the serve of `s` on `sim`: the ball thrown in near the centre line, or
+// (at_rod_fraction of the serves) laid at rest in a robot rod's control
+// range; every random number is drawn from `rng`. MdpEnv serves with it, and
+// so does the virtual table's referee.
+void serve_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& sim);
 
 class MdpEnv {
  public:

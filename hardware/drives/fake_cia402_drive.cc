@@ -103,6 +103,7 @@ void FakeCia402Drive::build_dictionary() {
   od_.add(od::kInterpolationPeriodIndex, static_cast<std::uint8_t>(-3), true, false, true, -128, 63);
   od_.add(od::kMaxAcceleration, 0xFFFFFFFFu, true, false);
   od_.add(od::kMaxDeceleration, 0xFFFFFFFFu, true, false);
+  od_.add(kQuickStopDeceleration, 0xFFFFFFFFu, true, false);
 }
 
 void FakeCia402Drive::send(const CanFrame& f) { bus_.send(f, bus_.clock().now()); }
@@ -124,6 +125,7 @@ void FakeCia402Drive::power_cycle() {
   last_controlword_ = 0;
   fault_condition_ = false;
   powered_ = false;
+  actual_seen_ = false;
 }
 
 void FakeCia402Drive::poll() {
@@ -357,43 +359,81 @@ void FakeCia402Drive::publish() {
   od_.set(od::kCurrentActual, static_cast<std::uint16_t>(static_cast<std::int16_t>(std::lround(permille))));
 }
 
-void FakeCia402Drive::move_to(double t) {
-  const double max_current_a =
-      static_cast<double>(od_.raw(od::kMaxCurrent)) / 1000.0 * static_cast<double>(od_.raw(od::kMotorRatedCurrent)) / 1000.0;
-  const bool pp = od_.value(od::kModesOfOperation) == 1;
-  double vmax = std::min(static_cast<double>(od_.raw(od::kMaxProfileVelocity)), params_.motor_max_speed);
-  double amax = static_cast<double>(od_.raw(od::kMaxAcceleration));
-  if (pp) {
-    vmax = std::min(vmax, static_cast<double>(od_.raw(od::kProfileVelocity)));
-    amax = std::min(amax, static_cast<double>(od_.raw(od::kProfileAcceleration)));
-  }
-  amax = std::min(amax, max_current_a * params_.accel_per_amp);  // the torque the current allows
+bool FakeCia402Drive::profile_position() const { return od_.value(od::kModesOfOperation) == 1; }
+
+double FakeCia402Drive::target() const {
   double target = target_;
   const auto lo = od_.value(od::kSoftwareLimitMin), hi = od_.value(od::kSoftwareLimitMax);
   if (lo < hi) target = std::clamp(target, static_cast<double>(lo), static_cast<double>(hi));
+  return target;
+}
 
-  while (motion_time_ < t - 1e-12) {
-    const double dt = std::min(params_.step, t - motion_time_);
-    const double v0 = motion_.velocity;
-    switch (state_) {
-      case State::OperationEnabled:
-        motion_ = trapezoid_step(motion_, target, vmax, amax, dt);
-        break;
-      case State::QuickStopActive: {
-        const double a = static_cast<double>(od_.raw(od::kMaxDeceleration));
-        const double stop = motion_.position + motion_.velocity * std::abs(motion_.velocity) / (2 * a);
-        motion_ = trapezoid_step(motion_, stop, vmax, a, dt);
-        break;
+double FakeCia402Drive::speed_limit() const {
+  double vmax = std::min(static_cast<double>(od_.raw(od::kMaxProfileVelocity)), params_.motor_max_speed);
+  if (profile_position()) vmax = std::min(vmax, static_cast<double>(od_.raw(od::kProfileVelocity)));
+  return vmax;
+}
+
+double FakeCia402Drive::accel_limit() const {
+  double amax = static_cast<double>(od_.raw(od::kMaxAcceleration));
+  if (profile_position()) amax = std::min(amax, static_cast<double>(od_.raw(od::kProfileAcceleration)));
+  return amax;
+}
+
+double FakeCia402Drive::max_current() const {
+  return static_cast<double>(od_.raw(od::kMaxCurrent)) / 1000.0 * static_cast<double>(od_.raw(od::kMotorRatedCurrent)) /
+         1000.0;
+}
+
+double FakeCia402Drive::current_accel_limit() const { return max_current() * params_.accel_per_amp; }
+
+double FakeCia402Drive::quick_stop_deceleration() const {
+  return std::min(static_cast<double>(od_.raw(kQuickStopDeceleration)), static_cast<double>(od_.raw(od::kMaxDeceleration)));
+}
+
+bool FakeCia402Drive::power_stage_on() const {
+  return state_ == State::OperationEnabled || state_ == State::QuickStopActive || state_ == State::FaultReactionActive;
+}
+
+void FakeCia402Drive::set_actual(double position_counts, double velocity_counts) {
+  const double now = bus_.clock().now();
+  const double dt = now - actual_time_;
+  accel_now_ = actual_seen_ && dt > 0 && power_stage_on() ? (velocity_counts - motion_.velocity) / dt : 0;
+  motion_.position = position_counts;
+  motion_.velocity = velocity_counts;
+  actual_time_ = now;
+  actual_seen_ = true;
+}
+
+void FakeCia402Drive::move_to(double t) {
+  if (!external_) {
+    const double vmax = speed_limit();
+    const double amax = std::min(accel_limit(), current_accel_limit());  // the torque the current allows
+    const double target = this->target();
+    while (motion_time_ < t - 1e-12) {
+      const double dt = std::min(params_.step, t - motion_time_);
+      const double v0 = motion_.velocity;
+      switch (state_) {
+        case State::OperationEnabled:
+          motion_ = trapezoid_step(motion_, target, vmax, amax, dt);
+          break;
+        case State::QuickStopActive: {
+          const double a = quick_stop_deceleration();
+          const double stop = motion_.position + motion_.velocity * std::abs(motion_.velocity) / (2 * a);
+          motion_ = trapezoid_step(motion_, stop, vmax, a, dt);
+          break;
+        }
+        default:
+          motion_.velocity = 0;  // power stage off or braking: the motor holds
+          break;
       }
-      default:
-        motion_.velocity = 0;  // power stage off or braking: the motor holds
-        break;
+      accel_now_ = (motion_.velocity - v0) / dt;
+      motion_time_ += dt;
     }
-    accel_now_ = (motion_.velocity - v0) / dt;
-    motion_time_ += dt;
+    if (state_ != State::OperationEnabled) accel_now_ = 0;
   }
+  // external motor: the owner moved it and set the encoder (set_actual)
   motion_time_ = std::max(motion_time_, t);
-  if (state_ != State::OperationEnabled) accel_now_ = 0;
   // the fault reaction (stop) is done: enter Fault (transition 14)
   if (state_ == State::FaultReactionActive) state_ = State::Fault;
   od_.set(od::kStatusword, statusword());

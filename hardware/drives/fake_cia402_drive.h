@@ -9,6 +9,11 @@
 // (and 0x6081 in pp), acceleration 0x60C5 (0x6083 in pp) and the torque the
 // current limit 0x6073 allows. Faults and EMCY on demand. Time is the
 // transport's clock; call poll() often (every millisecond or so).
+//
+// External motor mode (the virtual table): the motor is outside the drive
+// (a simulated rod). The drive then does not move its motor itself; the
+// owner sets the encoder with set_actual() and reads what the drive asks of
+// its motor (target(), the limits, power_stage_on()) to move it.
 #pragma once
 
 #include <cstdint>
@@ -57,6 +62,32 @@ class FakeCia402Drive {
   // power-on reset: object dictionary to defaults, boot-up again
   void power_cycle();
 
+  // external motor mode (default off: the drive moves its own motor)
+  void set_external_motion(bool external) { external_ = external; }
+  bool external_motion() const { return external_; }
+  // external motor: the encoder now (counts) and its speed (counts/s), on
+  // the clock's time; the actual current (0x6078) follows from the change
+  // of speed since the previous call (0 while the power stage is off)
+  void set_actual(double position_counts, double velocity_counts);
+
+  // what the drive asks of its motor now (counts, counts/s, counts/s²)
+  // the position followed: csp the latest setpoint (applied at SYNC), pp the
+  // target of the last new set-point; clipped to the software limits 0x607D
+  double target() const;
+  bool profile_position() const;  // 0x6060 = pp (else csp)
+  // speed limit: 0x607F and the motor's top speed, in pp also 0x6081
+  double speed_limit() const;
+  // acceleration limit: 0x60C5, in pp also 0x6083 (the current limit apart)
+  double accel_limit() const;
+  // the acceleration the max current (0x6073 · 0x6075) allows the load
+  double current_accel_limit() const;
+  double max_current() const;  // A: 0x6073 · 0x6075
+  // Quick stop active brakes with this: 0x6085, at most 0x60C6
+  double quick_stop_deceleration() const;
+  // the power stage is on: Operation enabled, Quick stop active or Fault
+  // reaction active (the motor is driven); otherwise the motor holds
+  bool power_stage_on() const;
+
   // inspection
   canopen::NmtState nmt_state() const { return nmt_; }
   cia402::State state() const { return state_; }
@@ -68,6 +99,10 @@ class FakeCia402Drive {
   std::uint16_t last_emcy() const { return last_emcy_; }
   int heartbeat_timeouts() const { return heartbeat_timeouts_; }  // master heartbeats missed
   int syncs() const { return syncs_; }
+
+  // 0x6085 quick stop deceleration (counts/s²); not in objects.h since the
+  // master does not configure it
+  static constexpr canopen::ObjectId kQuickStopDeceleration{0x6085, 0, 4};
 
  private:
   void build_dictionary();
@@ -110,6 +145,9 @@ class FakeCia402Drive {
   int emcy_sent_ = 0;
   std::uint16_t last_emcy_ = 0;
   int heartbeat_timeouts_ = 0;
+  bool external_ = false;       // external motor mode
+  bool actual_seen_ = false;    // set_actual() was called since power-on
+  double actual_time_ = 0;      // s, of the last set_actual()
 };
 
 }  // namespace kicker

@@ -1,7 +1,8 @@
 // FakeCia402Drive on its own, driven frame by frame from a test port: boot-up,
 // SDO server and its aborts, NMT, PDO rules, the 402 state machine through an
 // RPDO, heartbeat consumer timeout and its abort-connection action, faults
-// and EMCY on demand.
+// and EMCY on demand; the motor, its own or external (the virtual table's
+// simulated rod: encoder set from outside, the request read back).
 #include "kicker/hardware/drives/fake_cia402_drive.h"
 
 #include <gtest/gtest.h>
@@ -238,6 +239,131 @@ TEST(FakeCia402Drive, StoppedNodeIgnoresSdo) {
   b.send(sdo_upload_request(kNode, 0x1000, 0));
   b.drive.poll();
   EXPECT_TRUE(b.drain().empty());
+}
+
+// NMT start and the state machine to Operation enabled through the default RPDO1
+void enable(Bench& b) {
+  b.boot();
+  b.send(nmt_frame(NmtCommand::Start, kNode));
+  for (std::uint8_t cw : {std::uint8_t{0x06}, std::uint8_t{0x07}, std::uint8_t{0x0F}}) b.send(CanFrame::make(0x221, {cw, 0}));
+  b.drive.poll();
+  ASSERT_EQ(b.drive.state(), State::OperationEnabled);
+  b.drain();
+}
+
+TEST(FakeCia402Drive, OwnMotorMovesTowardsTheCspSetpointAfterSync) {
+  Bench b;
+  enable(b);
+  b.write(0x607A, 0, 4000, 4);
+  b.drive.poll();
+  EXPECT_EQ(b.drive.target(), 0.0);  // csp: taken at the SYNC only
+  b.send(sync_frame());
+  b.drive.poll();
+  EXPECT_EQ(b.drive.target(), 4000.0);
+  // 1 A (1000 ‰ of 1 A rated) gives 1e6 counts/s²: 4000 counts in 2·√(4000/1e6) = 126 ms
+  for (int i = 0; i < 150; ++i) {
+    b.clock.advance(0.001);
+    b.drive.poll();
+  }
+  EXPECT_NEAR(b.drive.position(), 4000.0, 1.0);
+}
+
+TEST(FakeCia402Drive, ExternalMotorIsNotMovedAndItsEncoderIsReported) {
+  Bench b;
+  b.drive.set_external_motion(true);
+  enable(b);
+  b.write(0x607A, 0, 4000, 4);
+  b.send(sync_frame());
+  b.drive.poll();
+  EXPECT_EQ(b.drive.target(), 4000.0);
+  for (int i = 0; i < 100; ++i) {
+    b.clock.advance(0.001);
+    b.drive.poll();
+  }
+  EXPECT_EQ(b.drive.position(), 0.0);  // nobody moved the external motor
+  b.drive.set_actual(1234.4, -56.0);
+  EXPECT_EQ(b.drive.position(), 1234.4);
+  EXPECT_EQ(b.drive.velocity(), -56.0);
+  b.send(sync_frame());
+  b.drive.poll();
+  EXPECT_EQ(static_cast<std::int32_t>(b.drive.objects().raw(od::kPositionActual)), 1234);
+  EXPECT_EQ(static_cast<std::int32_t>(b.drive.objects().raw(od::kVelocityActual)), -56);
+}
+
+TEST(FakeCia402Drive, ExternalMotorCurrentFollowsTheChangeOfSpeed) {
+  Bench b;
+  b.drive.set_external_motion(true);
+  enable(b);
+  b.write(0x6075, 0, 2000, 4);  // rated 2 A
+  b.drive.set_actual(0, 0);
+  b.clock.advance(0.02);
+  b.drive.set_actual(100, 20000);  // 1e6 counts/s² over 20 ms: 1 A at 1e6 counts/s² per A
+  b.send(sync_frame());
+  b.drive.poll();
+  EXPECT_EQ(static_cast<std::int16_t>(b.drive.objects().raw(od::kCurrentActual)), 500);  // ‰ of 2 A
+}
+
+TEST(FakeCia402Drive, LimitsAskedOfTheMotorFollowTheDictionaryAndTheMode) {
+  Bench b;
+  b.boot();
+  b.write(0x607F, 0, 50000, 4);
+  b.write(0x60C5, 0, 900000, 4);
+  b.write(0x6081, 0, 20000, 4);
+  b.write(0x6083, 0, 300000, 4);
+  b.write(0x6075, 0, 3000, 4);  // 3 A rated
+  b.write(0x6073, 0, 1500, 2);  // 150 %: 4.5 A
+  b.write(0x60C6, 0, 700000, 4);
+  EXPECT_FALSE(b.drive.profile_position());
+  EXPECT_EQ(b.drive.speed_limit(), 50000.0);
+  EXPECT_EQ(b.drive.accel_limit(), 900000.0);
+  EXPECT_DOUBLE_EQ(b.drive.max_current(), 4.5);
+  EXPECT_DOUBLE_EQ(b.drive.current_accel_limit(), 4.5e6);  // 1e6 counts/s² per A
+  EXPECT_EQ(b.drive.quick_stop_deceleration(), 700000.0);  // 0x6085 unset: 0x60C6
+  b.write(0x6085, 0, 400000, 4);
+  EXPECT_EQ(b.drive.quick_stop_deceleration(), 400000.0);
+  b.write(0x6060, 0, 1, 1);  // profile position
+  EXPECT_TRUE(b.drive.profile_position());
+  EXPECT_EQ(b.drive.speed_limit(), 20000.0);
+  EXPECT_EQ(b.drive.accel_limit(), 300000.0);
+}
+
+TEST(FakeCia402Drive, ProfilePositionTargetIsTakenAtTheNewSetPointEdgeAndClippedToTheSoftwareLimits) {
+  Bench b;
+  b.drive.set_external_motion(true);
+  b.boot();
+  b.write(0x6060, 0, 1, 1);
+  b.write(0x607D, 1, static_cast<std::uint32_t>(-1000), 4);
+  b.write(0x607D, 2, 3000, 4);
+  b.write(0x607A, 0, 8000, 4);
+  enable(b);
+  EXPECT_EQ(b.drive.target(), 0.0);
+  b.send(CanFrame::make(0x221, {0x1F, 0}));  // new set-point
+  b.drive.poll();
+  EXPECT_EQ(b.drive.target(), 3000.0);
+}
+
+TEST(FakeCia402Drive, PowerStageIsOnWhenEnabledOrQuickStoppingOnly) {
+  Bench b;
+  b.drive.set_external_motion(true);
+  b.boot();
+  b.send(nmt_frame(NmtCommand::Start, kNode));
+  b.drive.poll();
+  EXPECT_FALSE(b.drive.power_stage_on());  // switch on disabled
+  for (std::uint8_t cw : {std::uint8_t{0x06}, std::uint8_t{0x07}}) b.send(CanFrame::make(0x221, {cw, 0}));
+  b.drive.poll();
+  EXPECT_EQ(b.drive.state(), State::SwitchedOn);
+  EXPECT_FALSE(b.drive.power_stage_on());
+  b.send(CanFrame::make(0x221, {0x0F, 0}));
+  b.drive.poll();
+  EXPECT_TRUE(b.drive.power_stage_on());
+  b.send(CanFrame::make(0x221, {0x0B, 0}));  // quick stop
+  b.drive.poll();
+  EXPECT_EQ(b.drive.state(), State::QuickStopActive);
+  EXPECT_TRUE(b.drive.power_stage_on());
+  b.drive.raise_fault(kEmcyOverTemperature);
+  b.drive.poll();
+  EXPECT_EQ(b.drive.state(), State::Fault);
+  EXPECT_FALSE(b.drive.power_stage_on());
 }
 
 }  // namespace
