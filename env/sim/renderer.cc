@@ -26,7 +26,7 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const mjModel* model, int width, int height) : impl_(std::make_unique<Impl>()) {
+Renderer::Renderer(const mjModel* model, int width, int height, int samples) : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
   if (width > model->vis.global.offwidth || height > model->vis.global.offheight)
     throw std::invalid_argument("Renderer: " + std::to_string(width) + "x" + std::to_string(height) +
@@ -45,7 +45,15 @@ Renderer::Renderer(const mjModel* model, int width, int height) : impl_(std::mak
   mjv_defaultCamera(&r.camera);
   mjr_defaultContext(&r.context);
   mjv_makeScene(model, &r.scene, 2000);
-  mjr_makeContext(model, &r.context, mjFONTSCALE_100);
+  if (samples >= 0 && samples != model->vis.quality.offsamples) {
+    // the context takes its multisampling from the model: a copy with ours
+    mjModel* copy = mj_copyModel(nullptr, model);
+    copy->vis.quality.offsamples = samples;
+    mjr_makeContext(copy, &r.context, mjFONTSCALE_100);
+    mj_deleteModel(copy);
+  } else {
+    mjr_makeContext(model, &r.context, mjFONTSCALE_100);
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
   if (r.context.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("Renderer: no offscreen buffer");
   r.pixels.resize(static_cast<std::size_t>(width) * height * 3);

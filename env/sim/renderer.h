@@ -15,8 +15,10 @@ namespace kicker {
 
 class Renderer {
  public:
-  // width × height must fit the model's offscreen buffer (visual/global)
-  Renderer(const mjModel_* model, int width, int height);
+  // width × height must fit the model's offscreen buffer (visual/global);
+  // samples: multisampling of the offscreen buffer (anti-aliasing), −1 = the
+  // model's visual/quality offsamples. 0 renders about 2.5× faster.
+  Renderer(const mjModel_* model, int width, int height, int samples = -1);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

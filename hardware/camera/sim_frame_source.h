@@ -32,12 +32,14 @@ inline cv::Mat image_to_bgr(const Image& image) {
 
 class SimFrameSource final : public FrameSource {
  public:
-  // renders `camera` at width × height (the table config's below camera by default)
-  explicit SimFrameSource(SimTable& sim, std::string camera = "below", int width = 0, int height = 0)
+  // renders `camera` at width × height (the table config's below camera by
+  // default) with `samples` multisampling (−1: the model's; see Renderer)
+  explicit SimFrameSource(SimTable& sim, std::string camera = "below", int width = 0, int height = 0,
+                          int samples = -1)
       : sim_(sim),
         camera_(std::move(camera)),
         renderer_(sim.model(), width > 0 ? width : sim.table().cameras.below_width,
-                  height > 0 ? height : sim.table().cameras.below_height) {}
+                  height > 0 ? height : sim.table().cameras.below_height, samples) {}
 
   std::optional<Frame> next() override {
     Frame f;

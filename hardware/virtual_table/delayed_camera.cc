@@ -6,8 +6,8 @@
 
 namespace kicker {
 
-DelayedCamera::DelayedCamera(SimTable& sim, int width, int height, int latency, double pixel_noise)
-    : source_(sim, "below", width, height), latency_(latency), pixel_noise_(pixel_noise) {}
+DelayedCamera::DelayedCamera(SimTable& sim, int width, int height, int latency, double pixel_noise, int samples)
+    : source_(sim, "below", width, height, samples), latency_(latency), pixel_noise_(pixel_noise) {}
 
 void DelayedCamera::reset(std::uint64_t seed) {
   held_.clear();

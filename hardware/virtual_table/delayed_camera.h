@@ -16,7 +16,8 @@ namespace kicker {
 
 class DelayedCamera final : public FrameSource {
  public:
-  DelayedCamera(SimTable& sim, int width, int height, int latency, double pixel_noise);
+  // samples: the renderer's multisampling (−1: the model's; see Renderer)
+  DelayedCamera(SimTable& sim, int width, int height, int latency, double pixel_noise, int samples = -1);
 
   // drops every frame held and restarts the noise from `seed`
   void reset(std::uint64_t seed);

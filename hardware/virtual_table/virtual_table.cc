@@ -24,7 +24,8 @@ struct VirtualTable::Impl {
   Impl(const VirtualTableConfig& c, InProcessBus& bus, ManualClock& clk)
       : sim(c.env.sim),
         referee(c.env, c.serve_delay, c.startup_seconds),
-        camera(sim, c.camera.source.width, c.camera.source.height, c.env.sim.camera.latency_cycles, c.pixel_noise),
+        camera(sim, c.camera.source.width, c.camera.source.height, c.env.sim.camera.latency_cycles, c.pixel_noise,
+               c.render_samples),
         clock(clk) {
     opponent = default_opponent_factory()(c.env);
     sim.set_opponent(opponent);

@@ -54,6 +54,7 @@ struct VirtualTableConfig {
   DrivesConfig drives;     // the drives emulated (hardware.json's "drives")
   CameraConfig camera;     // image size, calibration marks (camera.json)
   double pixel_noise = 0;  // Gaussian σ, grey levels per channel, added to rendered frames
+  int render_samples = -1; // the camera renderer's multisampling (−1: the model's offsamples)
   double drive_step = 0.001;     // s: the drives are polled this often within a period
   double serve_delay = 1.0;      // s from a goal until the ball is served again
   double startup_seconds = 0.5;  // s after reset() with the ball out of view (the

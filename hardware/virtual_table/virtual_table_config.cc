@@ -19,6 +19,7 @@ VirtualTableConfig VirtualTableConfig::load(const std::filesystem::path& hardwar
   if (!known) n.fail("opponent", "'" + opponent + "' is no opponent of env/opponents/registry.h");
   const std::filesystem::path camera = n.file_path("camera");
   c.pixel_noise = n.number("pixel_noise", 0.0, 100.0);
+  c.render_samples = n.integer("render_samples", -1, 16);
   c.drive_step = n.number("drive_step", 1e-4, 0.02);
   c.serve_delay = n.number("serve_delay", 0.0, 60.0);
   c.startup_seconds = n.number("startup_seconds", 0.0, 60.0);
