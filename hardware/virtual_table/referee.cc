@@ -7,10 +7,15 @@
 namespace kicker {
 
 Referee::Referee(const MdpEnvConfig& env, double serve_delay, double startup_seconds)
-    : serve_(env.serve), stall_seconds_(env.stall_seconds), serve_delay_(serve_delay), startup_seconds_(startup_seconds) {}
+    : serve_(env.serve),
+      stall_seconds_(env.stall_seconds),
+      serve_delay_(serve_delay),
+      startup_seconds_(startup_seconds),
+      world_(env.sim.table, env.world) {}
 
 void Referee::reset(std::uint64_t seed, SimTable& sim) {
   rng_.seed(seed);
+  world_.reset();
   in_play_ = false;
   next_serve_ = sim.time() + startup_seconds_;
   sim.place_ball(out_of_view());
@@ -42,7 +47,14 @@ void Referee::after_period(SimTable& sim, VirtualTableStats& stats) {
     return;
   }
   const BallState b = sim.ball();
-  if (std::hypot(b.velocity.x, b.velocity.y) >= sim.table().speed_classes.still) last_progress_ = t;
+  Observation truth;
+  truth.time = t;
+  truth.ball = Vec2{b.position.x, b.position.y};
+  truth.ball_time = t;
+  truth.rods = sim.rods(Team::Robot);
+  world_.update(truth);
+  const bool robots = world_.situation().controller == Controller::Robot;
+  if (robots || std::hypot(b.velocity.x, b.velocity.y) >= sim.table().speed_classes.still) last_progress_ = t;
   if (sim.ball_out_of_play() || t - last_progress_ > stall_seconds_) {
     ++stats.stalls;
     serve(sim, stats);

@@ -3,9 +3,10 @@
 // startup_seconds, then served (serve_ball, MdpEnv's serve distribution); a
 // goal is counted for or against the robot, the ball leaves the table and
 // is served again after serve_delay; a ball at rest (below the table's
-// "still" speed) for stall_seconds, or out of play, is served again. Unlike
-// MdpEnv it does not know whether the robot controls a ball at rest: the
-// runner's own decisions are not visible here.
+// "still" speed) that the robot does not control for stall_seconds, or out
+// of play, is served again. Whether the robot controls the ball is judged
+// as MdpEnv judges it, by a WorldModel — here fed with the true ball and
+// rods, since the runner's own world model is not visible from the table.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 
 #include "kicker/env/gym/mdp_env.h"
 #include "kicker/env/sim/sim_table.h"
+#include "kicker/env/world/world_model.h"
 
 namespace kicker {
 
@@ -45,6 +47,7 @@ class Referee {
   bool in_play_ = false;
   double next_serve_ = 0;
   double last_progress_ = 0;
+  WorldModel world_;  // who controls the ball, from the truth
 };
 
 }  // namespace kicker

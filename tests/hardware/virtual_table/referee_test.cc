@@ -119,6 +119,16 @@ TEST(Referee, ABallAtRestForStallSecondsIsServedAgain) {
   EXPECT_TRUE(g.referee.ball_in_play());
 }
 
+TEST(Referee, ABallAtRestThatTheRobotControlsIsNotServedAgain) {
+  Game g(1.0, 0.0, 1.0);
+  g.period();
+  // at rest just ahead of the robot's attacker, under its middle figure (as MdpEnv: the robot plays it)
+  g.sim.place_ball({0.225 + 0.03, 0.0, g.radius()});
+  for (int k = 0; k < 100; ++k) g.period();  // 2 s, twice the stall time
+  EXPECT_EQ(g.stats.stalls, 0);
+  EXPECT_EQ(g.stats.serves, 1);
+}
+
 TEST(Referee, ABallOutOfPlayIsServedAgainAtOnce) {
   Game g(1.0, 0.0);
   g.period();
