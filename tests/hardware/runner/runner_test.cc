@@ -3,8 +3,13 @@
 // log), reacts to a Player that fails, and stops the rods at the end.
 #include "kicker/hardware/runner/runner.h"
 
+#include <atomic>
+#include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+
+#include "kicker/agents/adp/table_file.h"
 
 #include <gtest/gtest.h>
 
@@ -87,6 +92,50 @@ TEST(Runner, StopRodsQuickStopsAndDisablesTheDrives) {
   rig.runner->stop_rods(50, [&] { rig.between(); });
   EXPECT_FALSE(rig.runner->playing());
   for (const auto& d : rig.drives) EXPECT_EQ(d->state(), cia402::State::SwitchOnDisabled);
+}
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+// what `kicker run --learn dynamic` does on Ctrl-C: the loop ends at the
+// signal, the rods are stopped, the learned table is saved and loads back
+// with the counts it learned
+TEST(Runner, ASignalStopsALearningRunWhoseTableIsSavedWithWhatItLearned) {
+  TableData data = load_table(KICKER_SOURCE_DIR "/assets/tables/blocked_combined_30h.table");
+  RunnerRig rig;
+  AdpConfig adp = data.config;
+  adp.weighting = Weighting::Dynamic;
+  AdpAgent agent(rig.model, adp, data.rewards, 3);
+  data.apply_to(agent);
+  agent.iterate_offline();
+  agent.set_learning(true);
+  std::int64_t before = 0;
+  for (const TableData::Count& c : data.counts) before += c.n;
+  rig.runner = std::make_unique<Runner>(rig.config, rig.model, *rig.master, rig.camera, rig.clock, agent, &agent);
+  rig.boot();
+
+  g_stop = false;
+  std::signal(SIGINT, on_signal);
+  int cycles = 0;
+  rig.runner->run(g_stop, -1, [&] {
+    rig.between();
+    // the ball rolls up and down the table, past every rod (it does not feel the kicks)
+    rig.camera.ball = {0.55 * std::sin(0.02 * cycles), 0.12 * std::cos(0.013 * cycles)};
+    if (++cycles == 400) std::raise(SIGINT);
+  });
+  std::signal(SIGINT, SIG_DFL);
+  EXPECT_EQ(cycles, 400);  // the loop ended at the signal
+  rig.runner->stop_rods(50, [&] { rig.between(); });
+  for (const auto& d : rig.drives) EXPECT_EQ(d->state(), cia402::State::SwitchOnDisabled);
+
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / "kicker_runner_learned.table";
+  save_table(p, TableData::from_agent(agent, data.player, data.info), &agent);
+  const TableData saved = load_table(p);
+  std::int64_t after = 0;
+  for (const TableData::Count& c : saved.counts) after += c.n;
+  EXPECT_GT(rig.runner->stats().transitions, 0);
+  EXPECT_GT(after, before);
+  std::filesystem::remove(p);
 }
 
 }  // namespace
