@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "kicker/hardware/camera/pixel_noise.h"
 #include "kicker/env/world/paths.h"
 #include "kicker/hardware/camera/ball_detector.h"
 #include "kicker/hardware/camera/calibrate.h"
@@ -28,13 +29,6 @@ SimConfig sim_config() {
   return c;
 }
 
-void add_noise(cv::Mat& f, double sigma, cv::RNG& rng) {
-  cv::Mat n(f.size(), CV_16SC3), g;
-  rng.fill(n, cv::RNG::NORMAL, 0, sigma);
-  f.convertTo(g, CV_16SC3);
-  g += n;
-  g.convertTo(f, CV_8UC3);
-}
 
 // the empty table and one frame of play, rendered once
 struct RenderedFrames {
@@ -52,7 +46,7 @@ struct RenderedFrames {
     sim.place_ball({-0.36, 0.12, sim.table().ball.radius});  // in the defender's band
     play = camera.next()->image;
     cv::RNG rng(1);
-    add_noise(play, 3, rng);
+    add_pixel_noise(play, 3, rng);
   }
 };
 
@@ -81,7 +75,7 @@ void BM_DetectSyntheticFrame(benchmark::State& state) {
   cv::Mat f = table.clone();
   cv::circle(f, {200, 140}, 5, cv::Scalar(180, 221, 216), cv::FILLED, cv::LINE_AA);
   cv::RNG rng(2);
-  add_noise(f, 3, rng);
+  add_pixel_noise(f, 3, rng);
   for (auto _ : state) benchmark::DoNotOptimize(d.detect(f));
 }
 BENCHMARK(BM_DetectSyntheticFrame)->Unit(benchmark::kMicrosecond);

@@ -50,6 +50,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "kicker/hardware/camera/pixel_noise.h"
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/env/world/paths.h"
 #include "kicker/hardware/camera/calibrate.h"
@@ -184,13 +185,6 @@ struct RenderedCamera {
   std::vector<cv::Mat> calibration, background, play;
 };
 
-void add_noise(cv::Mat& f, double sigma, cv::RNG& rng) {
-  cv::Mat n(f.size(), CV_16SC3), g;
-  rng.fill(n, cv::RNG::NORMAL, 0, sigma);
-  f.convertTo(g, CV_16SC3);
-  g += n;
-  g.convertTo(f, CV_8UC3);
-}
 
 // the ball rolls from one resting place to the next and lies still there
 // for half a second (a decision point of the Player: just ahead of one of
@@ -206,7 +200,7 @@ RenderedCamera render_camera(const CameraConfig& camera, int play_frames, double
   cv::RNG rng(7);
   RenderedCamera r;
   r.calibration = render_calibration_frames(sim, camera, camera.detector.background.frames);
-  for (cv::Mat& f : r.calibration) add_noise(f, pixel_noise, rng);
+  for (cv::Mat& f : r.calibration) add_pixel_noise(f, pixel_noise, rng);
 
   SimFrameSource source(sim);
   for (int i = 0; i < kRodsPerTeam; ++i) {  // the empty table of play: rods centred and vertical
@@ -216,7 +210,7 @@ RenderedCamera render_camera(const CameraConfig& camera, int play_frames, double
   sim.place_ball({0, 0, 10.0});
   for (int i = 0; i < camera.detector.background.frames; ++i) {
     r.background.push_back(source.next()->image);
-    add_noise(r.background.back(), pixel_noise, rng);
+    add_pixel_noise(r.background.back(), pixel_noise, rng);
   }
 
   // resting places: ahead of each robot rod, on alternate sides of the field
@@ -243,7 +237,7 @@ RenderedCamera render_camera(const CameraConfig& camera, int play_frames, double
     const double u = in < roll ? 0.5 - 0.5 * std::cos(std::numbers::pi * in / roll) : 1.0;  // eased roll
     sim.place_ball({from.x + u * (to.x - from.x), from.y + u * (to.y - from.y), t.ball.radius});
     r.play.push_back(source.next()->image);
-    add_noise(r.play.back(), pixel_noise, rng);
+    add_pixel_noise(r.play.back(), pixel_noise, rng);
   }
   return r;
 }

@@ -17,7 +17,7 @@
 #include "kicker/env/mdp/selector.h"
 #include "kicker/env/opponents/scripted_opponent.h"
 #include "kicker/env/sim/renderer.h"
-#include "kicker/env/sim/video_writer.h"
+#include "top_video.h"
 #include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
@@ -49,18 +49,12 @@ int cmd_play(int argc, char** argv) {
   if (players < 0) throw UsageError("kicker play: --players must be >= 0");
 
   MdpEnv env(config);
-  std::unique_ptr<Renderer> renderer;
-  std::unique_ptr<VideoWriter> video;
+  std::unique_ptr<TopVideo> video;
   std::string video_path = args.has("video") ? args.str("video") : "";
   if (!video_path.empty()) {
-    const int w = 640, h = 360;
-    renderer = std::make_unique<Renderer>(env.sim().model(), w, h);
-    std::filesystem::path p = video_path;
-    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-    video = std::make_unique<VideoWriter>(p, 25.0, w, h);
-    int k = 0;
+    video = std::make_unique<TopVideo>(env.sim(), video_path);
     env.set_frame_callback([&](const SimTable& sim) {
-      if (video && (k++ % 2) == 0) video->write(renderer->render(const_cast<SimTable&>(sim).data(), "top"));
+      if (video) video->cycle(sim);
     });
   }
 

@@ -13,8 +13,7 @@
 #include "progress.h"
 #include "robot_args.h"
 #include "run_report.h"
-#include "kicker/env/sim/renderer.h"
-#include "kicker/env/sim/video_writer.h"
+#include "top_video.h"
 #include "kicker/env/world/paths.h"
 #include "kicker/hardware/camera/ball_locator.h"
 #include "kicker/hardware/runner/runner.h"
@@ -67,18 +66,10 @@ int cmd_virtual_table(int argc, char** argv) {
   if (std::string f = args.optional_str("log"); !f.empty()) log = std::make_unique<RunLog>(f);
   Runner runner(config, *player.model, master, sensor, clock, player.selector(), player.agent.get(), log.get());
 
-  std::unique_ptr<Renderer> renderer;
-  std::unique_ptr<VideoWriter> video;
+  std::unique_ptr<TopVideo> video;
   if (std::string v = args.optional_str("video"); !v.empty()) {
-    const int w = 640, h = 360;
-    renderer = std::make_unique<Renderer>(table.sim().model(), w, h);
-    std::filesystem::path p = v;
-    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-    video = std::make_unique<VideoWriter>(p, 25.0, w, h);
-    int k = 0;
-    table.set_frame_callback([&](const SimTable& sim) {
-      if ((k++ % 2) == 0) video->write(renderer->render(const_cast<SimTable&>(sim).data(), "top"));
-    });
+    video = std::make_unique<TopVideo>(table.sim(), v);
+    table.set_frame_callback([&](const SimTable& sim) { video->cycle(sim); });
   }
 
   StopOnSignal stop;

@@ -37,6 +37,11 @@ nlohmann::ordered_json run_report(const Runner& runner) {
   j["cycle_work_p99_s"] = quantile(s.cycle_seconds, 0.99);
   j["cycle_work_max_s"] = quantile(s.cycle_seconds, 1.0);
   j["overruns"] = s.overruns;
+  if (!s.period_seconds.empty()) {
+    j["period_median_s"] = quantile(s.period_seconds, 0.5);
+    j["period_p99_s"] = quantile(s.period_seconds, 0.99);
+    j["period_max_s"] = quantile(s.period_seconds, 1.0);
+  }
   return j;
 }
 
@@ -54,6 +59,9 @@ void print_run_report(const nlohmann::ordered_json& j) {
               1e3 * j["cycle_work_median_s"].get<double>(), 1e3 * j["cycle_work_p99_s"].get<double>(),
               1e3 * j["cycle_work_max_s"].get<double>(), 1e3 * j["period_s"].get<double>(),
               j["overruns"].get<long long>());
+  if (j.contains("period_median_s"))
+    std::printf("period kept: median %.2f ms, p99 %.2f ms, max %.2f ms\n", 1e3 * j["period_median_s"].get<double>(),
+                1e3 * j["period_p99_s"].get<double>(), 1e3 * j["period_max_s"].get<double>());
 }
 
 }  // namespace kicker::cli

@@ -175,8 +175,15 @@ void Runner::run(const std::atomic<bool>& stop, double seconds, const std::funct
   const auto period = duration_cast<steady_clock::duration>(duration<double>(config_.period));
   auto next = steady_clock::now();
   const double start = stats_.played_seconds;
+  // room for an hour of cycles: nothing allocates inside the cycle after this
+  const std::size_t room = static_cast<std::size_t>(3600.0 / config_.period);
+  stats_.cycle_seconds.reserve(stats_.cycle_seconds.size() + room);
+  if (real_time) stats_.period_seconds.reserve(stats_.period_seconds.size() + room);
+  std::optional<steady_clock::time_point> last;
   while (!stop.load() && (seconds < 0 || stats_.played_seconds - start < seconds - 1e-9)) {
     const auto t0 = steady_clock::now();
+    if (real_time && last) stats_.period_seconds.push_back(duration<double>(t0 - *last).count());
+    last = t0;
     cycle();
     const double work = duration<double>(steady_clock::now() - t0).count();
     stats_.cycle_seconds.push_back(work);

@@ -50,7 +50,8 @@ struct RunnerStats {
   std::int64_t policy_changes = 0;  // states whose policy action changed after planning
   std::int64_t overruns = 0;        // run(): cycles that took longer than the period
   double played_seconds = 0;
-  std::vector<double> cycle_seconds;  // run(): each cycle's work (s), for the period statistics
+  std::vector<double> cycle_seconds;   // run(): each cycle's work (s)
+  std::vector<double> period_seconds;  // run() on a real-time clock: start to start of cycles (s)
 };
 
 class Runner {

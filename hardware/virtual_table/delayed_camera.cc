@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "kicker/hardware/virtual_table/pixel_noise.h"
+#include "kicker/hardware/camera/pixel_noise.h"
 
 namespace kicker {
 

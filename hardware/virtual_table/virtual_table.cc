@@ -10,7 +10,7 @@
 #include "kicker/hardware/camera/sim_frame_source.h"
 #include "kicker/hardware/virtual_table/axis_motion.h"
 #include "kicker/hardware/virtual_table/delayed_camera.h"
-#include "kicker/hardware/virtual_table/pixel_noise.h"
+#include "kicker/hardware/camera/pixel_noise.h"
 #include "kicker/hardware/virtual_table/referee.h"
 
 namespace kicker {

@@ -21,6 +21,7 @@
 #include "camera_test_util.h"
 #include "kicker/hardware/camera/ball_detector.h"
 #include "kicker/hardware/camera/calibrate.h"
+#include "kicker/hardware/camera/pixel_noise.h"
 #include "kicker/hardware/camera/sim_frame_source.h"
 
 namespace kicker::test {
@@ -51,17 +52,6 @@ inline SimConfig sim_detection_config() {
   c.camera.noise_sigma = 0;
   c.camera.drop_probability = 0;
   return c;
-}
-
-// pixel noise: Gaussian, σ grey levels per channel, from `rng`
-inline void add_pixel_noise(cv::Mat& image, double sigma, cv::RNG& rng) {
-  if (sigma <= 0) return;
-  cv::Mat noise(image.size(), CV_16SC3);
-  rng.fill(noise, cv::RNG::NORMAL, 0, sigma);
-  cv::Mat out;
-  image.convertTo(out, CV_16SC3);
-  out += noise;
-  out.convertTo(image, CV_8UC3);
 }
 
 // KICKER_CAMERA_DEBUG=DIR: frames whose detection was wrong are written

@@ -1,4 +1,4 @@
-#include "kicker/hardware/virtual_table/pixel_noise.h"
+#include "kicker/hardware/camera/pixel_noise.h"
 
 namespace kicker {
 

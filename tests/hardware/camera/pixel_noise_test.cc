@@ -1,6 +1,6 @@
 // add_pixel_noise: Gaussian grey-level noise of the requested σ, saturated,
 // reproducible from the generator's seed, none at σ = 0.
-#include "kicker/hardware/virtual_table/pixel_noise.h"
+#include "kicker/hardware/camera/pixel_noise.h"
 
 #include <gtest/gtest.h>
 
