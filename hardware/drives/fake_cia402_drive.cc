@@ -142,6 +142,7 @@ void FakeCia402Drive::poll() {
     if (e.kind == CanEvent::Kind::Frame) handle(e.frame);
   }
   watch_master(now);
+  watch_sync(now);
   move_to(now);
   produce_heartbeat(now);
 }
@@ -305,6 +306,8 @@ void FakeCia402Drive::after_controlword() {
 
 void FakeCia402Drive::on_sync(double t) {
   ++syncs_;
+  last_sync_ = t;
+  sync_armed_ = state_ == State::OperationEnabled && od_.value(od::kModesOfOperation) == 8;
   move_to(t);
   for (int i = 0; i < 2; ++i) {
     if (!has_latched_[i]) continue;
@@ -483,6 +486,19 @@ void FakeCia402Drive::send_emcy(std::uint16_t code) {
   send(emcy_frame(params_.node_id, e));
   ++emcy_sent_;
   last_emcy_ = code;
+}
+
+void FakeCia402Drive::watch_sync(double t) {
+  if (params_.sync_loss_periods <= 0 || !sync_armed_ || state_ != State::OperationEnabled) return;
+  const double period = static_cast<double>(od_.raw(od::kInterpolationPeriodValue)) *
+                        std::pow(10.0, static_cast<double>(static_cast<std::int8_t>(od_.raw(od::kInterpolationPeriodIndex))));
+  if (period <= 0 || t - last_sync_ <= params_.sync_loss_periods * period) return;
+  // the master is gone (bus-off, a hung loop): the fault reaction stops the motor
+  sync_armed_ = false;
+  ++sync_losses_;
+  od_.set(od::kErrorCode, kEmcySyncLost);
+  send_emcy(kEmcySyncLost);
+  state_ = State::FaultReactionActive;
 }
 
 void FakeCia402Drive::raise_fault(std::uint16_t code) {

@@ -41,7 +41,12 @@ class FakeCia402Drive {
     // its peak current; SDO writes above it are aborted (value range)
     std::uint16_t peak_current_permille = 65535;
     double step = 0.001;              // s, motion integration step
+    // SYNC watchdog: in csp, Operation enabled, no SYNC for more than this
+    // many interpolation periods (0x60C2) → EMCY kEmcySyncLost and the fault
+    // reaction (servo drives stop on a lost SYNC); 0 = no watchdog
+    double sync_loss_periods = 2.5;
   };
+  static constexpr std::uint16_t kEmcySyncLost = 0x8700;  // CiA 301 8xxx: communication (our choice: "SYNC lost")
   // the emulation of a configured axis moving a load of `inertia` (kg for a
   // slide, kg m² for a turn, at the rod)
   static Params params_for(const AxisConfig& axis, double inertia);
@@ -59,6 +64,8 @@ class FakeCia402Drive {
   void clear_fault_condition();
   // heartbeats stop (a node whose heartbeat producer died) or resume
   void set_heartbeat_silent(bool silent) { heartbeat_silent_ = silent; }
+  // the SYNC watchdog's window in interpolation periods (0 = off); see Params
+  void set_sync_watchdog(double periods) { params_.sync_loss_periods = periods; }
   // power-on reset: object dictionary to defaults, boot-up again
   void power_cycle();
 
@@ -99,6 +106,7 @@ class FakeCia402Drive {
   std::uint16_t last_emcy() const { return last_emcy_; }
   int heartbeat_timeouts() const { return heartbeat_timeouts_; }  // master heartbeats missed
   int syncs() const { return syncs_; }
+  int sync_losses() const { return sync_losses_; }  // SYNC watchdog faults
 
   // 0x6085 quick stop deceleration (counts/s²); not in objects.h since the
   // master does not configure it
@@ -116,6 +124,7 @@ class FakeCia402Drive {
   void send_tpdos();
   void move_to(double t);
   void watch_master(double t);
+  void watch_sync(double t);
   void produce_heartbeat(double t);
   void send_emcy(std::uint16_t code);
   void publish();  // state, position, velocity, current into the dictionary
@@ -142,6 +151,9 @@ class FakeCia402Drive {
   bool master_seen_ = false;
   double master_heartbeat_time_ = 0;
   int syncs_ = 0;
+  bool sync_armed_ = false;  // a SYNC seen in Operation enabled (csp)
+  double last_sync_ = 0;
+  int sync_losses_ = 0;
   int emcy_sent_ = 0;
   std::uint16_t last_emcy_ = 0;
   int heartbeat_timeouts_ = 0;

@@ -375,7 +375,7 @@ TEST(DriveMasterHealth, DrivesFaultWhenTheMasterFallsSilentAndSayWhy) {
   EXPECT_TRUE(r.run_until([&] { return r.all(AxisHealth::Ok); }, 10));
 }
 
-TEST(DriveMasterHealth, BusOffIsReportedOnEveryAxisAndClearsWhenTheBusRecovers) {
+TEST(DriveMasterHealth, BusOffIsReportedOnEveryAxisAndTheDrivesStopOnTheLostSync) {
   FaultRule off;
   off.kind = FaultKind::ForceState;
   off.state = BusState::BusOff;
@@ -391,7 +391,13 @@ TEST(DriveMasterHealth, BusOffIsReportedOnEveryAxisAndClearsWhenTheBusRecovers) 
   EXPECT_EQ(r.master->bus_state(), BusState::BusOff);
   EXPECT_GT(r.master->stats().send_failures, 0u);
   while (r.clock.now() < 101.06) r.tick();
-  const bool recovered = r.run_until([&] { return r.all(AxisHealth::Ok); }, 5);
+  // 60 ms without a SYNC: every drive took its SYNC watchdog's fault reaction
+  ASSERT_TRUE(r.run_until([&] { return r.all(AxisHealth::Fault); }, 5));
+  EXPECT_EQ(r.master->bus_state(), BusState::Active);
+  for (const auto& d : r.drives) EXPECT_EQ(d->sync_losses(), 1);
+  // a fault reset brings them back
+  r.master->reset_fault(-1);
+  const bool recovered = r.run_until([&] { return r.all(AxisHealth::Ok); }, 10);
   for (int i = 0; i < kAxes; ++i)
     EXPECT_EQ(r.master->axis(i).health(), AxisHealth::Ok)
         << r.master->axis(i).config().name << ": " << axis_health_name(r.master->axis(i).health()) << " "

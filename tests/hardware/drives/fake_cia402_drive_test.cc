@@ -31,6 +31,7 @@ struct Bench {
     p.node_id = kNode;
     p.accel_per_amp = 1e6;
     p.peak_current_permille = 3000;
+    p.sync_loss_periods = 0;  // the SYNC watchdog has tests of its own
     return p;
   }
   void send(const CanFrame& f) { master->send(f, clock.now()); }
@@ -249,6 +250,40 @@ void enable(Bench& b) {
   b.drive.poll();
   ASSERT_EQ(b.drive.state(), State::OperationEnabled);
   b.drain();
+}
+
+TEST(FakeCia402Drive, SyncWatchdogFaultsACspDriveWhoseSyncStops) {
+  Bench b;
+  b.drive.set_sync_watchdog(2.5);
+  b.write(0x60C2, 1, 20, 1);   // interpolation period 20 · 10^−3 s
+  b.write(0x6060, 0, 8, 1);    // cyclic synchronous position
+  enable(b);
+  // a SYNC every 20 ms, one of them lost: still following
+  for (int k = 1; k <= 10; ++k) {
+    for (int i = 0; i < 20; ++i) {
+      b.clock.advance(0.001);
+      b.drive.poll();
+    }
+    if (k != 5) b.send(sync_frame());
+    b.drive.poll();
+  }
+  EXPECT_EQ(b.drive.state(), State::OperationEnabled);
+  EXPECT_EQ(b.drive.sync_losses(), 0);
+  b.drain();
+  // no SYNC any more: after 2.5 periods (50 ms) the fault reaction, with an EMCY
+  int ms = 0;
+  while (b.drive.state() == State::OperationEnabled && ms < 200) {
+    b.clock.advance(0.001);
+    b.drive.poll();
+    ++ms;
+  }
+  EXPECT_GE(ms, 50);
+  EXPECT_LE(ms, 52);
+  EXPECT_EQ(b.drive.sync_losses(), 1);
+  bool emcy = false;
+  for (const CanFrame& f : b.drain())
+    if (f.id == 0x80 + kNode && f.data[0] == 0x00 && f.data[1] == 0x87) emcy = true;
+  EXPECT_TRUE(emcy);
 }
 
 TEST(FakeCia402Drive, OwnMotorMovesTowardsTheCspSetpointAfterSync) {

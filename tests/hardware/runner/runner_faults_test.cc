@@ -2,8 +2,9 @@
 // is injected into a runner that plays (drives enabled, the camera seeing
 // the ball), and its reaction and timing are asserted in control cycles
 // (20 ms). Faults the master sees end in a commanded quick stop within two
-// cycles of being seen; faults that cut the master off the drives end in
-// the drives' own stop (their heartbeat consumer) within its timeout.
+// cycles of being seen; faults that cut the master off the drives (bus-off,
+// a hung loop) end in the drives' own stop, their SYNC watchdog (2.5
+// periods), within two cycles of the fault.
 #include <cmath>
 #include <cstdio>
 
@@ -66,7 +67,7 @@ TEST(RunnerFaults, LostHeartbeatIsSeenWithinTheTimeoutAndStopsWithinTwoCyclesOfI
   report("lost heartbeat", seen, stopped);
 }
 
-TEST(RunnerFaults, BusOffQuickStopsAtOnceAndTheDrivesStopThemselvesWithinTheirTimeout) {
+TEST(RunnerFaults, BusOffQuickStopsAtOnceAndTheDrivesStopThemselvesWithinTwoCycles) {
   RunnerRig rig;
   rig.boot();
   FaultPlan plan;
@@ -81,14 +82,10 @@ TEST(RunnerFaults, BusOffQuickStopsAtOnceAndTheDrivesStopThemselvesWithinTheirTi
   ASSERT_GT(seen, 0);
   EXPECT_LE(seen, kSafeStopCycles);
   EXPECT_EQ(rig.runner->supervisor().last_cause(), SafetyCause::BusOff);
-  // nothing reaches the drives now: they stop when the master's heartbeat
-  // is missing for their consumer timeout (0x1016), by their
-  // abort-connection option (0x6007)
-  const double timeout = rig.config.drives.drive_consumer_timeout + rig.config.drives.master_heartbeat_period;
-  const int limit = static_cast<int>(std::ceil(timeout / rig.config.period)) + 1;
+  // nothing reaches the drives now: they stop on the lost SYNC
   const int stopped = rig.drives_stopped() ? 0 : cycles_to_drives_stopped(rig, 50);
   ASSERT_GE(stopped, 0);
-  EXPECT_LE(seen + stopped, limit);
+  EXPECT_LE(seen + stopped, kSafeStopCycles);
   for (const auto& d : rig.drives) EXPECT_EQ(d->state(), cia402::State::Fault);
   report("bus-off", seen, stopped);
 }
@@ -108,24 +105,23 @@ TEST(RunnerFaults, FullTransmitQueueQuickStopsWithinTwoCyclesOfTheRefusedFrames)
   ASSERT_GT(seen, 0);
   EXPECT_LE(seen, rig.config.safety.transmit_fail_cycles + 1);
   EXPECT_EQ(rig.runner->supervisor().last_cause(), SafetyCause::TransmitFailed);
-  // once the queue drains, the quick stop reaches the drives
+  // no SYNC reaches the drives either: they stop on its loss
   const int stopped = rig.drives_stopped() ? 0 : cycles_to_drives_stopped(rig, 20);
   ASSERT_GE(stopped, 0);
-  EXPECT_LE(seen + stopped, 5 + kSafeStopCycles + 1);
+  EXPECT_LE(seen + stopped, kSafeStopCycles);
   report("full transmit queue (5 cycles)", seen, stopped);
 }
 
-TEST(RunnerFaults, AHungRunnerIsStoppedByTheDrivesHeartbeatConsumer) {
+TEST(RunnerFaults, AHungRunnerIsStoppedByTheDrivesWithinTwoCycles) {
   // "stopped command PDOs": the loop stops sending (RPDOs, SYNC and its
-  // heartbeat); the drives stop by themselves
+  // heartbeat); the drives stop by themselves on the lost SYNC
   RunnerRig rig;
   rig.boot();
   rig.cycling = false;
-  const double timeout = rig.config.drives.drive_consumer_timeout + rig.config.drives.master_heartbeat_period;
-  const int limit = static_cast<int>(std::ceil(timeout / rig.config.period)) + 1;
   const int stopped = cycles_to_drives_stopped(rig, 50);
   ASSERT_GT(stopped, 0);
-  EXPECT_LE(stopped, limit);
+  EXPECT_LE(stopped, kSafeStopCycles);
+  for (const auto& d : rig.drives) EXPECT_EQ(d->sync_losses(), 1);
   for (const auto& d : rig.drives) EXPECT_EQ(d->state(), cia402::State::Fault);
   report("hung runner (no RPDOs, SYNC or heartbeat)", 0, stopped);
 }
