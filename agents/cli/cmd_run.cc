@@ -21,6 +21,10 @@ int cmd_run(int argc, char** argv) {
   std::vector<CliArgs::Option> options = {
       {"config", "FILE", "the hardware config (CAN, drives, camera, runner)", "configs/hardware.json"},
       {"seconds", "T", "stop after T s of play (default: until Ctrl-C)", ""},
+      {"can", "socketcan|udp", "the CAN transport (default: can.transport; udp talks to kicker drives-emulator)", ""},
+      {"frames", "PATH", "camera frames from an image folder or pattern instead of the device", ""},
+      {"video", "FILE", "camera frames from a video file instead of the device", ""},
+      {"calibration", "FILE", "the camera calibration (default: camera.json's calibration.file)", ""},
       {"json", "", "print the report as JSON", ""}};
   for (CliArgs::Option& o : robot_options()) options.push_back(o);
   CliArgs args("run",
@@ -38,8 +42,22 @@ int cmd_run(int argc, char** argv) {
   // the hardware: CAN first (it says clearly when this machine has none),
   // then the camera and its calibration
   SteadyClock clock;
-  std::unique_ptr<CanTransport> can = open_can_transport(CanConfig::load(config_file), clock);
-  const std::filesystem::path calibration_file = config.camera.calibration.file;
+  CanConfig can_config = CanConfig::load(config_file);
+  if (std::string c = args.optional_str("can"); !c.empty()) {
+    if (c == "udp") can_config.transport = CanConfig::Transport::Udp;
+    else if (c == "socketcan") can_config.transport = CanConfig::Transport::SocketCan;
+    else throw UsageError("kicker run: --can must be socketcan or udp");
+  }
+  std::unique_ptr<CanTransport> can = open_can_transport(can_config, clock);
+  if (std::string f = args.optional_str("frames"); !f.empty()) {
+    config.camera.source.kind = SourceKind::Images;
+    config.camera.source.path = f;
+  } else if (std::string v = args.optional_str("video"); !v.empty()) {
+    config.camera.source.kind = SourceKind::Video;
+    config.camera.source.path = v;
+  }
+  const std::filesystem::path calibration_file =
+      args.optional_str("calibration").empty() ? config.camera.calibration.file : std::filesystem::path(args.str("calibration"));
   if (!std::filesystem::exists(calibration_file))
     throw std::runtime_error(calibration_file.string() + ": no camera calibration; run kicker calibrate first");
   BallLocator locator(config.camera.detector, Calibration::load(calibration_file));

@@ -19,5 +19,6 @@ int cmd_calibrate(int argc, char** argv);
 int cmd_smallgame(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_virtual_table(int argc, char** argv);
+int cmd_drives_emulator(int argc, char** argv);
 
 }  // namespace kicker::cli

@@ -31,6 +31,7 @@ constexpr Subcommand kCommands[] = {
     {"smallgame", kicker::cli::cmd_smallgame, "the thesis's small game (attacker only): success over episodes, Fig. 7.8"},
     {"run", kicker::cli::cmd_run, "play on the real table: camera in, CAN out, a pretrained table or a baseline"},
     {"virtual-table", kicker::cli::cmd_virtual_table, "the hardware runner through the simulated table (rendered camera, emulated drives)"},
+    {"drives-emulator", kicker::cli::cmd_drives_emulator, "the eight CiA 402 drives emulated over UDP, for kicker run --can udp"},
     {"game", kicker::cli::cmd_game, "play an action game of thesis 6.2.2 and count its outcomes"},
     {"mdp", kicker::cli::cmd_mdp, "describe the MDP: states, actions, modules, transition counts"},
 };

@@ -200,6 +200,15 @@ void Runner::run(const std::atomic<bool>& stop, double seconds, const std::funct
   }
 }
 
+bool Runner::all_disabled() const {
+  for (int a = 0; a < kAxes; ++a) {
+    const cia402::State s = master_.axis(a).feedback().state;
+    if (s != cia402::State::SwitchOnDisabled && s != cia402::State::Fault && s != cia402::State::NotReadyToSwitchOn)
+      return false;
+  }
+  return true;
+}
+
 void Runner::stop_rods(int max_cycles, const std::function<void()>& between) {
   master_.set_quick_stop(true);
   for (int i = 0; i < max_cycles; ++i) {
@@ -214,7 +223,8 @@ void Runner::stop_rods(int max_cycles, const std::function<void()>& between) {
     if (stopped || i >= 2) master_.set_enabled(false);
     body_.write(hold);
     if (between) between();
-    if (stopped && !master_.enabled()) break;
+    if (clock_.real_time()) std::this_thread::sleep_for(std::chrono::duration<double>(config_.period));
+    if (stopped && !master_.enabled() && all_disabled()) break;
   }
   playing_ = false;
   if (log_) {

@@ -90,6 +90,7 @@ class Runner {
   bool update(const Observation& obs);  // the Player's cycle; false when it threw
   void plan();
   void log_observation(const Observation& obs);
+  bool all_disabled() const;  // every drive reports a state without power to the motor
 
   RunnerConfig config_;
   const MdpModel& model_;
