@@ -18,15 +18,14 @@
 namespace kicker::cli {
 
 int cmd_run(int argc, char** argv) {
-  std::vector<CliArgs::Option> options = {
+  const std::vector<CliArgs::Option> options = robot_options({
       {"config", "FILE", "the hardware config (CAN, drives, camera, runner)", "configs/hardware.json"},
       {"seconds", "T", "stop after T s of play (default: until Ctrl-C)", ""},
       {"can", "socketcan|udp", "the CAN transport (default: can.transport; udp talks to kicker drives-emulator)", ""},
       {"frames", "PATH", "camera frames from an image folder or pattern instead of the device", ""},
       {"video", "FILE", "camera frames from a video file instead of the device", ""},
       {"calibration", "FILE", "the camera calibration (default: camera.json's calibration.file)", ""},
-      {"json", "", "print the report as JSON", ""}};
-  for (CliArgs::Option& o : robot_options()) options.push_back(o);
+      {"json", "", "print the report as JSON", ""}});
   CliArgs args("run",
                "Play on the real table: camera in, CAN out, the same world model, Player and actions as in\n"
                "simulation, with the SafetySupervisor between the Player and the drives.",

@@ -22,13 +22,12 @@
 namespace kicker::cli {
 
 int cmd_virtual_table(int argc, char** argv) {
-  std::vector<CliArgs::Option> options = {
+  const std::vector<CliArgs::Option> options = robot_options({
       {"config", "FILE", "the hardware config (drives, camera, runner, virtual_table)", "configs/hardware.json"},
       {"opponent", "clear|centered|blocked|dynamic", "the scripted opponent (default: virtual_table.opponent)", ""},
       {"minutes", "M", "simulated minutes of play", "2"},
       {"video", "FILE", "a video of the table from above (.mp4 or .avi), 25 frames/s", ""},
-      {"json", "", "print the report as JSON", ""}};
-  for (CliArgs::Option& o : robot_options()) options.push_back(o);
+      {"json", "", "print the report as JSON", ""}});
   CliArgs args("virtual-table",
                "Play the hardware runner through the simulated table: rendered camera frames in, CAN frames\n"
                "to emulated CiA 402 drives out, against a scripted opponent.",

@@ -24,13 +24,15 @@ StopOnSignal::~StopOnSignal() {
 }
 const std::atomic<bool>& StopOnSignal::flag() const { return g_stop; }
 
-std::vector<CliArgs::Option> robot_options() {
-  return {{"table", "FILE", "a pretrained table (kicker train); it plays its converged policy", ""},
+std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own) {
+  std::vector<CliArgs::Option> shared = {{"table", "FILE", "a pretrained table (kicker train); it plays its converged policy", ""},
           {"selector", "decision-tree|clear-model|random", "a baseline instead of a table", ""},
           {"learn", "blocked|dynamic", "the table goes on learning with this opponent weighting; saved at the end", ""},
           {"save", "FILE", "where a learning table is saved (default: the --table file itself)", ""},
           {"log", "FILE", "the run log, one JSON object per line (appended)", ""},
           {"seed", "S", "random seed (exploration, the virtual table)", "1"}};
+  own.insert(own.end(), shared.begin(), shared.end());
+  return own;
 }
 
 RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, const std::string& command) {

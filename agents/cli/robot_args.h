@@ -21,8 +21,8 @@
 
 namespace kicker::cli {
 
-// --table, --selector, --learn, --save, --log, --seed
-std::vector<CliArgs::Option> robot_options();
+// the command's own options, then --table, --selector, --learn, --save, --log, --seed
+std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own);
 
 struct RobotPlayer {
   std::unique_ptr<MdpModel> model;
