@@ -349,6 +349,7 @@ std::uint16_t FakeCia402Drive::statusword() const {
     const bool pp = od_.value(od::kModesOfOperation) == 1;
     if (pp ? setpoint_ack_ : true) sw |= cia402::kSwSetPointAcknowledge;  // csp: following the command
   }
+  if (!voltage_) sw = static_cast<std::uint16_t>(sw & ~cia402::kSwVoltageEnabled);
   return sw;
 }
 
@@ -395,7 +396,7 @@ double FakeCia402Drive::quick_stop_deceleration() const {
 }
 
 bool FakeCia402Drive::power_stage_on() const {
-  return state_ == State::OperationEnabled || state_ == State::QuickStopActive || state_ == State::FaultReactionActive;
+  return voltage_ && (state_ == State::OperationEnabled || state_ == State::QuickStopActive || state_ == State::FaultReactionActive);
 }
 
 void FakeCia402Drive::set_actual(double position_counts, double velocity_counts) {
@@ -416,7 +417,7 @@ void FakeCia402Drive::move_to(double t) {
     while (motion_time_ < t - 1e-12) {
       const double dt = std::min(params_.step, t - motion_time_);
       const double v0 = motion_.velocity;
-      switch (state_) {
+      switch (voltage_ ? state_ : State::SwitchOnDisabled) {  // no voltage: no torque
         case State::OperationEnabled:
           motion_ = trapezoid_step(motion_, target, vmax, amax, dt);
           break;

@@ -62,6 +62,10 @@ class FakeCia402Drive {
   // a fault reset succeeds only once the condition is cleared
   void raise_fault(std::uint16_t error_code);
   void clear_fault_condition();
+  // the hard-wired emergency stop cuts (false) or restores the power stage's
+  // voltage: the motor has no torque and the statusword's bit 4 drops,
+  // the state machine stays where it is (what the master observes)
+  void set_power_stage_voltage(bool on) { voltage_ = on; }
   // heartbeats stop (a node whose heartbeat producer died) or resume
   void set_heartbeat_silent(bool silent) { heartbeat_silent_ = silent; }
   // the SYNC watchdog's window in interpolation periods (0 = off); see Params
@@ -147,6 +151,7 @@ class FakeCia402Drive {
   bool setpoint_ack_ = false;   // pp: statusword bit 12
   bool fault_condition_ = false;
   bool heartbeat_silent_ = false;
+  bool voltage_ = true;  // the power stage's supply (the emergency stop)
   double next_heartbeat_ = 0;
   bool master_seen_ = false;
   double master_heartbeat_time_ = 0;

@@ -35,7 +35,7 @@ AxisMotion AxisFollower::next(const FakeCia402Drive& drive, const AxisConfig& a,
   }
   stopping = false;
 
-  if (s != State::OperationEnabled) {
+  if (s != State::OperationEnabled || !drive.power_stage_on()) {  // disabled, or no voltage (emergency stop)
     following = false;
     m.target = actual.position;  // the motor holds
     m.speed = std::min(vmax, std::abs(actual.velocity));

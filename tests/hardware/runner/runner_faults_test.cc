@@ -126,6 +126,26 @@ TEST(RunnerFaults, AHungRunnerIsStoppedByTheDrivesWithinTwoCycles) {
   report("hung runner (no RPDOs, SYNC or heartbeat)", 0, stopped);
 }
 
+TEST(RunnerFaults, TheEmergencyStopIsObservedAndQuickStopsWithinTwoCycles) {
+  // the hard-wired stop cuts the power stages; the runner only sees the
+  // drives' statusword lose its voltage bit
+  RunnerRig rig;
+  rig.boot();
+  for (auto& d : rig.drives) d->set_power_stage_voltage(false);
+  const int seen = cycles_to_state(rig, SafetyState::QuickStop);
+  ASSERT_GT(seen, 0);
+  EXPECT_LE(seen, kSafeStopCycles);
+  EXPECT_EQ(rig.runner->supervisor().last_cause(), SafetyCause::EmergencyStop);
+  report("emergency stop", seen, 0);
+  // released: still stopped until the operator recovers
+  for (auto& d : rig.drives) d->set_power_stage_voltage(true);
+  rig.step();
+  rig.step();
+  EXPECT_NE(rig.runner->supervisor().state(), SafetyState::Active);
+  EXPECT_TRUE(rig.runner->supervisor().recover());
+  EXPECT_GT(cycles_to_state(rig, SafetyState::Active, 50), 0);
+}
+
 TEST(RunnerFaults, CameraStallSendsTheRodsToTheSafePose) {
   RunnerRig rig;
   rig.boot();
