@@ -40,13 +40,21 @@ Player::Player(const TableConfig& table, const WorldModelConfig& world, const Ac
                const PlayerConfig& config, const MdpModel& model)
     : table_(table), action_config_(actions), config_(config), model_(model), world_(table, world),
       trace_(std::getenv("KICKER_PLAYER_TRACE") != nullptr) {
-  for (RodRole r : kRods) rods_.push_back(std::make_unique<RodActions>(r, action_config_));
   transitions_.reserve(64);
-  dr_.intermediates.reserve(32);
   reset();
 }
 
 void Player::reset() {
+  // every atomic action afresh: what an action remembers (LockFast's side,
+  // a kick's wind-up, …) belongs to one episode, so that reset() plays as a
+  // new Player would (same seed, same episode on a reused env)
+  rods_.clear();
+  for (RodRole r : kRods) rods_.push_back(std::make_unique<RodActions>(r, action_config_));
+  cur_ = Running{};
+  dr_ = Dribbling{};
+  dr_.intermediates.reserve(32);
+  decision_ = MdpState{};
+  decision_module_ = Module::Opponent;
   world_.reset();
   active_.fill(nullptr);
   wanted_.fill(nullptr);

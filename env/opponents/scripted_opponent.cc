@@ -67,8 +67,6 @@ ScriptedOpponent::ScriptedOpponent(const char* name, const TableConfig& table,
     : name_(name), table_(table), world_config_(world), base_actions_(actions), actions_(actions),
       profile_(profile), player_seed_(player_seed), skills_(profile.skills),
       world_(table, perceiving(world, profile.skills.position_error)) {
-  for (int r = 0; r < kRodsPerTeam; ++r)
-    rods_[r] = std::make_unique<RodActions>(static_cast<RodRole>(r), actions_);
   apply_skills();
   reset(0);
 }
@@ -118,6 +116,10 @@ void ScriptedOpponent::reset(std::uint64_t seed) {
   alternate_ = 0;
   last_ = RodCommands{};
   for (int r = 0; r < kRodsPerTeam; ++r) {
+    // his actions afresh, as the robot's Player's: what an atomic action
+    // remembers belongs to one episode (what he learned of the robot, the
+    // Dynamic model's memory, is on_reset()'s to keep)
+    rods_[r] = std::make_unique<RodActions>(static_cast<RodRole>(r), actions_);
     current_[r] = RodChoice{};
     active_[r] = &rods_[r]->def;
     active_[r]->reset();

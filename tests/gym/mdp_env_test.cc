@@ -87,6 +87,18 @@ TEST(MdpEnv, TheSameSeedPlaysTheSameEpisodeAgainstEveryScriptedOpponent) {
   }
 }
 
+// reset(seed) on an env that has played before plays as a new env would:
+// nothing of an earlier episode (an atomic action's memory, the opponent's
+// actions) leaks in. Dynamic is left out on purpose: remembering the robot
+// across games is what it is for.
+TEST(MdpEnv, TheSameSeedPlaysTheSameEpisodeOnAReusedEnv) {
+  for (const char* opponent : {"clear", "centered", "blocked"}) {
+    MdpEnv reused(config(opponent)), fresh(config(opponent));
+    play(reused, 7, 6);
+    EXPECT_TRUE(play(reused, 11, 10) == play(fresh, 11, 10)) << opponent;
+  }
+}
+
 TEST(MdpEnv, AnActionOutsideTheMaskIsRejectedNamingActionAndState) {
   MdpEnv env(config());
   auto [state, info] = env.reset(5);
