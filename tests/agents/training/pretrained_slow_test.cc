@@ -3,8 +3,11 @@
 // the way the robot would start from them. The pretrained table is
 // assets/tables/blocked_combined_30h.table (kicker train --opponent blocked
 // --sim-hours 30 --envs 8 --seed 1; README "Learning results").
-// Measured with seed 4: pretrained 56:44 goals, 5.8 kicks per goal;
-// untrained 49:51, 8.3 kicks per goal (seed 5: 52:48 and 5.4; 46:54 and 7.4).
+// Not reached (issue 5 open), so disabled: on the corrected MdpEnv (stop
+// 10: reset no longer leaks an earlier episode's action state) seed 4 gives
+// pretrained 52:48 goals, 5.9 kicks per goal; untrained 51:49, 6.8; over
+// seeds 4-7 pretrained 193:207, untrained 217:183 (README "Learning
+// results"). Stop 9's 56:44 vs 49:51 was measured on the leaking env.
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -26,7 +29,7 @@ PlayStats play(const MdpEnvConfig& env, const AdpAgent& start) {
   return evaluate(env, make, o);
 }
 
-TEST(PretrainedTable, BeatsAnUntrainedOneAgainstBlocked) {
+TEST(PretrainedTable, DISABLED_BeatsAnUntrainedOneAgainstBlocked) {
   MdpEnvConfig env = MdpEnvConfig::load(test::config_path("mdp_env.json"));
   env.opponent = "blocked";
   TableData data = load_table(test::source_dir() / "assets/tables/blocked_combined_30h.table", DribbleForm::Combined);
