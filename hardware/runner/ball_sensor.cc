@@ -4,9 +4,9 @@ namespace kicker {
 
 namespace {
 
-// one frame into the reading
-void take(BallReading& r, BallLocator& locator, const Frame& frame, double now) {
-  r.ball = locator.locate(frame);
+// one located frame into the reading
+void record(BallReading& r, const std::optional<BallFix>& fix, double now) {
+  r.ball = fix;
   r.last_frame = now;
   if (r.ball) r.last_ball = now;
   ++r.frames;
@@ -19,7 +19,7 @@ void PolledBallSensor::update() {
   reading_.new_frame = false;
   // every frame is located (the detector's background learns from each);
   // the newest one's result is kept
-  while (std::optional<Frame> f = source_.next()) take(reading_, locator_, *f, clock_.now());
+  while (std::optional<Frame> f = source_.next()) record(reading_, locator_.locate(*f), clock_.now());
 }
 
 CameraThread::CameraThread(FrameSource& source, BallLocator& locator, const Clock& clock)
@@ -37,14 +37,10 @@ void CameraThread::loop() {
       if (source_.ended()) return;
       continue;
     }
-    std::optional<BallFix> fix = locator_.locate(*f);
+    std::optional<BallFix> fix = locator_.locate(*f);  // outside the lock: the slow part
     const double now = clock_.now();
     std::lock_guard lock(mutex_);
-    shared_.ball = fix;
-    shared_.last_frame = now;
-    if (fix) shared_.last_ball = now;
-    ++shared_.frames;
-    shared_.new_frame = true;
+    record(shared_, fix, now);
   }
 }
 

@@ -9,6 +9,15 @@
 
 namespace kicker {
 
+namespace {
+// every rod commanded to stay where it is (the boot, the stop)
+RodCommands hold_where(const RodStates& rods) {
+  RodCommands hold{};
+  for (int i = 0; i < kRodsPerTeam; ++i) hold[i] = {rods[i].slide, rods[i].angle};
+  return hold;
+}
+}  // namespace
+
 Runner::Runner(const RunnerConfig& config, const MdpModel& model, DriveMaster& master, BallSensor& camera,
                const Clock& clock, Selector& selector, AdpAgent* agent, RunLog* log)
     : config_(config),
@@ -138,9 +147,7 @@ void Runner::cycle() {
       throw std::runtime_error("the drives are not enabled after " + std::to_string(config_.boot_cycles) +
                                " cycles: " + why);
     }
-    RodCommands hold{};
-    for (int i = 0; i < kRodsPerTeam; ++i) hold[i] = {obs.rods[i].slide, obs.rods[i].angle};
-    body_.write(hold);
+    body_.write(hold_where(obs.rods));
     return;
   }
 
@@ -213,8 +220,7 @@ void Runner::stop_rods(int max_cycles, const std::function<void()>& between) {
   master_.set_quick_stop(true);
   for (int i = 0; i < max_cycles; ++i) {
     const Observation obs = body_.read();
-    RodCommands hold{};
-    for (int r = 0; r < kRodsPerTeam; ++r) hold[r] = {obs.rods[r].slide, obs.rods[r].angle};
+    const RodCommands hold = hold_where(obs.rods);
     bool stopped = true;
     for (int a = 0; a < kAxes; ++a) {
       const cia402::State s = master_.axis(a).feedback().state;
