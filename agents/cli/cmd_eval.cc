@@ -112,9 +112,9 @@ int cmd_eval(int argc, char** argv) {
   }
   std::printf("%s vs %s (%s dribble): %lld games, %.2f simulated hours\n", what.c_str(), env.opponent.c_str(),
               dribble_form_name(env.dribble), static_cast<long long>(s.games), s.hours());
-  std::printf("  goals %lld for / %lld against: %.1f / %.1f per simulated hour (%lld time limits)\n",
+  std::printf("  goals %lld for / %lld against: %.1f / %.1f per simulated hour (%lld time limits, %lld perceived goals overruled)\n",
               static_cast<long long>(s.goals_for), static_cast<long long>(s.goals_against), s.goals_for_per_hour(),
-              s.goals_against_per_hour(), static_cast<long long>(s.truncated));
+              s.goals_against_per_hour(), static_cast<long long>(s.truncated), static_cast<long long>(s.goals_overruled));
   if (s.goals_for > 0)
     std::printf("  to score 10 (Table 7.3): %.0f s of play, %.0f kicks\n", s.seconds_to_score_10(),
                 s.kicks_to_score_10());

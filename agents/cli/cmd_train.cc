@@ -116,9 +116,9 @@ int cmd_train(int argc, char** argv) {
                 static_cast<long long>(s.transitions[static_cast<int>(Module::DribbleKick)]),
                 static_cast<long long>(s.transitions[static_cast<int>(Module::Opponent)]),
                 static_cast<long long>(s.credited));
-    std::printf("  goals %lld for / %lld against (%.1f / %.1f per hour); policy iteration: %d steps, %lld sweeps, %.3f ms\n",
+    std::printf("  goals %lld for / %lld against (%.1f / %.1f per hour; %lld perceived goals overruled); policy iteration: %d steps, %lld sweeps, %.3f ms\n",
                 static_cast<long long>(s.goals_for), static_cast<long long>(s.goals_against), s.goals_for_per_hour(),
-                s.goals_against_per_hour(), st.iterations, static_cast<long long>(st.sweeps), st.seconds * 1e3);
+                s.goals_against_per_hour(), static_cast<long long>(s.goals_overruled), st.iterations, static_cast<long long>(st.sweeps), st.seconds * 1e3);
   }
   return 0;
 }

@@ -19,6 +19,7 @@ void PlayStats::add_episode(const MdpInfo& info, bool truncated_episode) {
   ++games;
   goals_for += info.goals_for;
   goals_against += info.goals_against;
+  goals_overruled += info.goals_overruled;
   truncated += truncated_episode;
   sim_seconds += info.sim_seconds;
   kicks += info.kicks;
@@ -28,6 +29,7 @@ void PlayStats::merge(const PlayStats& o) {
   games += o.games;
   goals_for += o.goals_for;
   goals_against += o.goals_against;
+  goals_overruled += o.goals_overruled;
   truncated += o.truncated;
   decisions += o.decisions;
   kicks += o.kicks;
@@ -54,6 +56,7 @@ nlohmann::json PlayStats::to_json() const {
   nlohmann::json j = {{"games", games},
                       {"goals_for", goals_for},
                       {"goals_against", goals_against},
+                      {"goals_overruled", goals_overruled},
                       {"truncated", truncated},
                       {"decisions", decisions},
                       {"kicks", kicks},
@@ -78,7 +81,8 @@ std::map<std::string, std::string> PlayStats::to_info(const std::string& prefix)
       {prefix + "games", std::to_string(games)},         {prefix + "goals_for", std::to_string(goals_for)},
       {prefix + "goals_against", std::to_string(goals_against)}, {prefix + "truncated", std::to_string(truncated)},
       {prefix + "decisions", std::to_string(decisions)}, {prefix + "kicks", std::to_string(kicks)},
-      {prefix + "sim_seconds", sec},                     {prefix + "credited", std::to_string(credited)}};
+      {prefix + "sim_seconds", sec},                     {prefix + "credited", std::to_string(credited)},
+      {prefix + "goals_overruled", std::to_string(goals_overruled)}};
   for (int i = 0; i < kNumModules; ++i)
     m[prefix + "transitions." + module_name(static_cast<Module>(i))] = std::to_string(transitions[i]);
   return m;
@@ -99,6 +103,8 @@ PlayStats PlayStats::from_info(const std::map<std::string, std::string>& info, c
   s.kicks = std::stoll(get("kicks"));
   s.sim_seconds = std::stod(get("sim_seconds"));
   s.credited = std::stoll(get("credited"));
+  // tables written before the referee confirmed goals have no count
+  if (auto it = info.find(prefix + "goals_overruled"); it != info.end()) s.goals_overruled = std::stoll(it->second);
   for (int i = 0; i < kNumModules; ++i)
     s.transitions[i] = std::stoll(get(std::string("transitions.") + module_name(static_cast<Module>(i))));
   return s;

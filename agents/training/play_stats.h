@@ -18,6 +18,7 @@ namespace kicker {
 struct PlayStats {
   std::int64_t games = 0;        // episodes finished (a goal or the time limit)
   std::int64_t goals_for = 0, goals_against = 0, truncated = 0;
+  std::int64_t goals_overruled = 0;  // perceived goals the simulation did not confirm (MdpEnv)
   std::int64_t decisions = 0, kicks = 0;
   double sim_seconds = 0;
   std::array<std::int64_t, kNumModules> transitions{};  // by module, credited ones included

@@ -27,6 +27,7 @@ MdpEnvConfig MdpEnvConfig::load(const std::filesystem::path& file) {
   c.opponents_dir = n.file_path("opponents_dir");
   c.episode_seconds = n.positive("episode_seconds");
   c.stall_seconds = n.positive("stall_seconds");
+  c.goal_confirm_seconds = n.number("goal_confirm_seconds", 0.0, 10.0);
   JsonConfig::Node r = n.at("rewards");
   c.goal_reward = r.number("opponent_goal", -1e3, 1e3);
   c.own_goal_reward = r.number("own_goal", -1e3, 1e3);
@@ -99,8 +100,22 @@ void MdpEnv::serve() {
   last_progress_ = sim_.time();
 }
 
+// plays on (the rods as the Player left them) until the simulation has a
+// goal, the ball is out of play, or goal_confirm_seconds have passed
+bool MdpEnv::goal_confirmed() {
+  const GoalEvent want = *player_->terminal() == kOpponentGoal ? GoalEvent::RobotScored : GoalEvent::OpponentScored;
+  const double t0 = sim_.time();
+  while (sim_.goal() == GoalEvent::None && !sim_.ball_out_of_play() &&
+         sim_.time() - t0 < config_.goal_confirm_seconds) {
+    sim_.write(commands_);
+    if (on_frame_) on_frame_(sim_);
+  }
+  return sim_.goal() == want;
+}
+
 std::pair<int, MdpInfo> MdpEnv::reset(std::uint64_t seed) {
   rng_.seed(seed);
+  overruled_ = 0;
   sim_.reset(rng_());
   opponent_->reset(rng_());
   player_->reset();
@@ -137,8 +152,17 @@ void MdpEnv::play(MdpStepResult& r) {
     bool decision = player_->tick(sim_.read(), commands_);
     if (decision) break;
     if (player_->terminal()) {
-      r.terminated = true;
-      break;
+      if (goal_confirmed()) {
+        r.terminated = true;
+        break;
+      }
+      if (trace_)
+        std::fprintf(stderr, "[mdp_env %.2f] goal overruled: ball at (%.3f, %.3f, %.3f)\n", sim_.time(),
+                     sim_.ball().position.x, sim_.ball().position.y, sim_.ball().position.z);
+      ++overruled_;
+      player_->overrule_goal();
+      serve();
+      continue;
     }
     sim_.write(commands_);
     if (on_frame_) on_frame_(sim_);
@@ -183,6 +207,7 @@ void MdpEnv::play(MdpStepResult& r) {
   }
   r.info.sim_seconds = sim_.time();
   r.info.kicks = player_->kicks();
+  r.info.goals_overruled = overruled_;
 }
 
 }  // namespace kicker

@@ -18,7 +18,11 @@
 // Terminated on a goal state only; truncated on the time limit. A ball at
 // rest for stall_seconds that the robot does not control (nobody plays it:
 // the Clear opponent, a dead spot) is served again; the module running then
-// is dropped without a transition. Same seed, same episode.
+// is dropped without a transition. A goal the Player perceives ends the
+// episode only if the simulation confirms it (the ball in that goal within
+// goal_confirm_seconds): a lifted ball flying over the end wall vanishes
+// from the camera like a goal, and such a goal is overruled (its
+// transitions withdrawn, the ball served again). Same seed, same episode.
 #pragma once
 
 #include <cstdint>
@@ -49,6 +53,9 @@ struct MdpEnvConfig {
   std::filesystem::path opponents_dir;    // profiles: <dir>/<opponent>.json
   double episode_seconds = 600;           // truncation (s of play)
   double stall_seconds = 4;               // no state entered for this long: serve again (s)
+  // the referee: a goal the Player perceives counts only if the ball is in
+  // that goal within this time; otherwise it is overruled (s)
+  double goal_confirm_seconds = 1;
   double step_reward = -0.001, goal_reward = 1.0, own_goal_reward = -1.0;
   struct Serve {
     double x_lo, x_hi, y_lo, y_hi, speed_lo, speed_hi;  // m, m/s; direction uniform
@@ -67,6 +74,7 @@ struct MdpInfo {
   double sim_seconds = 0;               // since reset
   int kicks = 0;                        // since reset
   int goals_for = 0, goals_against = 0; // since reset (0 or 1: a goal ends the episode)
+  int goals_overruled = 0;              // since reset: perceived goals the simulation did not confirm
 };
 
 struct MdpStepResult {
@@ -115,6 +123,7 @@ class MdpEnv {
   void serve();
   // plays cycles until a decision point, a goal or the time limit
   void play(MdpStepResult& r);
+  bool goal_confirmed();
 
   MdpEnvConfig config_;
   MdpModel model_;
@@ -124,6 +133,7 @@ class MdpEnv {
   RodCommands commands_{};
   std::mt19937_64 rng_;
   double last_progress_ = 0;
+  int overruled_ = 0;  // goals overruled since reset
   std::function<void(const SimTable&)> on_frame_;
   bool trace_ = false;  // KICKER_PLAYER_TRACE: serves to stderr
 };

@@ -96,6 +96,20 @@ void Player::abandon() {
   candidate_count_ = 0;
 }
 
+void Player::overrule_goal() {
+  if (!terminal_) return;
+  if (trace_)
+    std::fprintf(stderr, "[player %.2f] goal %s overruled\n", world_.time(), std::string(state_name(*terminal_)).c_str());
+  transitions_.erase(transitions_.begin() + static_cast<std::ptrdiff_t>(std::min(goal_transitions_from_, transitions_.size())),
+                     transitions_.end());
+  terminal_.reset();
+  world_.reset();
+  mode_ = Mode::Free;
+  awaiting_ = false;
+  candidate_.reset();
+  candidate_count_ = 0;
+}
+
 // ---- rods ------------------------------------------------------------------
 
 // the action a rod runs this cycle; an action newly chosen starts afresh
@@ -236,6 +250,9 @@ void Player::start_from(MdpState state) {
   if (info.rod && info.team == Team::Robot) cur_.rod = *info.rod;
   switch (info.set) {
     case StateSet::Goal:
+      // the transition into the goal, if one was just emitted, is the goal's
+      goal_transitions_from_ = transitions_.size();
+      if (!transitions_.empty() && transitions_.back().next == state) --goal_transitions_from_;
       terminal_ = state;
       mode_ = Mode::Done;
       return;
@@ -305,6 +322,7 @@ bool Player::tick(const Observation& obs, RodCommands& commands) {
   // a goal ends whatever runs
   if (s.goal_for) {
     MdpState g = *s.goal_for == Team::Robot ? kOpponentGoal : kOwnGoal;
+    goal_transitions_from_ = transitions_.size();
     // a dribble's outcomes are its target and the two looses: a goal
     // during a dribble is the loose in the goal's direction
     if (mode_ == Mode::Dribble)

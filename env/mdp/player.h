@@ -58,6 +58,12 @@ class Player {
   // dropped without a transition, and play starts afresh
   void abandon();
 
+  // the referee did not give the goal the Player perceived (a lifted ball
+  // flying over the end wall leaves the camera's view just like a goal):
+  // the transitions that goal emitted are withdrawn, the world model
+  // forgets the ball, and play goes on (the ball is served again)
+  void overrule_goal();
+
   // the transitions emitted (in order) since clear_transitions()
   const std::vector<Transition>& transitions() const { return transitions_; }
   void clear_transitions() { transitions_.clear(); }
@@ -126,6 +132,7 @@ class Player {
   MdpState decision_{};
   Module decision_module_ = Module::Opponent;
   std::optional<MdpState> terminal_;
+  std::size_t goal_transitions_from_ = 0;  // transitions_[i >= this]: emitted by the goal
 
   // the running module
   struct Running {

@@ -120,6 +120,45 @@ TEST(MdpEnv, AnActionOutsideTheMaskIsRejectedNamingActionAndState) {
   EXPECT_THROW(env.step(env.model().num_actions()), std::invalid_argument);
 }
 
+// the first action the mask allows
+int first_allowed(const MdpEnv& env, const MdpInfo& info) {
+  for (int a = 0; a < env.model().num_actions(); ++a)
+    if (info.action_mask.test(MdpAction{a})) return a;
+  return -1;
+}
+
+// throws the ball from (x, 0, z) towards the opponent's goal, then plays
+// the step of the first allowed action
+MdpStepResult throw_at_the_opponent_goal(MdpEnv& env, double x, double z, double vx, double vz) {
+  auto [state, info] = env.reset(3);
+  env.sim().place_ball({x, 0.0, z}, {vx, 0.0, vz});
+  return env.step(first_allowed(env, info));
+}
+
+TEST(MdpEnv, AGoalTheSimulationConfirmsEndsTheEpisode) {
+  MdpEnv env(config());
+  const double r = env.sim().table().ball.radius;
+  MdpStepResult res = throw_at_the_opponent_goal(env, 0.45, r, 2.0, 0.0);
+  EXPECT_TRUE(res.terminated);
+  EXPECT_EQ(res.observation, kOpponentGoal.id);
+  EXPECT_EQ(res.info.goals_for, 1);
+  EXPECT_EQ(res.info.goals_overruled, 0);
+  EXPECT_EQ(env.sim().goal(), GoalEvent::RobotScored);
+}
+
+TEST(MdpEnv, ABallFlyingOverTheEndWallIsNoGoalAndPlayGoesOn) {
+  // the camera loses a ball over the goal mouth as it loses a goal; the
+  // simulation sees it fly over the crossbar and out of play
+  MdpEnv env(config());
+  MdpStepResult res = throw_at_the_opponent_goal(env, 0.45, 0.16, 3.0, 0.5);
+  EXPECT_EQ(res.info.goals_overruled, 1);
+  // served again, the play went on to the next decision
+  EXPECT_FALSE(res.terminated);
+  EXPECT_EQ(res.info.goals_for, 0);
+  // the overruled goal left no transition into it
+  for (const Transition& t : res.info.transitions) EXPECT_NE(t.next, kOpponentGoal);
+}
+
 TEST(MdpEnv, TransitionsObeyTheModulesAndRewardsAddUp) {
   MdpEnv env(config());
   const MdpModel& m = env.model();
