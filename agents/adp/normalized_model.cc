@@ -1,6 +1,8 @@
 #include "kicker/agents/adp/normalized_model.h"
 
 #include <algorithm>
+#include <cstring>
+#include <map>
 #include <numeric>
 
 namespace kicker {
@@ -28,6 +30,65 @@ NormalizedModel::NormalizedModel(const TransitionTable& table) {
   run_col_.assign(slots, 0);
   run_len_.assign(slots, 0);
   run_val_.assign(slots, 0.0f);
+
+  // the pattern groups, in order of their first row
+  std::map<std::vector<int>, int> index;
+  group_of_.assign(rows, 0);
+  lane_of_.assign(rows, 0);
+  for (int row = 0; row < rows; ++row) {
+    std::vector<int> cols;
+    for (MdpState n : table.model().row_end_states(row)) cols.push_back(n.id);
+    auto [it, added] = index.emplace(std::move(cols), static_cast<int>(groups_.size()));
+    if (added) groups_.push_back(Group{it->first, {}, 0});
+    Group& g = groups_[static_cast<std::size_t>(it->second)];
+    group_of_[row] = it->second;
+    lane_of_[row] = static_cast<int>(g.rows.size());
+    g.rows.push_back(row);
+  }
+  std::size_t values = 0;
+  for (Group& g : groups_) {
+    while (g.rows.size() % kBlock) g.rows.push_back(-1);
+    g.values = values;
+    values += g.rows.size() * g.cols.size();
+  }
+  group_val_.assign(values, 0.0f);
+}
+
+// every row's values into the groups, in storage order (fill_group() row
+// by row writes one value per cache line)
+void NormalizedModel::fill_all_groups() {
+  float* v = group_val_.data();
+  for (const Group& g : groups_) {
+    for (std::size_t b = 0; b < g.rows.size(); b += kBlock) {
+      int at[kBlock], end[kBlock];  // each lane's next sparse entry and its end
+      for (int i = 0; i < kBlock; ++i) {
+        const int row = g.rows[b + static_cast<std::size_t>(i)];
+        at[i] = row >= 0 ? first_[row] : 0;
+        end[i] = row >= 0 ? first_[row] + nnz_[row] : 0;
+      }
+      for (const int c : g.cols)
+        for (int i = 0; i < kBlock; ++i, ++v) {
+          const bool here = at[i] < end[i] && col_[at[i]] == c;
+          *v = here ? static_cast<float>(p_[at[i]++]) : 0.0f;
+        }
+    }
+  }
+}
+
+// the row's values into its group's column-major blocks (zeros elsewhere)
+void NormalizedModel::fill_group(int row) {
+  const Group& g = groups_[static_cast<std::size_t>(group_of_[row])];
+  const std::size_t m = g.cols.size();
+  const std::size_t lane = static_cast<std::size_t>(lane_of_[row]);
+  float* v = group_val_.data() + g.values + (lane / kBlock) * m * kBlock + lane % kBlock;
+  const int f = first_[row], n = nnz_[row];
+  std::size_t j = 0;
+  for (int k = 0; k < n; ++k) {
+    // the same single-precision values as the runs
+    while (g.cols[j] != col_[f + k]) v[kBlock * j++] = 0.0f;
+    v[kBlock * j++] = static_cast<float>(p_[f + k]);
+  }
+  for (; j < m; ++j) v[kBlock * j] = 0.0f;
 }
 
 // a gap of at most this many zero entries between consecutive ids is
@@ -98,9 +159,34 @@ __attribute__((target_clones("avx2", "default"))) double NormalizedModel::expect
   return row_dot(row, u);
 }
 
-__attribute__((target_clones("avx2", "default"))) void NormalizedModel::expect_rows(int first, int last, const double* u,
-                                                                                     double* q) const {
-  for (int row = first; row < last; ++row) q[row - first] = row_dot(row, u);
+// GCC vector types: 4 floats widened to 4 doubles; multiply and add stay
+// separate (no FMA), so every clone sums the same bits
+using Float4 = float __attribute__((vector_size(16)));
+using Double4 = double __attribute__((vector_size(32)));
+
+__attribute__((target_clones("avx2", "default"))) void NormalizedModel::expect_all(const double* u, double* q) const {
+  static_assert(kBlock % 4 == 0);
+  constexpr int kVectors = kBlock / 4;
+  double x[kNumMdpStates];
+  for (const Group& g : groups_) {
+    const std::size_t m = g.cols.size();
+    for (std::size_t j = 0; j < m; ++j) x[j] = u[g.cols[j]];
+    const float* v = group_val_.data() + g.values;
+    for (std::size_t b = 0; b < g.rows.size(); b += kBlock) {
+      // kBlock independent sums in registers, one column at a time
+      Double4 acc[kVectors] = {};
+      for (std::size_t j = 0; j < m; ++j, v += kBlock) {
+        const Double4 xj = Double4{} + x[j];
+        for (int k = 0; k < kVectors; ++k) {
+          Float4 f;
+          std::memcpy(&f, v + 4 * k, sizeof f);
+          acc[k] += __builtin_convertvector(f, Double4) * xj;
+        }
+      }
+      for (int i = 0; i < kBlock; ++i)
+        if (const int row = g.rows[b + static_cast<std::size_t>(i)]; row >= 0) q[row] = acc[i / 4][i % 4];
+    }
+  }
 }
 
 void NormalizedModel::scatter(int row, double gamma, double* dense) const {
@@ -143,6 +229,7 @@ void NormalizedModel::set_optimistic(const TransitionTable& table, int row) {
       break;
   }
   build_runs(row, model.row_end_states(row));
+  if (filling_groups_) fill_group(row);
 }
 
 void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& config, int row) {
@@ -185,6 +272,7 @@ void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& 
   }
   nnz_[row] = k;
   build_runs(row, ends);
+  if (filling_groups_) fill_group(row);
 }
 
 void NormalizedModel::update_dirty(const TransitionTable& table, const AdpConfig& config) {
@@ -192,7 +280,10 @@ void NormalizedModel::update_dirty(const TransitionTable& table, const AdpConfig
 }
 
 void NormalizedModel::update_all(const TransitionTable& table, const AdpConfig& config) {
+  filling_groups_ = false;
   for (int row = 0; row < num_rows(); ++row) update_row(table, config, row);
+  filling_groups_ = true;
+  fill_all_groups();
 }
 
 std::int64_t NormalizedModel::nonzeros() const {

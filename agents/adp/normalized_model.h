@@ -34,6 +34,14 @@
 // single precision (half the memory traffic of the improvement step, which
 // streams every nonzero), summed in double; next_states()/probabilities()
 // give the double-precision values they were rounded from.
+//
+// The improvement step needs Σ T U for every row at once, and rows share
+// few patterns of possible next states (37 in the full Single model's
+// 4,623 rows: a rod's dribble rows, a kick set). So T is also kept by
+// pattern group: a group's possible next states, and its rows' values
+// column-major in blocks of kBlock rows. expect_all() gathers a group's
+// utilities once and streams the block's columns with the accumulators in
+// registers; its cost is that of the full model, whatever the counts.
 #pragma once
 
 #include <cstdint>
@@ -47,6 +55,8 @@ namespace kicker {
 
 class NormalizedModel {
  public:
+  static constexpr int kBlock = 16;  // rows per block of expect_all()
+
   explicit NormalizedModel(const TransitionTable& table);
 
   // recomputes the rows the table marked dirty, or every row
@@ -65,8 +75,8 @@ class NormalizedModel {
 
   // Σ_s' T(row, s') u[s'] (u: num_states), with the single-precision T
   double expect(int row, const double* u) const;
-  // expect() for rows [first, last) into q (last − first)
-  void expect_rows(int first, int last, const double* u, double* q) const;
+  // expect() for every row into q (num_rows), from the pattern groups
+  void expect_all(const double* u, double* q) const;
   // adds γ T(row, ·) into a dense row of num_states (the exact evaluation)
   void scatter(int row, double gamma, double* dense) const;
 
@@ -74,6 +84,8 @@ class NormalizedModel {
   void set_optimistic(const TransitionTable& table, int row);
 
   void build_runs(int row, std::span<const MdpState> pattern);
+  void fill_group(int row);
+  void fill_all_groups();
   double row_dot(int row, const double* u) const;
 
   std::vector<int> first_, nnz_;      // num_rows
@@ -85,6 +97,17 @@ class NormalizedModel {
   std::vector<int> run_count_;        // num_rows
   std::vector<int> run_col_, run_len_;  // by row slots (a row has at most as many runs as slots)
   std::vector<float> run_val_;        // by row slots: the run values, zeros included
+  // pattern groups: rows with the same possible next states
+  struct Group {
+    std::vector<int> cols;   // the possible next states (ids, ascending)
+    std::vector<int> rows;   // its rows, padded to whole blocks with -1
+    std::size_t values = 0;  // offset in group_val_: block b, column j, lane i at
+                             // values + (b·cols + j)·kBlock + i
+  };
+  std::vector<Group> groups_;
+  std::vector<int> group_of_, lane_of_;  // num_rows: a row's group and place in it
+  std::vector<float> group_val_;
+  bool filling_groups_ = true;  // false while update_all() fills them at the end
 };
 
 // the optimistic next state of an Opponent start state (see above)

@@ -11,9 +11,7 @@ PolicyIteration::PolicyIteration(const TransitionTable& table, double gamma, Rew
   state_rows_.resize(static_cast<std::size_t>(n) + 1);
   for (int s = 0; s < n; ++s) state_rows_[s] = table.first_row(MdpState{s});
   state_rows_[n] = table.num_rows();
-  int most = 0;
-  for (int s = 0; s < n; ++s) most = std::max(most, state_rows_[s + 1] - state_rows_[s]);
-  q_.resize(static_cast<std::size_t>(most));
+  q_.resize(static_cast<std::size_t>(table.num_rows()));
   reward_.resize(n);
   u_.resize(n);
   a_.resize(n, n);
@@ -63,12 +61,12 @@ double PolicyIteration::evaluate_sweep(const NormalizedModel& t) {
 bool PolicyIteration::improve(const NormalizedModel& t, const std::vector<std::uint8_t>* allowed) {
   bool changed = false;
   const int n = static_cast<int>(u_.size());
+  t.expect_all(u_.data(), q_.data());
   for (int s = 0; s < n; ++s) {
     const int current = policy_[s];
     if (current < 0) continue;
     const int first = state_rows_[s], last = state_rows_[s + 1];
-    double* q = q_.data();
-    t.expect_rows(first, last, u_.data(), q);
+    const double* q = q_.data() + first;
     // keep the current action unless another is better by more than 1e-12
     const bool current_ok = !allowed || (*allowed)[current];
     int best = current_ok ? current : -1;

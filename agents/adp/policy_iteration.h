@@ -96,7 +96,7 @@ class PolicyIteration {
   std::vector<double> reward_;  // num_states
   std::vector<double> u_;       // num_states
   std::vector<int> policy_;     // row per state, -1 for terminal
-  std::vector<double> q_;       // scratch: the Q of one state's rows
+  std::vector<double> q_;       // scratch: the Q of every row
   bool evaluated_ = false, converged_ = false, capped_ = false;
   int iterations_since_change_ = 0;
   std::int64_t total_sweeps_ = 0, total_improvements_ = 0, total_exact_ = 0;

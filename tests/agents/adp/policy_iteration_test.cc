@@ -155,5 +155,30 @@ TEST(PolicyIteration, ExpectationOverRunsEqualsTheSparseSum) {
   }
 }
 
+// the improvement's all-rows expectation (pattern groups) is the per-row
+// one, for every fill of a row: untried (optimistic), partly and fully counted
+TEST(PolicyIteration, ExpectationOverPatternGroupsEqualsThePerRowOne) {
+  for (DribbleForm form : {DribbleForm::Single, DribbleForm::Combined, DribbleForm::TargetList}) {
+    MdpModel model(form);
+    AdpConfig config;
+    config.weighting = Weighting::Dynamic;
+    TransitionTable table(model, config);
+    test::random_transitions(model, table, 20000, 5, [&](MdpState s, MdpAction a, MdpState n) { ASSERT_TRUE(table.add(s, a, n)); });
+    std::mt19937_64 rng(5);
+    NormalizedModel nm(table);
+    nm.update_all(table, config);
+    std::vector<double> u(kNumMdpStates), q(static_cast<std::size_t>(nm.num_rows()), 99.0);
+    for (double& x : u) x = std::uniform_real_distribution<double>(-1, 1)(rng);
+    nm.expect_all(u.data(), q.data());
+    int optimistic = 0;
+    for (int r = 0; r < nm.num_rows(); ++r) {
+      optimistic += nm.optimistic(r);
+      ASSERT_NEAR(q[static_cast<std::size_t>(r)], nm.expect(r, u.data()), 1e-12) << dribble_form_name(form) << " row " << r;
+    }
+    EXPECT_GT(optimistic, 0);
+    EXPECT_LT(optimistic, nm.num_rows());
+  }
+}
+
 }  // namespace
 }  // namespace kicker
