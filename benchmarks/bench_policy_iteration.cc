@@ -86,14 +86,18 @@ void BM_CountsToConvergedPolicy(benchmark::State& st) {
   Full& f = full(form_of(st));
   NormalizedModel nm(f.agent.table());
   SolveStats last;
+  std::int64_t refined = 0;
   for (auto _ : st) {
     nm.update_all(f.agent.table(), f.config);
     PolicyIteration pi(f.agent.table(), f.config.gamma, Rewards{});
     last = pi.solve(nm, f.config.planner);
+    refined = pi.total_refined();
     benchmark::DoNotOptimize(pi.utility(MdpState{0}));
   }
   st.counters["steps"] = last.iterations;
   st.counters["sweeps"] = static_cast<double>(last.sweeps);
+  st.counters["exact"] = static_cast<double>(last.exact);
+  st.counters["refined"] = static_cast<double>(refined);
 }
 
 // after one new transition (the Dyna case): renormalize one row and re-plan

@@ -26,10 +26,7 @@ NormalizedModel::NormalizedModel(const TransitionTable& table) {
   }
   col_.assign(slots, 0);
   p_.assign(slots, 0.0);
-  run_count_.assign(rows, 0);
-  run_col_.assign(slots, 0);
-  run_len_.assign(slots, 0);
-  run_val_.assign(slots, 0.0f);
+  pf_.assign(slots, 0.0f);
 
   // the pattern groups, in order of their first row
   std::map<std::vector<int>, int> index;
@@ -69,7 +66,7 @@ void NormalizedModel::fill_all_groups() {
       for (const int c : g.cols)
         for (int i = 0; i < kBlock; ++i, ++v) {
           const bool here = at[i] < end[i] && col_[at[i]] == c;
-          *v = here ? static_cast<float>(p_[at[i]++]) : 0.0f;
+          *v = here ? pf_[at[i]++] : 0.0f;
         }
     }
   }
@@ -84,79 +81,27 @@ void NormalizedModel::fill_group(int row) {
   const int f = first_[row], n = nnz_[row];
   std::size_t j = 0;
   for (int k = 0; k < n; ++k) {
-    // the same single-precision values as the runs
     while (g.cols[j] != col_[f + k]) v[kBlock * j++] = 0.0f;
-    v[kBlock * j++] = static_cast<float>(p_[f + k]);
+    v[kBlock * j++] = pf_[f + k];
   }
   for (; j < m; ++j) v[kBlock * j] = 0.0f;
 }
 
-// a gap of at most this many zero entries between consecutive ids is
-// bridged by a run
-constexpr int kBridge = 3;
-
-// runs from the row's sparse entries: consecutive ids, bridging short gaps
-// of ids that are themselves possible next states (`pattern`, sorted), so
-// a row never needs more value slots than it has possible next states
-void NormalizedModel::build_runs(int row, std::span<const MdpState> pattern) {
+double NormalizedModel::expect(int row, const double* u) const {
   const int f = first_[row], n = nnz_[row];
-  int runs = 0, v = f;  // v: the next value slot
-  std::size_t e = 0;    // position in the pattern
-  int end = -1;         // one past the current run's last id
-  for (int k = 0; k < n; ++k) {
-    const int c = col_[f + k];
-    std::size_t pe = e;
-    while (pattern[pe].id != c) ++pe;
-    const bool extend = runs > 0 && c - end <= kBridge && static_cast<int>(pe - e) == c - end;
-    if (extend) {
-      for (int z = end; z < c; ++z) run_val_[v++] = 0.0f;  // the bridged gap
-      ++run_len_[f + runs - 1];
-      run_len_[f + runs - 1] += c - end;
-    } else {
-      run_col_[f + runs] = c;
-      run_len_[f + runs] = 1;
-      ++runs;
-    }
-    run_val_[v++] = static_cast<float>(p_[f + k]);
-    end = c + 1;
-    e = pe + 1;
+  const float* p = pf_.data() + f;
+  const int* c = col_.data() + f;
+  // four independent partial sums: the additions do not wait on each other
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += static_cast<double>(p[k]) * u[c[k]];
+    s1 += static_cast<double>(p[k + 1]) * u[c[k + 1]];
+    s2 += static_cast<double>(p[k + 2]) * u[c[k + 2]];
+    s3 += static_cast<double>(p[k + 3]) * u[c[k + 3]];
   }
-  run_count_[row] = runs;
-}
-
-// Σ val·x over one run: eight independent lanes, which the compiler turns
-// into vector instructions (in expect(): AVX2 where the CPU has it, chosen
-// at run time)
-[[gnu::always_inline]] inline double run_dot(const float* val, const double* x, int len) {
-  if (len < 8) {
-    // a short run (most are single states): no lanes to set up and sum
-    double sum = 0;
-    for (int i = 0; i < len; ++i) sum += static_cast<double>(val[i]) * x[i];
-    return sum;
-  }
-  double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  int i = 0;
-  for (; i + 8 <= len; i += 8)
-    for (int j = 0; j < 8; ++j) acc[j] += static_cast<double>(val[i + j]) * x[i + j];
-  double sum = ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7]));
-  for (; i < len; ++i) sum += static_cast<double>(val[i]) * x[i];
-  return sum;
-}
-
-[[gnu::always_inline]] inline double NormalizedModel::row_dot(int row, const double* u) const {
-  const int f = first_[row], runs = run_count_[row];
-  const float* val = run_val_.data() + f;
-  double sum = 0;
-  for (int r = 0; r < runs; ++r) {
-    const int len = run_len_[f + r];
-    sum += run_dot(val, u + run_col_[f + r], len);
-    val += len;
-  }
-  return sum;
-}
-
-__attribute__((target_clones("avx2", "default"))) double NormalizedModel::expect(int row, const double* u) const {
-  return row_dot(row, u);
+  for (; k < n; ++k) s0 += static_cast<double>(p[k]) * u[c[k]];
+  return (s0 + s1) + (s2 + s3);
 }
 
 // GCC vector types: 4 floats widened to 4 doubles; multiply and add stay
@@ -189,15 +134,16 @@ __attribute__((target_clones("avx2", "default"))) void NormalizedModel::expect_a
   }
 }
 
+void NormalizedModel::copy_row(int row, int* cols, float* vals) const {
+  const std::size_t f = static_cast<std::size_t>(first_[row]), n = static_cast<std::size_t>(nnz_[row]);
+  std::copy_n(col_.data() + f, n, cols);
+  std::copy_n(pf_.data() + f, n, vals);
+}
+
 void NormalizedModel::scatter(int row, double gamma, double* dense) const {
-  // from the runs: the same single-precision T as expect()
-  const int f = first_[row], runs = run_count_[row];
-  const float* val = run_val_.data() + f;
-  for (int r = 0; r < runs; ++r) {
-    const int len = run_len_[f + r], c = run_col_[f + r];
-    for (int i = 0; i < len; ++i) dense[c + i] += gamma * static_cast<double>(val[i]);
-    val += len;
-  }
+  // the same single-precision T as expect()
+  const int f = first_[row], n = nnz_[row];
+  for (int k = 0; k < n; ++k) dense[col_[f + k]] += gamma * static_cast<double>(pf_[f + k]);
 }
 
 void NormalizedModel::set_optimistic(const TransitionTable& table, int row) {
@@ -228,11 +174,12 @@ void NormalizedModel::set_optimistic(const TransitionTable& table, int row) {
       p_[f] = 1.0;
       break;
   }
-  build_runs(row, model.row_end_states(row));
+  for (int k = 0; k < nnz_[row]; ++k) pf_[f + k] = static_cast<float>(p_[f + k]);
   if (filling_groups_) fill_group(row);
 }
 
 void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& config, int row) {
+  ++version_;
   const Module m = table.row_module(row);
   const std::int64_t total = table.row_total(row);
   if (total < config.threshold(m) || total == 0) {
@@ -268,10 +215,10 @@ void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& 
     if (p <= 0) continue;
     col_[f + k] = ends[e].id;
     p_[f + k] = p;
+    pf_[f + k] = static_cast<float>(p);
     ++k;
   }
   nnz_[row] = k;
-  build_runs(row, ends);
   if (filling_groups_) fill_group(row);
 }
 

@@ -23,25 +23,22 @@
 // each of the last ten Opponent transitions (30% for ten; fewer recent
 // transitions take proportionally less). Dribble rows are never weighted.
 //
-// Storage. A compact sparse matrix in runs: every row owns the slots of its
-// possible next states (as in TransitionTable) and fills the first of them,
-// so a row is renormalized in place without touching the others. The
-// nonzeros of a row are kept as runs of consecutive state ids (a run may
-// carry a few zeros to bridge a short gap): the next states of a row are
-// mostly whole sets with consecutive ids (a rod's DribbleStart states, the
-// KickEnd sets), so Σ T U is a few dense dot products over contiguous
-// utilities, which vectorize. The planner's T is these run values, in
-// single precision (half the memory traffic of the improvement step, which
-// streams every nonzero), summed in double; next_states()/probabilities()
-// give the double-precision values they were rounded from.
+// Storage, twice. Sparse by row: every row owns the slots of its possible
+// next states (as in TransitionTable) and fills the first of them with its
+// nonzeros, so a row is renormalized in place without touching the others;
+// expect() and scatter() (the sweeps, the exact evaluation) read these.
+// The planner's T is single precision (half the memory traffic of the
+// improvement step, which streams every value), summed in double;
+// next_states()/probabilities() give the double-precision values they were
+// rounded from.
 //
-// The improvement step needs Σ T U for every row at once, and rows share
-// few patterns of possible next states (37 in the full Single model's
-// 4,623 rows: a rod's dribble rows, a kick set). So T is also kept by
-// pattern group: a group's possible next states, and its rows' values
-// column-major in blocks of kBlock rows. expect_all() gathers a group's
-// utilities once and streams the block's columns with the accumulators in
-// registers; its cost is that of the full model, whatever the counts.
+// Dense by pattern group, for the improvement step, which needs Σ T U for
+// every row at once: rows share few patterns of possible next states (37
+// in the full Single model's 4,623 rows: a rod's dribble rows, a kick set).
+// A group keeps its possible next states and its rows' values column-major
+// in blocks of kBlock rows; expect_all() gathers the group's utilities once
+// and streams the block's columns with the sums in vector registers. Its
+// cost is that of the full model, whatever the counts.
 #pragma once
 
 #include <cstdint>
@@ -79,24 +76,22 @@ class NormalizedModel {
   void expect_all(const double* u, double* q) const;
   // adds γ T(row, ·) into a dense row of num_states (the exact evaluation)
   void scatter(int row, double gamma, double* dense) const;
+  // the row's single-precision nonzeros into cols/vals (nnz(row) each)
+  void copy_row(int row, int* cols, float* vals) const;
+  // changes with every update: copies of rows know when they are stale
+  std::uint64_t version() const { return version_; }
 
  private:
   void set_optimistic(const TransitionTable& table, int row);
 
-  void build_runs(int row, std::span<const MdpState> pattern);
   void fill_group(int row);
   void fill_all_groups();
-  double row_dot(int row, const double* u) const;
 
   std::vector<int> first_, nnz_;      // num_rows
   std::vector<int> col_;              // next-state ids, by row slots
   std::vector<double> p_;             // probabilities, by row slots
   std::vector<std::uint8_t> optimistic_;
-  // runs: row r has run_count_[r] runs from slot first_[r]; run k covers
-  // states run_col_[..] .. + run_len_[..] with values at run_val_[..]
-  std::vector<int> run_count_;        // num_rows
-  std::vector<int> run_col_, run_len_;  // by row slots (a row has at most as many runs as slots)
-  std::vector<float> run_val_;        // by row slots: the run values, zeros included
+  std::vector<float> pf_;             // p_ in single precision: the planner's T
   // pattern groups: rows with the same possible next states
   struct Group {
     std::vector<int> cols;   // the possible next states (ids, ascending)
@@ -107,6 +102,7 @@ class NormalizedModel {
   std::vector<Group> groups_;
   std::vector<int> group_of_, lane_of_;  // num_rows: a row's group and place in it
   std::vector<float> group_val_;
+  std::uint64_t version_ = 0;
   bool filling_groups_ = true;  // false while update_all() fills them at the end
 };
 

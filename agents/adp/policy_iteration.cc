@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kicker {
 
@@ -39,18 +40,70 @@ void PolicyIteration::evaluate_exact(const NormalizedModel& t) {
     t.scatter(policy_[s], gamma_, dense_.data());
     a_.row(s) -= dense_.transpose();
   }
-  lu_.compute(a_);
-  Eigen::Map<Eigen::VectorXd>(u_.data(), n) = lu_.solve(b_);
+  Eigen::Map<Eigen::VectorXd> u(u_.data(), n);
   ++total_exact_;
+  if (factored_) {
+    // the last factorization, of a system a few rows away (the policy or
+    // the model changed a little), refines the current utilities: U += LU⁻¹
+    // (R − A U) until the residual is at rounding level; the system is
+    // factored afresh only when that does not converge quickly
+    double last = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < kMaxRefinements; ++k) {
+      dense_.noalias() = b_ - a_ * u;
+      const double r = dense_.lpNorm<Eigen::Infinity>();
+      if (r <= kResidual) {
+        ++total_refined_;
+        return;
+      }
+      if (r > 0.25 * last) break;  // converging too slowly (or not at all)
+      last = r;
+      u += lu_.solve(dense_);
+    }
+  }
+  lu_.compute(a_);
+  factored_ = true;
+  u = lu_.solve(b_);
+}
+
+void PolicyIteration::copy_policy_rows(const NormalizedModel& t) {
+  const int n = static_cast<int>(u_.size());
+  sweep_first_.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::size_t total = 0;
+  for (int s = 0; s < n; ++s) total += policy_[s] < 0 ? 0 : static_cast<std::size_t>(t.nnz(policy_[s]));
+  sweep_col_.resize(total);
+  sweep_val_.resize(total);
+  int at = 0;
+  for (int s = 0; s < n; ++s) {
+    sweep_first_[s] = at;
+    if (policy_[s] < 0) continue;
+    t.copy_row(policy_[s], sweep_col_.data() + at, sweep_val_.data() + at);
+    at += static_cast<int>(t.nnz(policy_[s]));
+  }
+  sweep_first_[n] = at;
+  sweep_rows_of_ = &t;
+  sweep_rows_version_ = t.version();
 }
 
 double PolicyIteration::evaluate_sweep(const NormalizedModel& t) {
+  if (sweep_rows_of_ != &t || sweep_rows_version_ != t.version()) copy_policy_rows(t);
   double delta = 0;
   const int n = static_cast<int>(u_.size());
+  const int* c = sweep_col_.data();
+  const float* p = sweep_val_.data();
   for (int s = 0; s < n; ++s) {
-    const int row = policy_[s];
-    if (row < 0) continue;  // terminal
-    const double v = reward_[s] + gamma_ * q(t, row);
+    if (policy_[s] < 0) continue;  // terminal
+    // Σ T U in four independent partial sums, as NormalizedModel::expect()
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    int k = sweep_first_[s];
+    const int end = sweep_first_[s + 1];
+    for (; k + 4 <= end; k += 4) {
+      s0 += static_cast<double>(p[k]) * u_[c[k]];
+      s1 += static_cast<double>(p[k + 1]) * u_[c[k + 1]];
+      s2 += static_cast<double>(p[k + 2]) * u_[c[k + 2]];
+      s3 += static_cast<double>(p[k + 3]) * u_[c[k + 3]];
+    }
+    for (; k < end; ++k) s0 += static_cast<double>(p[k]) * u_[c[k]];
+    const double v = reward_[s] + gamma_ * ((s0 + s1) + (s2 + s3));
     delta = std::max(delta, std::abs(v - u_[s]));
     u_[s] = v;
   }
@@ -80,6 +133,7 @@ bool PolicyIteration::improve(const NormalizedModel& t, const std::vector<std::u
     }
     if (best >= 0 && best != current) {
       policy_[s] = best;
+      sweep_rows_of_ = nullptr;
       changed = true;
     }
   }

@@ -4,7 +4,8 @@
 // with R(s) the reward of entering s (+1 OpponentGoal, −1 OwnGoal, the step
 // reward otherwise) and goal states terminal (U = R). Evaluation solves the
 // policy's linear system exactly (the planner's default: 149 states make a
-// small dense LU), or runs in-place (Gauss–Seidel) sweeps until the largest
+// small dense LU, refined on the last factorization when the system changed
+// little), or runs in-place (Gauss–Seidel) sweeps until the largest
 // change is below the tolerance; improvement keeps the current action unless another is better
 // by more than 1e-12, so ties never make the policy oscillate, and breaks
 // ties among new actions by the lowest action id: results are reproducible.
@@ -61,8 +62,12 @@ class PolicyIteration {
   // ---- the two steps
   // one evaluation sweep under the current policy; the largest |ΔU|
   double evaluate_sweep(const NormalizedModel& t);
-  // the policy's utilities exactly: (I − γ T_π) U = R by LU (149 × 149)
+  // the policy's utilities exactly: (I − γ T_π) U = R by LU (149 × 149),
+  // or by refining U on the previous factorization while that converges
+  // (residual ≤ kResidual within kMaxRefinements steps)
   void evaluate_exact(const NormalizedModel& t);
+  static constexpr double kResidual = 1e-13;
+  static constexpr int kMaxRefinements = 8;
   // one improvement step over every row; true when the policy changed.
   // allowed (num_rows, optional): rows the improvement may choose
   bool improve(const NormalizedModel& t, const std::vector<std::uint8_t>* allowed = nullptr);
@@ -86,8 +91,14 @@ class PolicyIteration {
   int policy_row(MdpState s) const { return policy_[s.id]; }  // -1 for goals
   const std::vector<int>& policy_rows() const { return policy_; }
   // sets the policy (loading, tests); rows must belong to their states
-  void set_policy_rows(const std::vector<int>& rows) { policy_ = rows; invalidate(); }
+  void set_policy_rows(const std::vector<int>& rows) {
+    policy_ = rows;
+    sweep_rows_of_ = nullptr;
+    invalidate();
+  }
   std::int64_t total_sweeps() const { return total_sweeps_; }
+  // exact evaluations that refined the previous factorization instead of factoring
+  std::int64_t total_refined() const { return total_refined_; }
   std::int64_t total_improvements() const { return total_improvements_; }
 
  private:
@@ -99,7 +110,15 @@ class PolicyIteration {
   std::vector<double> q_;       // scratch: the Q of every row
   bool evaluated_ = false, converged_ = false, capped_ = false;
   int iterations_since_change_ = 0;
-  std::int64_t total_sweeps_ = 0, total_improvements_ = 0, total_exact_ = 0;
+  std::int64_t total_sweeps_ = 0, total_improvements_ = 0, total_exact_ = 0, total_refined_ = 0;
+  bool factored_ = false;
+  // the policy's rows, copied together for the sweeps (of this model at
+  // this version; nullptr: to be copied)
+  void copy_policy_rows(const NormalizedModel& t);
+  const NormalizedModel* sweep_rows_of_ = nullptr;
+  std::uint64_t sweep_rows_version_ = 0;
+  std::vector<int> sweep_first_, sweep_col_;  // num_states + 1; by entry
+  std::vector<float> sweep_val_;  // lu_ holds a factorization (of this or an earlier system)
   Eigen::MatrixXd a_;  // num_states²: I − γ T_π
   Eigen::VectorXd b_, dense_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;

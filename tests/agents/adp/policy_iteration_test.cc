@@ -155,6 +155,31 @@ TEST(PolicyIteration, ExpectationOverRunsEqualsTheSparseSum) {
   }
 }
 
+// the sweeps read a copy of the policy's rows: a model updated since, or a
+// new policy, is seen by the next sweep (no stale copy)
+TEST(PolicyIteration, ASweepSeesTheModelAsItIsNow) {
+  MdpModel model(DribbleForm::Combined);
+  AdpConfig config;
+  TransitionTable table(model, config);
+  test::random_transitions(model, table, 20000, 3, [&](MdpState s, MdpAction a, MdpState n) { ASSERT_TRUE(table.add(s, a, n)); });
+  NormalizedModel nm(table);
+  nm.update_all(table, config);
+  PolicyIteration pi(table, config.gamma, Rewards{});
+  pi.solve(nm, config.planner);
+  // more counts: the model changes, the policy rows and utilities stay
+  test::random_transitions(model, table, 20000, 4, [&](MdpState s, MdpAction a, MdpState n) { ASSERT_TRUE(table.add(s, a, n)); });
+  nm.update_dirty(table, config);
+  std::vector<double> u = pi.utilities();
+  pi.evaluate_sweep(nm);
+  // one Gauss–Seidel sweep by hand on the updated model
+  const std::vector<int>& rows = pi.policy_rows();
+  for (int s = 0; s < kNumMdpStates; ++s) {
+    if (rows[static_cast<std::size_t>(s)] < 0) continue;
+    u[static_cast<std::size_t>(s)] = Rewards{}.of(MdpState{s}) + config.gamma * nm.expect(rows[static_cast<std::size_t>(s)], u.data());
+    ASSERT_NEAR(pi.utility(MdpState{s}), u[static_cast<std::size_t>(s)], 1e-12) << state_name(MdpState{s});
+  }
+}
+
 // the improvement's all-rows expectation (pattern groups) is the per-row
 // one, for every fill of a row: untried (optimistic), partly and fully counted
 TEST(PolicyIteration, ExpectationOverPatternGroupsEqualsThePerRowOne) {
