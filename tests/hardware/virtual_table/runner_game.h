@@ -73,13 +73,12 @@ inline RunnerGame play_runner_game(double seconds, std::uint64_t seed, const std
 }
 
 // the same table in MdpEnv against the same opponent, over `games`
-// episodes: goals as the Player perceives them (its goal states, what
-// MdpEnv terminates on and the runner counts), the true goals of the
-// simulation (the ball in a goal within a second of the Player's goal),
-// decisions, kicks, and the simulated seconds they took
+// episodes: goals (MdpEnv ends an episode on a goal the simulation
+// confirms), the perceived goals it overruled, decisions, kicks, and the
+// simulated seconds they took
 struct MdpGame {
   int goals_for = 0, goals_against = 0;
-  int true_goals = 0;
+  int overruled = 0;
   long decisions = 0, kicks = 0;
   double seconds = 0;
 };
@@ -107,10 +106,7 @@ inline MdpGame play_mdp_games(int games, std::uint64_t seed, const std::string& 
         m.goals_against += r.info.goals_against;
         m.seconds += r.info.sim_seconds;
         m.kicks += r.info.kicks;
-        // is it a goal in the simulation too? (a lifted ball passes over)
-        for (int k = 0; r.terminated && k < 50 && e.sim().goal() == GoalEvent::None && !e.sim().ball_out_of_play(); ++k)
-          e.sim().write(RodCommands{});
-        if (r.terminated && e.sim().goal() != GoalEvent::None) ++m.true_goals;
+        m.overruled += r.info.goals_overruled;
         break;
       }
       s = r.observation;
