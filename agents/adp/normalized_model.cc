@@ -89,19 +89,7 @@ void NormalizedModel::fill_group(int row) {
 
 double NormalizedModel::expect(int row, const double* u) const {
   const int f = first_[row], n = nnz_[row];
-  const float* p = pf_.data() + f;
-  const int* c = col_.data() + f;
-  // four independent partial sums: the additions do not wait on each other
-  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-  int k = 0;
-  for (; k + 4 <= n; k += 4) {
-    s0 += static_cast<double>(p[k]) * u[c[k]];
-    s1 += static_cast<double>(p[k + 1]) * u[c[k + 1]];
-    s2 += static_cast<double>(p[k + 2]) * u[c[k + 2]];
-    s3 += static_cast<double>(p[k + 3]) * u[c[k + 3]];
-  }
-  for (; k < n; ++k) s0 += static_cast<double>(p[k]) * u[c[k]];
-  return (s0 + s1) + (s2 + s3);
+  return sparse_dot(pf_.data() + f, col_.data() + f, n, u);
 }
 
 // GCC vector types: 4 floats widened to 4 doubles; multiply and add stay

@@ -106,6 +106,21 @@ class NormalizedModel {
   bool filling_groups_ = true;  // false while update_all() fills them at the end
 };
 
+// Σ p[k] u[c[k]] over n sparse entries: single-precision p summed in double,
+// in four independent partial sums (the additions do not wait on each other)
+inline double sparse_dot(const float* p, const int* c, int n, const double* u) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += static_cast<double>(p[k]) * u[c[k]];
+    s1 += static_cast<double>(p[k + 1]) * u[c[k + 1]];
+    s2 += static_cast<double>(p[k + 2]) * u[c[k + 2]];
+    s3 += static_cast<double>(p[k + 3]) * u[c[k + 3]];
+  }
+  for (; k < n; ++k) s0 += static_cast<double>(p[k]) * u[c[k]];
+  return (s0 + s1) + (s2 + s3);
+}
+
 // the optimistic next state of an Opponent start state (see above)
 MdpState opponent_optimistic_next(MdpState s);
 

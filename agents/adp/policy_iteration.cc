@@ -92,18 +92,8 @@ double PolicyIteration::evaluate_sweep(const NormalizedModel& t) {
   const float* p = sweep_val_.data();
   for (int s = 0; s < n; ++s) {
     if (policy_[s] < 0) continue;  // terminal
-    // Σ T U in four independent partial sums, as NormalizedModel::expect()
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    int k = sweep_first_[s];
-    const int end = sweep_first_[s + 1];
-    for (; k + 4 <= end; k += 4) {
-      s0 += static_cast<double>(p[k]) * u_[c[k]];
-      s1 += static_cast<double>(p[k + 1]) * u_[c[k + 1]];
-      s2 += static_cast<double>(p[k + 2]) * u_[c[k + 2]];
-      s3 += static_cast<double>(p[k + 3]) * u_[c[k + 3]];
-    }
-    for (; k < end; ++k) s0 += static_cast<double>(p[k]) * u_[c[k]];
-    const double v = reward_[s] + gamma_ * ((s0 + s1) + (s2 + s3));
+    const int k = sweep_first_[s];
+    const double v = reward_[s] + gamma_ * sparse_dot(p + k, c + k, sweep_first_[s + 1] - k, u_.data());
     delta = std::max(delta, std::abs(v - u_[s]));
     u_[s] = v;
   }

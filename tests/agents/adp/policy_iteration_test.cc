@@ -136,7 +136,7 @@ TEST(PolicyIteration, ExactEvaluationAndSweepsAgree) {
   for (MdpState s : all_states()) EXPECT_NEAR(exact.utility(s), sweeps.utility(s), 1e-7);
 }
 
-TEST(PolicyIteration, ExpectationOverRunsEqualsTheSparseSum) {
+TEST(PolicyIteration, ExpectationInSinglePrecisionEqualsTheSparseSum) {
   MdpModel model(DribbleForm::Single);
   AdpConfig config;
   TransitionTable table(model, config);
