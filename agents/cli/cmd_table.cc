@@ -1,7 +1,10 @@
 // kicker table show T: a table's provenance, counts per module, how much is
 // well learned, and the policy and utilities by state name.
+// kicker table map T S[:A]...: Fig. 7.6, where the learned transitions of
+// state-action pairs go, drawn on the table.
 // kicker iterate --table T: policy iteration offline to convergence
 // ("Iterate Offline", thesis §6.3.5), with iterations and time.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -72,7 +75,125 @@ void plot_utilities(const Loaded& t, const std::filesystem::path& png) {
   draw_region_maps(table, {rolling, dribble}, title, png);
 }
 
+// the cell a next state is drawn in: the band of a lock or still state, the
+// kick-able band for a rolling or slow ball; none for opponents and goals
+std::optional<RegionCell> cell_of(MdpState s) {
+  const StateInfo& i = state_info(s);
+  if (i.team != Team::Robot || !i.rod || !i.region) return std::nullopt;
+  switch (i.kind) {
+    case StateKind::NegativeLock:
+    case StateKind::NegativeLockStill: return RegionCell{*i.rod, *i.region, Band::NegativeLock};
+    case StateKind::PositiveLock:
+    case StateKind::PositiveLockStill: return RegionCell{*i.rod, *i.region, Band::PositiveLock};
+    default: return RegionCell{*i.rod, *i.region, Band::Kickable};
+  }
+}
+
+// the states a panel names in its title, briefly
+const char* short_name(MdpState s) {
+  if (s == kOpponentGoal) return "goal";
+  if (s == kOwnGoal) return "own goal";
+  if (s == *state_from_name("OpponentDefender")) return "opp. D";
+  if (s == *state_from_name("OpponentMidfield")) return "opp. M";
+  return "opp. A";
+}
+
+// "S" or "S:A" (A: an action name; without it the pair tried most)
+std::pair<MdpState, int> parse_pair(const Loaded& t, const std::string& spec) {
+  const std::size_t colon = spec.find(':');
+  const std::string sn = spec.substr(0, colon);
+  std::optional<MdpState> s = state_from_name(sn);
+  if (!s) throw UsageError("kicker table map: '" + sn + "' is not a state name");
+  const TransitionTable& table = t.agent.table();
+  if (table.row_count(*s) == 0) throw UsageError("kicker table map: " + sn + " has no actions (a goal state)");
+  if (colon == std::string::npos) {
+    int best = table.first_row(*s);
+    for (int r = best; r < table.first_row(*s) + table.row_count(*s); ++r)
+      if (table.row_total(r) > table.row_total(best)) best = r;
+    return {*s, best};
+  }
+  const std::string an = spec.substr(colon + 1);
+  std::optional<MdpAction> a = t.model.action_from_name(an);
+  std::optional<int> row = a ? t.model.row(*s, *a) : std::nullopt;
+  if (!row) throw UsageError("kicker table map: '" + an + "' is not an action of " + sn);
+  return {*s, *row};
+}
+
 }  // namespace
+
+// kicker table map T S[:A]... [--plot F.png] [--json]: Fig. 7.6
+int table_map(int argc, char** argv) {
+  if (argc < 1) throw UsageError("kicker table map: give a table and one or more STATE[:ACTION]");
+  const std::string file = argv[0];
+  std::vector<std::string> specs;
+  int k = 1;
+  while (k < argc && std::string(argv[k]).rfind("--", 0) != 0) specs.push_back(argv[k++]);
+  CliArgs args("table map",
+               "Fig. 7.6: the learned transitions of state-action pairs (STATE or STATE:ACTION; without an\n"
+               "action the pair tried most), as counts and probabilities, drawn on the table.",
+               {{"plot", "F.png", "draw one panel per pair (at most 4 side by side or 2 x 2)", ""},
+                {"json", "", "print as JSON", ""}});
+  if (!args.parse(argc - k, argv + k)) {
+    std::cout << args.help();
+    return 0;
+  }
+  if (specs.empty()) throw UsageError("kicker table map: give one or more STATE[:ACTION]");
+  Loaded t(file);
+  const TransitionTable& table = t.agent.table();
+  std::vector<RegionMap> panels;
+  nlohmann::json out = nlohmann::json::array();
+  const char letter[] = "abcdefghijklmnopqrstuvwxyz";
+  for (std::size_t p = 0; p < specs.size(); ++p) {
+    auto [s, row] = parse_pair(t, specs[p]);
+    const std::string pair = std::string(state_name(s)) + " / " + std::string(t.model.action_name(table.row_action(row)));
+    const std::int64_t total = table.row_total(row);
+    std::span<const MdpState> ends = t.model.row_end_states(row);
+    std::span<const std::int64_t> counts = table.row_counts(row);
+    std::printf("%s: %lld transitions\n", pair.c_str(), static_cast<long long>(total));
+    // the cells' probabilities (summed over the states drawn in a cell), the rest named
+    std::vector<std::pair<RegionCell, double>> cells;
+    std::string elsewhere;
+    nlohmann::json next = nlohmann::json::object();
+    for (std::size_t e = 0; e < ends.size(); ++e) {
+      if (counts[e] == 0) continue;
+      const double prob = static_cast<double>(counts[e]) / static_cast<double>(total);
+      std::printf("  %-32s %6lld  %5.1f %%\n", std::string(state_name(ends[e])).c_str(), static_cast<long long>(counts[e]),
+                  100 * prob);
+      next[std::string(state_name(ends[e]))] = {{"count", counts[e]}, {"probability", prob}};
+      if (std::optional<RegionCell> c = cell_of(ends[e])) {
+        auto it = std::find_if(cells.begin(), cells.end(), [&](const auto& x) { return x.first == *c; });
+        if (it == cells.end()) cells.emplace_back(*c, prob);
+        else it->second += prob;
+      } else {
+        char part[64];
+        std::snprintf(part, sizeof part, "%s%s %.0f%%", elsewhere.empty() ? "" : ", ", short_name(ends[e]), 100 * prob);
+        elsewhere += part;
+      }
+    }
+    out.push_back({{"state", std::string(state_name(s))},
+                   {"action", std::string(t.model.action_name(table.row_action(row)))},
+                   {"transitions", total},
+                   {"next", next}});
+    RegionMap m{std::string("(") + letter[p % 26] + ") " + pair + " (" + std::to_string(total) + ")" +
+                    (elsewhere.empty() ? "" : ": " + elsewhere),
+                {}, cell_of(s), 1.0};
+    for (const auto& [c, prob] : cells) {
+      char label[16];
+      std::snprintf(label, sizeof label, "%.0f%%", 100 * prob);
+      m.cells.push_back({c, prob, prob >= 0.005 ? label : ""});
+    }
+    panels.push_back(std::move(m));
+  }
+  if (args.flag("json")) std::cout << out.dump(2) << "\n";
+  if (!args.optional_str("plot").empty()) {
+    TableConfig tc = TableConfig::load(data_path("configs/table.json"));
+    draw_region_maps(tc, panels,
+                     "Transitions (Fig. 7.6), " + std::filesystem::path(file).filename().string() +
+                         ": where the ball went (lock, still and rolling balls by band; opp. D/M/A: opponent rods)",
+                     args.optional_str("plot"));
+  }
+  return 0;
+}
 
 // kicker table curve T... --plot F.png: Fig. 7.7 from the tables' training
 // curves (the fraction of Dribble pairs well learned vs dribbles recorded)
@@ -112,9 +233,11 @@ int table_curve(int argc, char** argv) {
 
 int cmd_table(int argc, char** argv) {
   if (argc >= 1 && std::string(argv[0]) == "curve") return table_curve(argc - 1, argv + 1);
+  if (argc >= 1 && std::string(argv[0]) == "map") return table_map(argc - 1, argv + 1);
   if (argc < 2 || std::string(argv[0]) != "show") {
     std::cout << "usage: kicker table show FILE [--json] [--plot F.png]\n"
-                 "       kicker table curve FILE... [--plot F.png]   (Fig. 7.7 from training curves)\n\nPrint a table's provenance, counts per module, the\n"
+                 "       kicker table curve FILE... [--plot F.png]   (Fig. 7.7 from training curves)\n"
+                 "       kicker table map FILE STATE[:ACTION]... [--plot F.png] [--json]   (Fig. 7.6: transitions)\n\nPrint a table's provenance, counts per module, the\n"
                  "well-learned state-action pairs and the converged policy and utilities by state name;\n"
                  "--plot draws the utilities on the table (thesis Fig. 7.5).\n";
     return argc >= 1 && (std::string(argv[0]) == "--help" || std::string(argv[0]) == "-h") ? 0 : 2;
