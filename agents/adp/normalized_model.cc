@@ -162,18 +162,28 @@ void NormalizedModel::set_optimistic(const TransitionTable& table, int row) {
       p_[f] = 1.0;
       break;
   }
-  for (int k = 0; k < nnz_[row]; ++k) pf_[f + k] = static_cast<float>(p_[f + k]);
-  if (filling_groups_) fill_group(row);
 }
 
 void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& config, int row) {
+  row_values(table, config, row);
+  fill_group(row);
+}
+
+// the row's sparse values (double, and the planner's single precision); the
+// pattern groups are filled by the caller
+void NormalizedModel::row_values(const TransitionTable& table, const AdpConfig& config, int row) {
   ++version_;
+  const std::int64_t total = table.row_total(row);
+  if (total < config.threshold(table.row_module(row)) || total == 0) set_optimistic(table, row);
+  else set_counted(table, config, row);
+  const int f = first_[row];
+  for (int k = 0; k < nnz_[row]; ++k) pf_[f + k] = static_cast<float>(p_[f + k]);
+}
+
+// T from the counts, weighted (Dynamic) by the recent next states
+void NormalizedModel::set_counted(const TransitionTable& table, const AdpConfig& config, int row) {
   const Module m = table.row_module(row);
   const std::int64_t total = table.row_total(row);
-  if (total < config.threshold(m) || total == 0) {
-    set_optimistic(table, row);
-    return;
-  }
   optimistic_[row] = 0;
   std::span<const MdpState> ends = table.model().row_end_states(row);
   std::span<const std::int64_t> counts = table.row_counts(row);
@@ -203,11 +213,9 @@ void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& 
     if (p <= 0) continue;
     col_[f + k] = ends[e].id;
     p_[f + k] = p;
-    pf_[f + k] = static_cast<float>(p);
     ++k;
   }
   nnz_[row] = k;
-  if (filling_groups_) fill_group(row);
 }
 
 void NormalizedModel::update_dirty(const TransitionTable& table, const AdpConfig& config) {
@@ -215,9 +223,7 @@ void NormalizedModel::update_dirty(const TransitionTable& table, const AdpConfig
 }
 
 void NormalizedModel::update_all(const TransitionTable& table, const AdpConfig& config) {
-  filling_groups_ = false;
-  for (int row = 0; row < num_rows(); ++row) update_row(table, config, row);
-  filling_groups_ = true;
+  for (int row = 0; row < num_rows(); ++row) row_values(table, config, row);
   fill_all_groups();
 }
 

@@ -84,6 +84,9 @@ class NormalizedModel {
  private:
   void set_optimistic(const TransitionTable& table, int row);
 
+  // update_row() without the pattern groups
+  void row_values(const TransitionTable& table, const AdpConfig& config, int row);
+  void set_counted(const TransitionTable& table, const AdpConfig& config, int row);
   void fill_group(int row);
   void fill_all_groups();
 
@@ -103,7 +106,6 @@ class NormalizedModel {
   std::vector<int> group_of_, lane_of_;  // num_rows: a row's group and place in it
   std::vector<float> group_val_;
   std::uint64_t version_ = 0;
-  bool filling_groups_ = true;  // false while update_all() fills them at the end
 };
 
 // Σ p[k] u[c[k]] over n sparse entries: single-precision p summed in double,

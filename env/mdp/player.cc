@@ -59,11 +59,8 @@ void Player::reset() {
   active_.fill(nullptr);
   wanted_.fill(nullptr);
   status_.fill(ActionStatus::Running);
-  mode_ = Mode::Free;
-  awaiting_ = false;
+  free_play();
   terminal_.reset();
-  candidate_.reset();
-  candidate_count_ = 0;
   transitions_.clear();
   kicks_total_ = 0;
   abandoned_ = 0;
@@ -90,6 +87,11 @@ void Player::abandon() {
       std::fprintf(stderr, "[player %.2f] abandon %s from %s after %.2f s\n", world_.time(), mode_name(),
                    std::string(state_name(cur_.start)).c_str(), world_.time() - cur_.t0);
   }
+  free_play();
+}
+
+// no module runs and no decision waits: the next settled state starts one
+void Player::free_play() {
   mode_ = Mode::Free;
   awaiting_ = false;
   candidate_.reset();
@@ -104,10 +106,7 @@ void Player::overrule_goal() {
                      transitions_.end());
   terminal_.reset();
   world_.reset();
-  mode_ = Mode::Free;
-  awaiting_ = false;
-  candidate_.reset();
-  candidate_count_ = 0;
+  free_play();
 }
 
 // ---- rods ------------------------------------------------------------------
@@ -250,9 +249,6 @@ void Player::start_from(MdpState state) {
   if (info.rod && info.team == Team::Robot) cur_.rod = *info.rod;
   switch (info.set) {
     case StateSet::Goal:
-      // the transition into the goal, if one was just emitted, is the goal's
-      goal_transitions_from_ = transitions_.size();
-      if (!transitions_.empty() && transitions_.back().next == state) --goal_transitions_from_;
       terminal_ = state;
       mode_ = Mode::Done;
       return;
@@ -316,13 +312,14 @@ void Player::decide(MdpAction action) {
 bool Player::tick(const Observation& obs, RodCommands& commands) {
   world_.update(obs);
   if (mode_ == Mode::Done || awaiting_) return awaiting_;
+  // what this cycle emits belongs to the goal, should it end in one
+  goal_transitions_from_ = transitions_.size();
   const Situation& s = world_.situation();
   const double elapsed = world_.time() - cur_.t0;
 
   // a goal ends whatever runs
   if (s.goal_for) {
     MdpState g = *s.goal_for == Team::Robot ? kOpponentGoal : kOwnGoal;
-    goal_transitions_from_ = transitions_.size();
     // a dribble's outcomes are its target and the two looses: a goal
     // during a dribble is the loose in the goal's direction
     if (mode_ == Mode::Dribble)

@@ -110,6 +110,7 @@ class Player {
 
   std::optional<MdpState> settled(std::optional<MdpState> now);
   void start_from(MdpState state);
+  void free_play();
   void emit(Module m, MdpState s, MdpAction a, MdpState next, bool credited = false);
   void end_module(MdpState next);
   void tick_dribble(std::optional<MdpState> end);
@@ -132,7 +133,7 @@ class Player {
   MdpState decision_{};
   Module decision_module_ = Module::Opponent;
   std::optional<MdpState> terminal_;
-  std::size_t goal_transitions_from_ = 0;  // transitions_[i >= this]: emitted by the goal
+  std::size_t goal_transitions_from_ = 0;  // transitions_[i >= this]: emitted in the goal's cycle
 
   // the running module
   struct Running {
