@@ -9,16 +9,16 @@
   </visual>
   <default>
     <default class="world">
-      <geom contype="2" conaffinity="1" condim="3" friction="0.2 0.01 0.0001" solref="0.02 0.25" rgba="0.45 0.3 0.18 1"/>
+      <geom contype="2" conaffinity="1" rgba="0.45 0.3 0.18 1"/>
     </default>
     <default class="figure">
-      <geom contype="4" conaffinity="1" condim="3" friction="1 0.005 0.0001" solref="0.004 1"/>
+      <geom contype="4" conaffinity="1"/>
     </default>
   </default>
   <worldbody>
     <light name="top" pos="0 0 2" dir="0 0 -1" directional="true" diffuse="0.6 0.6 0.6"/>
     <light name="below" pos="0 0 -1" dir="0 0 1" directional="true" diffuse="0.5 0.5 0.5"/>
-    <geom name="surface" class="world" type="plane" pos="0 0 0" size="0.72 0.36 0.005" condim="6" friction="0.5 0.01 0.0003" solref="0.004 1" rgba="0.25 0.55 0.3 0.35"/>
+    <geom name="surface" class="world" type="plane" pos="0 0 0" size="0.72 0.36 0.005" rgba="0.25 0.55 0.3 0.35"/>
     <site name="centre_line" type="box" pos="0 0 0.0005" size="0.002 0.34 0.0005" rgba="1 1 1 0.6"/>
     <geom name="wall_right" class="world" type="plane" pos="0 -0.34 0.05" zaxis="0 1 0" size="0.7 0.05 0.01"/>
     <site name="wall_right_visual" type="box" pos="0 -0.35 0.05" size="0.62 0.01 0.05" rgba="0.45 0.3 0.18 1"/>
@@ -42,164 +42,208 @@
     <camera name="top" pos="0 -0.55 1.35" xyaxes="1 0 0 0 0.926092 0.377297" fovy="45"/>
     <body name="ball" pos="0 0 0.0175">
       <freejoint name="ball"/>
-      <geom name="ball" type="sphere" size="0.0175" mass="0.0287" contype="1" conaffinity="1" condim="3" friction="0.2 0.01 0.0003" solref="0.004 0.32" rgba="1 0.95 0.8 1"/>
+      <geom name="ball" type="sphere" size="0.0175" mass="0.0287" contype="1" conaffinity="1" rgba="1 0.95 0.8 1"/>
     </body>
-    <body name="robot_goalkeeper" pos="-0.525 0 0.0855">
+    <body name="robot_goalkeeper" pos="-0.525 0 0.084">
       <joint name="robot_goalkeeper_slide" type="slide" axis="0 1 0" range="-0.095 0.095" armature="0.3" damping="0.5"/>
       <joint name="robot_goalkeeper_hinge" type="hinge" axis="0 -1 0" armature="0.0002" damping="0.0005"/>
-      <inertial pos="0 0 -0.00849788" mass="1.18" diaginertia="0.0983227 0.000518585 0.0978441"/>
+      <inertial pos="0 0 -0.00747458" mass="1.18" diaginertia="0.0981984 0.000400672 0.097833"/>
       <site name="robot_goalkeeper_bar" type="cylinder" pos="0 0 0" zaxis="0 1 0" size="0.008 0.55" rgba="0.7 0.7 0.72 1"/>
       <site name="robot_goalkeeper_handle" type="cylinder" pos="0 -0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
-      <geom name="robot_goalkeeper_figure0" class="figure" type="box" pos="0 0 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_goalkeeper_figure0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_goalkeeper_figure0_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_goalkeeper_figure0_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
     </body>
-    <body name="robot_defender" pos="-0.375 0 0.0855">
+    <body name="robot_defender" pos="-0.375 0 0.084">
       <joint name="robot_defender_slide" type="slide" axis="0 1 0" range="-0.178 0.178" armature="0.3" damping="0.5"/>
       <joint name="robot_defender_hinge" type="hinge" axis="0 -1 0" armature="0.0002" damping="0.0005"/>
-      <inertial pos="0 0 -0.0144281" mass="1.39" diaginertia="0.104751 0.0008872 0.103912"/>
+      <inertial pos="0 0 -0.0126906" mass="1.39" diaginertia="0.104529 0.000678292 0.10389"/>
       <site name="robot_defender_bar" type="cylinder" pos="0 0 0" zaxis="0 1 0" size="0.008 0.55" rgba="0.7 0.7 0.72 1"/>
       <site name="robot_defender_handle" type="cylinder" pos="0 -0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
-      <geom name="robot_defender_figure0" class="figure" type="box" pos="0 -0.12 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_defender_figure0" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1155 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_defender_figure0_leg" class="figure" type="capsule" fromto="0 -0.12 -0.012 0 -0.12 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_defender_figure0_head" type="sphere" pos="0 -0.12 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
-      <geom name="robot_defender_figure1" class="figure" type="box" pos="0 0.12 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_defender_figure1" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1245 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_defender_figure1_leg" class="figure" type="capsule" fromto="0 0.12 -0.012 0 0.12 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_defender_figure1_head" type="sphere" pos="0 0.12 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
     </body>
-    <body name="robot_midfield" pos="-0.075 0 0.0855">
+    <body name="robot_midfield" pos="-0.075 0 0.084">
       <joint name="robot_midfield_slide" type="slide" axis="0 1 0" range="-0.058 0.058" armature="0.3" damping="0.5"/>
       <joint name="robot_midfield_hinge" type="hinge" axis="0 -1 0" armature="0.0002" damping="0.0005"/>
-      <inertial pos="0 0 -0.0248205" mass="2.02" diaginertia="0.12974 0.00165039 0.128165"/>
+      <inertial pos="0 0 -0.0218317" mass="2.02" diaginertia="0.129303 0.00124605 0.128109"/>
       <site name="robot_midfield_bar" type="cylinder" pos="0 0 0" zaxis="0 1 0" size="0.008 0.55" rgba="0.7 0.7 0.72 1"/>
       <site name="robot_midfield_handle" type="cylinder" pos="0 -0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
-      <geom name="robot_midfield_figure0" class="figure" type="box" pos="0 -0.24 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure0" class="figure" type="capsule" fromto="0 -0.2445 -0.0665 0 -0.2355 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure0_leg" class="figure" type="capsule" fromto="0 -0.24 -0.012 0 -0.24 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure0_head" type="sphere" pos="0 -0.24 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
-      <geom name="robot_midfield_figure1" class="figure" type="box" pos="0 -0.12 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure1" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1155 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure1_leg" class="figure" type="capsule" fromto="0 -0.12 -0.012 0 -0.12 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure1_head" type="sphere" pos="0 -0.12 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
-      <geom name="robot_midfield_figure2" class="figure" type="box" pos="0 0 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure2" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure2_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure2_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
-      <geom name="robot_midfield_figure3" class="figure" type="box" pos="0 0.12 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure3" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1245 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure3_leg" class="figure" type="capsule" fromto="0 0.12 -0.012 0 0.12 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure3_head" type="sphere" pos="0 0.12 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
-      <geom name="robot_midfield_figure4" class="figure" type="box" pos="0 0.24 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure4" class="figure" type="capsule" fromto="0 0.2355 -0.0665 0 0.2445 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure4_leg" class="figure" type="capsule" fromto="0 0.24 -0.012 0 0.24 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure4_head" type="sphere" pos="0 0.24 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
     </body>
-    <body name="robot_attacker" pos="0.225 0 0.0855">
+    <body name="robot_attacker" pos="0.225 0 0.084">
       <joint name="robot_attacker_slide" type="slide" axis="0 1 0" range="-0.09 0.09" armature="0.3" damping="0.5"/>
       <joint name="robot_attacker_hinge" type="hinge" axis="0 -1 0" armature="0.0002" damping="0.0005"/>
-      <inertial pos="0 0 -0.0188016" mass="1.6" diaginertia="0.116661 0.00118371 0.115535"/>
+      <inertial pos="0 0 -0.0165375" mass="1.6" diaginertia="0.116358 0.00090013 0.115502"/>
       <site name="robot_attacker_bar" type="cylinder" pos="0 0 0" zaxis="0 1 0" size="0.008 0.55" rgba="0.7 0.7 0.72 1"/>
       <site name="robot_attacker_handle" type="cylinder" pos="0 -0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
-      <geom name="robot_attacker_figure0" class="figure" type="box" pos="0 -0.205 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure0" class="figure" type="capsule" fromto="0 -0.2095 -0.0665 0 -0.2005 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure0_leg" class="figure" type="capsule" fromto="0 -0.205 -0.012 0 -0.205 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_attacker_figure0_head" type="sphere" pos="0 -0.205 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
-      <geom name="robot_attacker_figure1" class="figure" type="box" pos="0 0 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure1" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure1_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_attacker_figure1_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
-      <geom name="robot_attacker_figure2" class="figure" type="box" pos="0 0.205 -0.04775" size="0.008 0.015 0.03575" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure2" class="figure" type="capsule" fromto="0 0.2005 -0.0665 0 0.2095 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure2_leg" class="figure" type="capsule" fromto="0 0.205 -0.012 0 0.205 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_attacker_figure2_head" type="sphere" pos="0 0.205 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
     </body>
-    <body name="opponent_goalkeeper" pos="0.525 0 0.0855">
+    <body name="opponent_goalkeeper" pos="0.525 0 0.084">
       <joint name="opponent_goalkeeper_slide" type="slide" axis="0 -1 0" range="-0.095 0.095" armature="0.3" damping="0.5"/>
       <joint name="opponent_goalkeeper_hinge" type="hinge" axis="0 1 0" armature="0.0002" damping="0.0005"/>
-      <inertial pos="0 0 -0.00849788" mass="1.18" diaginertia="0.0983227 0.000518585 0.0978441"/>
+      <inertial pos="0 0 -0.00747458" mass="1.18" diaginertia="0.0981984 0.000400672 0.097833"/>
       <site name="opponent_goalkeeper_bar" type="cylinder" pos="0 0 0" zaxis="0 1 0" size="0.008 0.55" rgba="0.7 0.7 0.72 1"/>
       <site name="opponent_goalkeeper_handle" type="cylinder" pos="0 0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
-      <geom name="opponent_goalkeeper_figure0" class="figure" type="box" pos="0 0 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_goalkeeper_figure0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_goalkeeper_figure0_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_goalkeeper_figure0_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
-    <body name="opponent_defender" pos="0.375 0 0.0855">
+    <body name="opponent_defender" pos="0.375 0 0.084">
       <joint name="opponent_defender_slide" type="slide" axis="0 -1 0" range="-0.178 0.178" armature="0.3" damping="0.5"/>
       <joint name="opponent_defender_hinge" type="hinge" axis="0 1 0" armature="0.0002" damping="0.0005"/>
-      <inertial pos="0 0 -0.0144281" mass="1.39" diaginertia="0.104751 0.0008872 0.103912"/>
+      <inertial pos="0 0 -0.0126906" mass="1.39" diaginertia="0.104529 0.000678292 0.10389"/>
       <site name="opponent_defender_bar" type="cylinder" pos="0 0 0" zaxis="0 1 0" size="0.008 0.55" rgba="0.7 0.7 0.72 1"/>
       <site name="opponent_defender_handle" type="cylinder" pos="0 0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
-      <geom name="opponent_defender_figure0" class="figure" type="box" pos="0 0.12 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_defender_figure0" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1245 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_defender_figure0_leg" class="figure" type="capsule" fromto="0 0.12 -0.012 0 0.12 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_defender_figure0_head" type="sphere" pos="0 0.12 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
-      <geom name="opponent_defender_figure1" class="figure" type="box" pos="0 -0.12 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_defender_figure1" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1155 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_defender_figure1_leg" class="figure" type="capsule" fromto="0 -0.12 -0.012 0 -0.12 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_defender_figure1_head" type="sphere" pos="0 -0.12 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
-    <body name="opponent_midfield" pos="0.075 0 0.0855">
+    <body name="opponent_midfield" pos="0.075 0 0.084">
       <joint name="opponent_midfield_slide" type="slide" axis="0 -1 0" range="-0.058 0.058" armature="0.3" damping="0.5"/>
       <joint name="opponent_midfield_hinge" type="hinge" axis="0 1 0" armature="0.0002" damping="0.0005"/>
-      <inertial pos="0 0 -0.0248205" mass="2.02" diaginertia="0.12974 0.00165039 0.128165"/>
+      <inertial pos="0 0 -0.0218317" mass="2.02" diaginertia="0.129303 0.00124605 0.128109"/>
       <site name="opponent_midfield_bar" type="cylinder" pos="0 0 0" zaxis="0 1 0" size="0.008 0.55" rgba="0.7 0.7 0.72 1"/>
       <site name="opponent_midfield_handle" type="cylinder" pos="0 0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
-      <geom name="opponent_midfield_figure0" class="figure" type="box" pos="0 0.24 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure0" class="figure" type="capsule" fromto="0 0.2355 -0.0665 0 0.2445 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure0_leg" class="figure" type="capsule" fromto="0 0.24 -0.012 0 0.24 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure0_head" type="sphere" pos="0 0.24 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
-      <geom name="opponent_midfield_figure1" class="figure" type="box" pos="0 0.12 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure1" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1245 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure1_leg" class="figure" type="capsule" fromto="0 0.12 -0.012 0 0.12 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure1_head" type="sphere" pos="0 0.12 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
-      <geom name="opponent_midfield_figure2" class="figure" type="box" pos="0 0 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure2" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure2_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure2_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
-      <geom name="opponent_midfield_figure3" class="figure" type="box" pos="0 -0.12 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure3" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1155 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure3_leg" class="figure" type="capsule" fromto="0 -0.12 -0.012 0 -0.12 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure3_head" type="sphere" pos="0 -0.12 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
-      <geom name="opponent_midfield_figure4" class="figure" type="box" pos="0 -0.24 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure4" class="figure" type="capsule" fromto="0 -0.2445 -0.0665 0 -0.2355 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure4_leg" class="figure" type="capsule" fromto="0 -0.24 -0.012 0 -0.24 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure4_head" type="sphere" pos="0 -0.24 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
-    <body name="opponent_attacker" pos="-0.225 0 0.0855">
+    <body name="opponent_attacker" pos="-0.225 0 0.084">
       <joint name="opponent_attacker_slide" type="slide" axis="0 -1 0" range="-0.09 0.09" armature="0.3" damping="0.5"/>
       <joint name="opponent_attacker_hinge" type="hinge" axis="0 1 0" armature="0.0002" damping="0.0005"/>
-      <inertial pos="0 0 -0.0188016" mass="1.6" diaginertia="0.116661 0.00118371 0.115535"/>
+      <inertial pos="0 0 -0.0165375" mass="1.6" diaginertia="0.116358 0.00090013 0.115502"/>
       <site name="opponent_attacker_bar" type="cylinder" pos="0 0 0" zaxis="0 1 0" size="0.008 0.55" rgba="0.7 0.7 0.72 1"/>
       <site name="opponent_attacker_handle" type="cylinder" pos="0 0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
-      <geom name="opponent_attacker_figure0" class="figure" type="box" pos="0 0.205 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure0" class="figure" type="capsule" fromto="0 0.2005 -0.0665 0 0.2095 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure0_leg" class="figure" type="capsule" fromto="0 0.205 -0.012 0 0.205 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_attacker_figure0_head" type="sphere" pos="0 0.205 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
-      <geom name="opponent_attacker_figure1" class="figure" type="box" pos="0 0 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure1" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure1_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_attacker_figure1_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
-      <geom name="opponent_attacker_figure2" class="figure" type="box" pos="0 -0.205 -0.04775" size="0.008 0.015 0.03575" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure2" class="figure" type="capsule" fromto="0 -0.2095 -0.0665 0 -0.2005 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure2_leg" class="figure" type="capsule" fromto="0 -0.205 -0.012 0 -0.205 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_attacker_figure2_head" type="sphere" pos="0 -0.205 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
   </worldbody>
   <contact>
-    <pair geom1="surface" geom2="ball" condim="6" friction="0.5 0.5 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="wall_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="wall_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="end_robot_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="end_robot_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="crossbar_robot" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="goal_robot_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="goal_robot_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="goal_robot_back" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="end_opponent_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="end_opponent_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="crossbar_opponent" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="goal_opponent_right" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="goal_opponent_left" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="goal_opponent_back" geom2="ball" condim="3" friction="0.20000000000000001 0.20000000000000001 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.012 0.28500000000000003"/>
-    <pair geom1="robot_goalkeeper_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_defender_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_defender_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_midfield_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_midfield_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_midfield_figure2" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_midfield_figure3" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_midfield_figure4" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_attacker_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_attacker_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="robot_attacker_figure2" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_goalkeeper_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_defender_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_defender_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_midfield_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_midfield_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_midfield_figure2" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_midfield_figure3" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_midfield_figure4" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_attacker_figure0" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_attacker_figure1" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
-    <pair geom1="opponent_attacker_figure2" geom2="ball" condim="3" friction="1 1 0.01 0.00029999999999999997 0.00029999999999999997" solref="0.0040000000000000001 0.66000000000000003"/>
+    <pair geom1="surface" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
+    <pair geom1="wall_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="wall_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="end_robot_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="end_robot_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="crossbar_robot" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="goal_robot_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="goal_robot_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="goal_robot_back" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="end_opponent_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="end_opponent_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="crossbar_opponent" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="goal_opponent_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="goal_opponent_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="goal_opponent_back" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
+    <pair geom1="robot_goalkeeper_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_goalkeeper_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_defender_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_defender_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_defender_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_defender_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure3" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure3_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure4" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure4_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_goalkeeper_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_goalkeeper_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_defender_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_defender_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_defender_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_defender_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure3" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure3_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure4" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure4_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
   </contact>
   <actuator>
     <general name="robot_goalkeeper_slide" joint="robot_goalkeeper_slide" gainprm="36517.5" biastype="affine" biasprm="0 -36517.5 -464.956" forcerange="-40 40"/>
-    <general name="robot_goalkeeper_hinge" joint="robot_goalkeeper_hinge" gainprm="50.7722" biastype="affine" biasprm="0 -50.7722 -0.404033" forcerange="-2 2"/>
+    <general name="robot_goalkeeper_hinge" joint="robot_goalkeeper_hinge" gainprm="42.1059" biastype="affine" biasprm="0 -42.1059 -0.335068" forcerange="-2 2"/>
     <general name="robot_defender_slide" joint="robot_defender_slide" gainprm="41699.1" biastype="affine" biasprm="0 -41699.1 -530.929" forcerange="-40 40"/>
-    <general name="robot_defender_hinge" joint="robot_defender_hinge" gainprm="86.9507" biastype="affine" biasprm="0 -86.9507 -0.691932" forcerange="-3 3"/>
+    <general name="robot_defender_hinge" joint="robot_defender_hinge" gainprm="69.6181" biastype="affine" biasprm="0 -69.6181 -0.554004" forcerange="-3 3"/>
     <general name="robot_midfield_slide" joint="robot_midfield_slide" gainprm="57243.7" biastype="affine" biasprm="0 -57243.7 -728.849" forcerange="-50 50"/>
-    <general name="robot_midfield_hinge" joint="robot_midfield_hinge" gainprm="195.486" biastype="affine" biasprm="0 -195.486 -1.55563" forcerange="-6 6"/>
+    <general name="robot_midfield_hinge" joint="robot_midfield_hinge" gainprm="152.155" biastype="affine" biasprm="0 -152.155 -1.21081" forcerange="-6 6"/>
     <general name="robot_attacker_slide" joint="robot_attacker_slide" gainprm="46880.6" biastype="affine" biasprm="0 -46880.6 -596.903" forcerange="-40 40"/>
-    <general name="robot_attacker_hinge" joint="robot_attacker_hinge" gainprm="123.129" biastype="affine" biasprm="0 -123.129 -0.979831" forcerange="-4 4"/>
+    <general name="robot_attacker_hinge" joint="robot_attacker_hinge" gainprm="97.1303" biastype="affine" biasprm="0 -97.1303 -0.772939" forcerange="-4 4"/>
     <general name="opponent_goalkeeper_slide" joint="opponent_goalkeeper_slide" gainprm="36517.5" biastype="affine" biasprm="0 -36517.5 -464.956" forcerange="-40 40"/>
-    <general name="opponent_goalkeeper_hinge" joint="opponent_goalkeeper_hinge" gainprm="50.7722" biastype="affine" biasprm="0 -50.7722 -0.404033" forcerange="-2 2"/>
+    <general name="opponent_goalkeeper_hinge" joint="opponent_goalkeeper_hinge" gainprm="42.1059" biastype="affine" biasprm="0 -42.1059 -0.335068" forcerange="-2 2"/>
     <general name="opponent_defender_slide" joint="opponent_defender_slide" gainprm="41699.1" biastype="affine" biasprm="0 -41699.1 -530.929" forcerange="-40 40"/>
-    <general name="opponent_defender_hinge" joint="opponent_defender_hinge" gainprm="86.9507" biastype="affine" biasprm="0 -86.9507 -0.691932" forcerange="-3 3"/>
+    <general name="opponent_defender_hinge" joint="opponent_defender_hinge" gainprm="69.6181" biastype="affine" biasprm="0 -69.6181 -0.554004" forcerange="-3 3"/>
     <general name="opponent_midfield_slide" joint="opponent_midfield_slide" gainprm="57243.7" biastype="affine" biasprm="0 -57243.7 -728.849" forcerange="-50 50"/>
-    <general name="opponent_midfield_hinge" joint="opponent_midfield_hinge" gainprm="195.486" biastype="affine" biasprm="0 -195.486 -1.55563" forcerange="-6 6"/>
+    <general name="opponent_midfield_hinge" joint="opponent_midfield_hinge" gainprm="152.155" biastype="affine" biasprm="0 -152.155 -1.21081" forcerange="-6 6"/>
     <general name="opponent_attacker_slide" joint="opponent_attacker_slide" gainprm="46880.6" biastype="affine" biasprm="0 -46880.6 -596.903" forcerange="-40 40"/>
-    <general name="opponent_attacker_hinge" joint="opponent_attacker_hinge" gainprm="123.129" biastype="affine" biasprm="0 -123.129 -0.979831" forcerange="-4 4"/>
+    <general name="opponent_attacker_hinge" joint="opponent_attacker_hinge" gainprm="97.1303" biastype="affine" biasprm="0 -97.1303 -0.772939" forcerange="-4 4"/>
   </actuator>
 </mujoco>

@@ -20,6 +20,7 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.lock.point = l.number("point", 0.0, 0.1);
   c.lock.ready_angle = l.number("ready_angle", 0.0, 1.6);
   c.lock.contact_margin = l.number("contact_margin", 0.0, 1.0);
+  c.lock.hover = l.number("hover", 0.0, c.lock.contact_margin);
   c.lock.press_angle = l.number("press_angle", 0.0, 1.6);
   c.lock.press_speed = l.positive("press_speed");
   c.lock.torque = l.positive("torque");
@@ -31,6 +32,7 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.kick.wind_angle = k.number("wind_angle", 0.0, 3.2);
   c.kick.follow_angle = k.number("follow_angle", 0.0, 3.2);
   c.kick.side_offset = k.number("side_offset", 0.0, 0.05);
+  c.kick.lift_speed = k.positive("lift_speed");
   c.kick.fast_speed = k.positive("fast_speed");
   c.kick.fast_torque = k.positive("fast_torque");
   c.kick.slow_speed = k.positive("slow_speed");

@@ -32,6 +32,7 @@ struct ActionConfig {
     double point = 0.0325;    // |dx| where the press should meet the ball (m)
     double ready_angle = 1.1; // LockFast's pre-turn: just high enough for the ball to pass under (rad)
     double contact_margin = 0.1; // full-torque descent until this far above the contact angle (rad)
+    double hover = 0.05;      // ... aiming to stop this far above it (rad)
     double press_angle = 0.3; // target angle of the press, below the contact angle (rad)
     double press_speed = 30;  // rotary speed of the press (rad/s)
     double torque = 0.1;      // torque limit while pressing (N m)
@@ -45,6 +46,7 @@ struct ActionConfig {
     double wind_angle = 1.2;  // wound up at −wind_angle (rad)
     double follow_angle = 1.2;// swing to +follow_angle (rad)
     double side_offset = 0.01;// Left/Right: figure y this far beside the ball's y (m)
+    double lift_speed = 3;    // a figure pinning the ball lifts off it this slowly first (rad/s)
     double fast_speed = 100, fast_torque = 3.0;  // rad/s, N m
     double slow_speed = 20, slow_torque = 0.6;
   } kick;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "kicker/env/actions/block_actions.h"
+#include "kicker/env/actions/rod_motion.h"
 #include "kicker/env/world/geometry.h"
 
 namespace kicker {
@@ -46,6 +47,18 @@ ActionStatus Kick::tick(const WorldModel& world, RodCommands& commands) {
   const double a = world.rod(rod()).angle;
 
   if (phase_ == Phase::Ready) {
+    // a figure pinning the ball lifts off it slowly first: a fast lift
+    // drags the ball's top along and rolls it away before the swing
+    const double side = dx >= 0 ? 1.0 : -1.0;
+    const double on_ball = side * std::remainder(a, 2 * M_PI);
+    if (!wound_set_ && (band == Band::PositiveLock || band == Band::NegativeLock) && on_ball > 0 &&
+        on_ball < contact_angle(world.table(), dx) + config_.lock.contact_margin) {
+      c = RodCommand{};
+      c.slide = world.rod(rod()).slide;
+      c.angle = angle_nearest(a, side * config_.angles.raised);
+      c.angle_speed = k.lift_speed;
+      return ActionStatus::Running;
+    }
     if (!wound_set_) {
       // wind up forwards over the top: a foot that touches the ball on the
       // way pushes it forwards, never back towards the robot's goal; a

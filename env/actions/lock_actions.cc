@@ -19,10 +19,16 @@ RodCommand press_command(const WorldModel& world, const ActionConfig& config, Ro
                          int figure, double side, double y) {
   RodCommand c;
   c.slide = slide_to(world, rod, figure, y);
-  c.angle = angle_nearest(world.rod(rod).angle, side * config.lock.press_angle);
-  const double above = side * std::remainder(world.rod(rod).angle, 2 * M_PI) -
-                       contact_angle(world.table(), world.dx(rod));
-  if (above < config.lock.contact_margin) {
+  const double a = world.rod(rod).angle;
+  // a ball still coming (beyond the lock point) is met at the lock point
+  const double contact = contact_angle(world.table(), std::min(std::abs(world.dx(rod)), config.lock.point));
+  const double above = side * std::remainder(a, 2 * M_PI) - contact;
+  if (above >= config.lock.contact_margin) {
+    // descend at full speed, but stop just above the ball: a foot that
+    // arrives fast strikes the ball instead of pinning it
+    c.angle = angle_nearest(a, side * (contact + config.lock.hover));
+  } else {
+    c.angle = angle_nearest(a, side * config.lock.press_angle);
     c.angle_speed = config.lock.press_speed;
     c.torque_limit = config.lock.torque;
   }

@@ -46,12 +46,21 @@ bool sweeps_low(double a, double b, double low_zone) {
 }
 
 double contact_angle(const TableConfig& t, double dx) {
-  // the leg line at angle θ from the vertical touches the ball when the
-  // ball centre is half a leg plus a radius from it
+  // in the plane of the swing the figure is a capsule: the segment from the
+  // axis to the foot centre, thickened by the foot's radius. Coming down
+  // from above, it touches the ball when the ball centre is a radius plus a
+  // foot radius from that segment: from its side while the foot point
+  // nearest the ball lies on the segment, else from its end (the toe).
   const double h = t.rod.axis_height - t.ball.radius;
   const double d = std::hypot(dx, h);
-  const double gap = std::min(1.0, (t.ball.radius + 0.5 * t.figure.thickness) / d);
-  return std::atan2(std::abs(dx), h) + std::asin(gap);
+  const double c = t.ball.radius + t.foot_radius();
+  const double phi = std::atan2(std::abs(dx), h);
+  if (d <= c) return phi;
+  const double side = std::asin(c / d);
+  if (d * std::cos(side) <= t.foot_centre()) return phi + side;
+  const double s = t.foot_centre();
+  const double cos_toe = (d * d + s * s - c * c) / (2 * d * s);
+  return cos_toe >= 1 ? phi : phi + std::acos(cos_toe);
 }
 
 bool figure_over_ball(const WorldModel& world, RodRole rod, int figure, double clear_y) {

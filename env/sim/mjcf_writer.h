@@ -11,8 +11,9 @@
 //
 // Collisions: only the ball's pairs listed in <contact> are ever tested
 // (collision="predefined", no broadphase): with the surface, the walls, the
-// goals and every figure, each with the parameters MuJoCo would itself mix
-// from the two geoms (larger condim and friction, mean solref).
+// goals and every figure's foot and leg (two capsules: "<rod>_figure<i>"
+// the foot, "<rod>_figure<i>_leg"), each pair with the parameters of its
+// kind in configs/table.json "contacts" (ball–field, ball–figure, ball–wall).
 #pragma once
 
 #include <string>

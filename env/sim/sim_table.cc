@@ -21,6 +21,10 @@ int require_id(const mjModel* m, mjtObj type, const std::string& name, const std
   return id;
 }
 
+TrapezoidProfile midpoint(const TrapezoidProfile& a, const TrapezoidProfile& b) {
+  return {0.5 * (a.position + b.position), 0.5 * (a.velocity + b.velocity)};
+}
+
 RodState mirrored(const RodState& r) { return {-r.slide, -r.angle, -r.slide_velocity, -r.angle_velocity}; }
 
 }  // namespace
@@ -34,7 +38,8 @@ const char* goal_event_name(GoalEvent g) {
   return "?";
 }
 
-SimTable::SimTable(const SimConfig& config) : config_(config), opponent_(std::make_shared<HoldCentered>()) {
+SimTable::SimTable(const SimConfig& config)
+    : config_(config), opponent_(std::make_shared<HoldCentered>()), schedule_(config_.table) {
   const std::string file = config_.model_file.string();
   char error[1024] = "";
   m_ = mj_loadXML(file.c_str(), nullptr, error, sizeof error);
@@ -183,27 +188,58 @@ void SimTable::write(const RodCommands& commands) {
     s_.commands[i] = commands[i];
     s_.commands[kRodsPerTeam + i] = opponent[i];
   }
-  for (int i = 0; i < substeps_; ++i) substep();
+  const double slot = config_.table.physics.timestep;
+  const mjtNum* bp = d_->qpos + ball_qpos_;
+  const mjtNum* bv = d_->qvel + ball_dof_;
+  for (int i = 0; i < substeps_; ++i) {
+    const int n = schedule_.steps({bp[0], bp[1], bp[2]}, {bv[0], bv[1], bv[2]}, axis_kinematics());
+    for (int j = 0; j < n; ++j) step(slot / n);
+    ++step_counts_.slots;
+    step_counts_.refined_slots += n > 1;
+    step_counts_.steps += n;
+  }
   ++s_.cycle;
   capture_frame();
 }
 
-void SimTable::substep() {
+std::array<AxisKinematics, 2 * kRodsPerTeam> SimTable::axis_kinematics() const {
   const TableConfig& t = config_.table;
-  const double dt = m_->opt.timestep;
+  std::array<AxisKinematics, 2 * kRodsPerTeam> out{};
+  for (int k = 0; k < 2 * kRodsPerTeam; ++k) {
+    const RodTypeConfig& rt = t.rods[k % kRodsPerTeam];
+    const AxisIds& a = ids_[k];
+    const RodCommand& c = s_.commands[k];
+    out[k] = {d_->qpos[a.slide_qpos], d_->qvel[a.slide_dof], d_->qpos[a.hinge_qpos], d_->qvel[a.hinge_dof],
+              std::min(c.force_limit, rt.slide_force_max), std::min(c.torque_limit, rt.torque_max)};
+  }
+  return out;
+}
+
+void SimTable::substep() { step(config_.table.physics.timestep); }
+
+void SimTable::step(double dt) {
+  const TableConfig& t = config_.table;
+  m_->opt.timestep = dt;
   for (int k = 0; k < 2 * kRodsPerTeam; ++k) {
     const RodTypeConfig& rt = t.rods[k % kRodsPerTeam];
     const RodCommand& c = s_.commands[k];
     const AxisIds& a = ids_[k];
     SimState::Axis& ax = s_.axes[k];
     double slide_target = std::clamp(c.slide, -rt.travel, rt.travel);
+    const TrapezoidProfile slide0 = ax.slide, hinge0 = ax.hinge;
     ax.slide.step(slide_target, std::min(c.slide_speed, rt.slide_speed), std::min(c.slide_accel, rt.slide_accel),
                   dt);
     ax.hinge.step(c.angle, std::min(c.angle_speed, t.rotary.speed), std::min(c.angle_accel, t.rotary.accel), dt);
-    d_->ctrl[a.slide_act] = servo_control(ax.slide, slide_kp_[k], slide_kv_[k], d_->qpos[a.slide_qpos],
-                                          d_->qvel[a.slide_dof], std::min(c.force_limit, rt.slide_force_max));
-    d_->ctrl[a.hinge_act] = servo_control(ax.hinge, hinge_kp_[k], hinge_kv_[k], d_->qpos[a.hinge_qpos],
-                                          d_->qvel[a.hinge_dof], std::min(c.torque_limit, rt.torque_max));
+    // the servo tracks the reference at the middle of the step: MuJoCo's
+    // semi-implicit Euler applies this step's force over the whole step, so
+    // the end-of-step reference would make the rod lead by a step (a
+    // trajectory that depended on the step size; see StepSchedule)
+    d_->ctrl[a.slide_act] = servo_control(midpoint(slide0, ax.slide), slide_kp_[k], slide_kv_[k],
+                                          d_->qpos[a.slide_qpos], d_->qvel[a.slide_dof],
+                                          std::min(c.force_limit, rt.slide_force_max));
+    d_->ctrl[a.hinge_act] = servo_control(midpoint(hinge0, ax.hinge), hinge_kp_[k], hinge_kv_[k],
+                                          d_->qpos[a.hinge_qpos], d_->qvel[a.hinge_dof],
+                                          std::min(c.torque_limit, rt.torque_max));
   }
   mj_step(m_, d_);
   check_goal();

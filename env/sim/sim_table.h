@@ -19,6 +19,7 @@
 
 #include "kicker/env/sim/motor_model.h"
 #include "kicker/env/sim/sim_config.h"
+#include "kicker/env/sim/step_schedule.h"
 #include "kicker/env/world/body.h"
 #include "kicker/env/world/opponent_policy.h"
 
@@ -97,9 +98,16 @@ class SimTable final : public Body {
   SimState save() const;
   void restore(const SimState& state);
 
-  // one physics substep with the current commands (benchmarks)
+  // one coarse physics step with the current commands (benchmarks)
   void substep();
+  // slots per control cycle (each the model's coarse timestep; StepSchedule
+  // splits a slot where a contact can happen)
   int substeps_per_cycle() const { return substeps_; }
+  // what the schedule did since construction (not part of the state)
+  struct StepCounts {
+    std::int64_t slots = 0, refined_slots = 0, steps = 0;
+  };
+  const StepCounts& step_counts() const { return step_counts_; }
 
   const SimConfig& config() const { return config_; }
   const TableConfig& table() const { return config_.table; }
@@ -113,6 +121,8 @@ class SimTable final : public Body {
   int axis_index(Team team, RodRole role) const {
     return static_cast<int>(team) * kRodsPerTeam + static_cast<int>(role);
   }
+  void step(double dt);  // drives, then one mj_step of dt
+  std::array<AxisKinematics, 2 * kRodsPerTeam> axis_kinematics() const;
   void capture_frame();
   void check_goal();
   RodState rod_state(int axis) const;
@@ -126,6 +136,8 @@ class SimTable final : public Body {
   std::array<AxisIds, 2 * kRodsPerTeam> ids_{};
   std::array<double, 2 * kRodsPerTeam> slide_kp_{}, slide_kv_{}, hinge_kp_{}, hinge_kv_{};
   std::shared_ptr<OpponentPolicy> opponent_;
+  StepSchedule schedule_;
+  StepCounts step_counts_;
   SimState s_;  // the changing part outside MuJoCo (s_.mj unused here)
 };
 

@@ -41,10 +41,11 @@ int figure_for(const TableConfig& t, RodRole role, double y, int preferred) {
 }
 
 double rod_reach(const TableConfig& t) {
-  double drop = t.rod.axis_height - t.ball.radius;  // axis above the ball centre
-  double l = t.leg_length();
-  double reach = l > drop ? std::sqrt(l * l - drop * drop) : 0.0;
-  return reach + 0.5 * t.figure.thickness + t.ball.radius;
+  // the foot (a capsule of foot_radius() around foot_centre()) touches a
+  // ball on the field up to where the two are a radius plus a foot radius apart
+  const double drop = t.rod.axis_height - t.ball.radius;  // axis above the ball centre
+  const double l = t.foot_centre() + t.foot_radius() + t.ball.radius;
+  return l > drop ? std::sqrt(l * l - drop * drop) : 0.0;
 }
 
 const char* band_name(Band b) {

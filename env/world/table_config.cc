@@ -1,5 +1,6 @@
 #include "kicker/env/world/table_config.h"
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -10,9 +11,14 @@ namespace kicker {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-void read_contact(const JsonConfig::Node& n, TableConfig::Contact& c) {
+TableConfig::Contact read_contact(const JsonConfig::Node& n) {
+  TableConfig::Contact c;
+  c.condim = n.integer("condim", 1, 6);
+  if (c.condim != 1 && c.condim != 3 && c.condim != 4 && c.condim != 6)
+    n.fail("condim", "must be 1, 3, 4 or 6 (MuJoCo's contact dimensions)");
   c.friction = n.numbers<3>("friction", 0.0, 10.0);
   c.solref = n.numbers<2>("solref", 1e-5, 10.0);
+  return c;
 }
 }  // namespace
 
@@ -41,13 +47,10 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   t.field.wall_thickness = f.number("wall_thickness", 0.001, 0.2);
 
   JsonConfig::Node s = root.at("surface");
-  read_contact(s, t.surface);
   t.surface.thickness = s.number("thickness", 0.001, 0.1);
   t.surface.rgba = s.numbers<4>("rgba", 0.0, 1.0);
-  read_contact(root.at("walls"), t.walls);
 
   JsonConfig::Node b = root.at("ball");
-  read_contact(b, t.ball);
   t.ball.radius = b.number("radius", 0.005, 0.05);
   t.ball.mass = b.number("mass", 0.001, 0.5);
 
@@ -61,8 +64,12 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   t.figure.foot_clearance = g.number("foot_clearance", 0.0, 0.02);
   t.figure.top_offset = g.number("top_offset", 0.0, t.rod.axis_height / 2);
   t.figure.thickness = g.number("thickness", 0.002, 0.1);
-  t.figure.width = g.number("width", 0.005, 0.1);
-  t.figure.solref = g.numbers<2>("solref", 1e-5, 10.0);
+  t.figure.width = g.number("width", t.figure.thickness, 0.1);
+
+  JsonConfig::Node ct = root.at("contacts");
+  t.contacts.ball_field = read_contact(ct.at("ball_field"));
+  t.contacts.ball_figure = read_contact(ct.at("ball_figure"));
+  t.contacts.ball_wall = read_contact(ct.at("ball_wall"));
 
   JsonConfig::Node rods = root.at("rods");
   for (int i = 0; i < kRodsPerTeam; ++i) {
@@ -113,6 +120,19 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   t.physics.timestep = ph.number("timestep", 1e-5, 0.01);
   t.physics.gravity = ph.number("gravity", 0.0, 100.0);
   t.physics.impratio = ph.number("impratio", 1.0, 1000.0);
+  const std::string schedule = ph.string("schedule");
+  if (schedule == "adaptive") t.physics.schedule = Schedule::Adaptive;
+  else if (schedule == "fine") t.physics.schedule = Schedule::Fine;
+  else if (schedule == "coarse") t.physics.schedule = Schedule::Coarse;
+  else ph.fail("schedule", "must be adaptive, fine or coarse");
+  t.physics.min_timestep = ph.number("min_timestep", 1e-6, t.physics.timestep);
+  {
+    const double k = std::log2(t.physics.timestep / t.physics.min_timestep);
+    if (std::abs(k - std::round(k)) > 1e-9)
+      ph.fail("min_timestep", "must be timestep / 2^k");
+  }
+  t.physics.max_approach = ph.number("max_approach", 1e-5, 0.1);
+  t.physics.margin = ph.number("margin", 0.0, 0.1);
 
   JsonConfig::Node cam = root.at("cameras");
   t.cameras.below_width = cam.integer("below_width", 16, 4096);

@@ -33,16 +33,17 @@ struct TableConfig {
     double goal_width, goal_depth, goal_height;
     double wall_height, wall_thickness;
   } field{};
+  // one of the ball's contact pairs (MJCF <pair>: nothing is mixed)
   struct Contact {
+    int condim;                      // 3: sliding; 6: with torsional and rolling
     std::array<double, 3> friction;  // sliding, torsional, rolling
     std::array<double, 2> solref;    // timeconst, dampratio
   };
-  struct Surface : Contact {
+  struct Surface {
     double thickness;
     std::array<double, 4> rgba;
   } surface{};
-  Contact walls{};
-  struct Ball : Contact {
+  struct Ball {
     double radius, mass;
   } ball{};
   struct Rod {
@@ -52,10 +53,12 @@ struct TableConfig {
     double mass;
     double foot_clearance;  // gap between a vertical foot and the surface (m)
     double top_offset;      // the leg starts this far below the rod axis (m)
-    double thickness;       // leg size along x (m)
-    double width;           // leg size along y (m)
-    std::array<double, 2> solref;
+    double thickness;       // foot and leg along x: the capsules' diameter (m)
+    double width;           // foot along y, rounded ends included (m)
   } figure{};
+  struct Contacts {
+    Contact ball_field, ball_figure, ball_wall;
+  } contacts{};
   std::array<RodTypeConfig, kRodsPerTeam> rods{};  // by RodRole
   struct Rotary {
     double speed, accel;  // rad/s, rad/s²
@@ -75,9 +78,18 @@ struct TableConfig {
   struct SpeedClasses {
     double still, slow, medium;  // upper bounds (m/s)
   } speed_classes{};
+  // how a control cycle is stepped (SimTable): in slots of `timestep`;
+  // a slot in which some figure can reach the ball (or the ball a wall) is
+  // split into halves until neither closes more than max_approach in one
+  // step, down to min_timestep
+  enum class Schedule { Adaptive, Fine, Coarse };
   struct Physics {
     double timestep, gravity;
     double impratio;  // friction-to-normal impedance ratio (elliptic cones)
+    Schedule schedule;
+    double min_timestep;  // s, timestep / 2^k
+    double max_approach;  // m per step
+    double margin;        // m added to every reach bound
   } physics{};
   struct Cameras {
     int below_width, below_height;
@@ -87,8 +99,11 @@ struct TableConfig {
   } cameras{};
 
   const RodTypeConfig& rod_type(RodRole r) const { return rods[static_cast<int>(r)]; }
-  // length of a leg from the rod axis to the foot (m)
+  // length of a leg from the rod axis to the end of its foot (m)
   double leg_length() const { return rod.axis_height - figure.foot_clearance; }
+  // the foot capsule's radius, and its centre's distance from the rod axis (m)
+  double foot_radius() const { return 0.5 * figure.thickness; }
+  double foot_centre() const { return leg_length() - foot_radius(); }
 
   // loads and validates; throws ConfigError naming the file and key
   static TableConfig load(const std::filesystem::path& file);

@@ -41,7 +41,7 @@ TEST(RodMotion, ATurnThroughTheVerticalSweepsTheBallButOneAboveItDoesNot) {
 
 TEST(RodMotion, ContactAngleGrowsWithTheBallsDistanceFromTheAxis) {
   TableConfig t = TableConfig::load(config_path("table.json"));
-  double a20 = contact_angle(t, 0.02), a45 = contact_angle(t, 0.045);
+  double a20 = contact_angle(t, 0.02), a45 = contact_angle(t, 0.047);  // 0.047: the lock point
   EXPECT_GT(a45, a20);
   EXPECT_GT(a20, 0.5);
   EXPECT_LT(a45, 1.1);  // below LockFast's ready angle: the ball passes under

@@ -156,19 +156,20 @@ TEST(PlotsCells, CentreOfEveryCellRectMapsBackToThatCell) {
 TEST(PlotsCells, RectsHaveTheBoundsOfFig53AndTheBands) {
   const TableConfig& t = table();
   constexpr double kTol = 1e-12;
+  const double k = t.bands.kickable, o = t.bands.lock_outer;
   Rect r = cell_rect(t, {RodRole::Defender, Region::Right1, Band::Kickable});
-  EXPECT_NEAR(r.x0, -0.395, kTol);
-  EXPECT_NEAR(r.x1, -0.355, kTol);
+  EXPECT_NEAR(r.x0, -0.375 - k, kTol);
+  EXPECT_NEAR(r.x1, -0.375 + k, kTol);
   EXPECT_NEAR(r.y0, -0.340, kTol);
   EXPECT_NEAR(r.y1, -0.204, kTol);
   r = cell_rect(t, {RodRole::Midfield, Region::Middle, Band::NegativeLock});
-  EXPECT_NEAR(r.x0, -0.120, kTol);
-  EXPECT_NEAR(r.x1, -0.095, kTol);
+  EXPECT_NEAR(r.x0, -0.075 - o, kTol);
+  EXPECT_NEAR(r.x1, -0.075 - k, kTol);
   EXPECT_NEAR(r.y0, -0.068, kTol);
   EXPECT_NEAR(r.y1, 0.068, kTol);
   r = cell_rect(t, {RodRole::Attacker, Region::Left0, Band::PositiveLock});
-  EXPECT_NEAR(r.x0, 0.245, kTol);
-  EXPECT_NEAR(r.x1, 0.270, kTol);
+  EXPECT_NEAR(r.x0, 0.225 + k, kTol);
+  EXPECT_NEAR(r.x1, 0.225 + o, kTol);
   EXPECT_NEAR(r.y0, 0.068, kTol);
   EXPECT_NEAR(r.y1, 0.204, kTol);
   // the goalkeeper's outer regions fold into Left0 / Right0
@@ -213,7 +214,7 @@ TEST(PlotsCells, PointsBetweenRodsOrOffTheFieldAreInNoCell) {
     EXPECT_FALSE(cell_at(t, {0.5 * (d + m), y})) << y;
     EXPECT_FALSE(cell_at(t, {0.5 * (m + a), y})) << y;
     EXPECT_FALSE(cell_at(t, {a + 0.1, y})) << y;  // towards the opponent's goal
-    EXPECT_FALSE(cell_at(t, {g - 0.05, y})) << y;  // behind the goalkeeper
+    EXPECT_FALSE(cell_at(t, {g - t.bands.lock_outer - 0.005, y})) << y;  // behind the goalkeeper
     EXPECT_FALSE(cell_at(t, {d + t.bands.lock_outer + 1e-6, y})) << y;
   }
   EXPECT_FALSE(cell_at(t, {d, 0.35}));  // beyond the left wall

@@ -152,11 +152,17 @@ TEST(MdpEnv, ABallFlyingOverTheEndWallIsNoGoalAndPlayGoesOn) {
   MdpEnv env(config());
   MdpStepResult res = throw_at_the_opponent_goal(env, 0.45, 0.16, 3.0, 0.5);
   EXPECT_EQ(res.info.goals_overruled, 1);
-  // served again, the play went on to the next decision
-  EXPECT_FALSE(res.terminated);
-  EXPECT_EQ(res.info.goals_for, 0);
+  // served again, the play went on: to the next decision, or to a goal the
+  // simulation confirmed
+  if (res.terminated) {
+    EXPECT_NE(env.sim().goal(), GoalEvent::None);
+  } else {
+    EXPECT_EQ(res.info.goals_for, 0);
+  }
   // the overruled goal left no transition into it
-  for (const Transition& t : res.info.transitions) EXPECT_NE(t.next, kOpponentGoal);
+  int into_goal = 0;
+  for (const Transition& t : res.info.transitions) into_goal += t.next == kOpponentGoal;
+  EXPECT_EQ(into_goal, res.info.goals_for);
 }
 
 TEST(MdpEnv, TransitionsObeyTheModulesAndRewardsAddUp) {

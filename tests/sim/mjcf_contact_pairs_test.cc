@@ -1,12 +1,14 @@
 // The generated model tests only the ball's contact pairs, and each pair
-// carries the parameters MuJoCo itself would mix from its two geoms, so the
-// physics is the one the actions were calibrated on (env/sim/mjcf_writer).
+// carries the parameters of its kind from configs/table.json "contacts"
+// (ball–field, ball–figure, ball–wall), never a mix of two geoms' values.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include <algorithm>
 #include <string>
 
+#include "kicker/env/world/table_config.h"
+
+namespace kicker {
 namespace {
 
 TEST(MjcfWriter, OnlyTheBallsContactPairsAreTested) {
@@ -30,36 +32,44 @@ TEST(MjcfWriter, OnlyTheBallsContactPairsAreTested) {
   mj_deleteModel(m);
 }
 
-TEST(MjcfWriter, ContactPairsCarryTheParametersMujocoWouldMixFromTheirGeoms) {
+void expect_pair(const mjModel* m, int p, const TableConfig::Contact& c, const std::string& name) {
+  EXPECT_EQ(m->pair_dim[p], c.condim) << name;
+  const mjtNum* f = m->pair_friction + 5 * p;
+  EXPECT_DOUBLE_EQ(f[0], c.friction[0]) << name;
+  EXPECT_DOUBLE_EQ(f[1], c.friction[0]) << name;
+  EXPECT_DOUBLE_EQ(f[2], c.friction[1]) << name;
+  EXPECT_DOUBLE_EQ(f[3], c.friction[2]) << name;
+  EXPECT_DOUBLE_EQ(f[4], c.friction[2]) << name;
+  EXPECT_DOUBLE_EQ(m->pair_solref[mjNREF * p], c.solref[0]) << name;
+  EXPECT_DOUBLE_EQ(m->pair_solref[mjNREF * p + 1], c.solref[1]) << name;
+}
+
+TEST(MjcfWriter, EachContactPairCarriesTheParametersOfItsKind) {
+  const TableConfig t = TableConfig::load(KICKER_SOURCE_DIR "/configs/table.json");
   char error[1000] = "";
   mjModel* m = mj_loadXML(KICKER_SOURCE_DIR "/assets/table.xml", nullptr, error, sizeof error);
   ASSERT_NE(m, nullptr) << error;
+  int field = 0, figures = 0, walls = 0;
   for (int p = 0; p < m->npair; ++p) {
     const int a = m->pair_geom1[p], b = m->pair_geom2[p];
-    const std::string name = std::string(mj_id2name(m, mjOBJ_GEOM, a)) + "/" + mj_id2name(m, mjOBJ_GEOM, b);
-    // equal priority and solmix: MuJoCo 2.2.2's mj_contactParam
-    ASSERT_EQ(m->geom_priority[a], m->geom_priority[b]) << name;
-    ASSERT_EQ(m->geom_solmix[a], m->geom_solmix[b]) << name;
-    EXPECT_EQ(m->pair_dim[p], std::max(m->geom_condim[a], m->geom_condim[b])) << name;
-    const mjtNum* fa = m->geom_friction + 3 * a;
-    const mjtNum* fb = m->geom_friction + 3 * b;
-    const mjtNum* f = m->pair_friction + 5 * p;
-    EXPECT_EQ(f[0], std::max(fa[0], fb[0])) << name;
-    EXPECT_EQ(f[1], std::max(fa[0], fb[0])) << name;
-    EXPECT_EQ(f[2], std::max(fa[1], fb[1])) << name;
-    EXPECT_EQ(f[3], std::max(fa[2], fb[2])) << name;
-    EXPECT_EQ(f[4], std::max(fa[2], fb[2])) << name;
-    for (int i = 0; i < mjNREF; ++i)
-      EXPECT_EQ(m->pair_solref[mjNREF * p + i],
-                0.5 * m->geom_solref[mjNREF * a + i] + 0.5 * m->geom_solref[mjNREF * b + i]) << name;
-    for (int i = 0; i < mjNIMP; ++i) {
-      EXPECT_EQ(m->pair_solimp[mjNIMP * p + i], m->geom_solimp[mjNIMP * a + i]) << name;
-      EXPECT_EQ(m->pair_solimp[mjNIMP * p + i], m->geom_solimp[mjNIMP * b + i]) << name;
+    const int other = std::string(mj_id2name(m, mjOBJ_GEOM, a)) == "ball" ? b : a;
+    const std::string name = mj_id2name(m, mjOBJ_GEOM, other);
+    if (name == "surface") {
+      expect_pair(m, p, t.contacts.ball_field, name);
+      ++field;
+    } else if (name.find("_figure") != std::string::npos) {
+      expect_pair(m, p, t.contacts.ball_figure, name);
+      ++figures;
+    } else {
+      expect_pair(m, p, t.contacts.ball_wall, name);
+      ++walls;
     }
-    EXPECT_EQ(m->pair_margin[p], m->geom_margin[a] + m->geom_margin[b]) << name;
-    EXPECT_EQ(m->pair_gap[p], m->geom_gap[a] + m->geom_gap[b]) << name;
   }
+  EXPECT_EQ(field, 1);
+  EXPECT_EQ(figures, 2 * 22) << "a foot and a leg for each of the 22 figures";
+  EXPECT_GT(walls, 0);
   mj_deleteModel(m);
 }
 
 }  // namespace
+}  // namespace kicker

@@ -50,13 +50,25 @@ TEST(MjcfWriter, ModelMatchesTheTableConfig) {
       EXPECT_FALSE(m->jnt_limited[hinge]) << "the hinge turns without limit";
       // rotary inertia of the compiled body about its axis = the analytic one
       EXPECT_NEAR(m->dof_M0[m->jnt_dofadr[hinge]], hinge_inertia(t, role), 1e-6 * hinge_inertia(t, role) + 1e-9);
-      // a vertical foot clears the surface by foot_clearance
+      // a vertical foot clears the surface by foot_clearance (72-12-84);
+      // foot and leg are capsules as thick as the foot, the foot as wide
+      // along the rod as the config says
       for (int f = 0; f < t.rod_type(role).figures; ++f) {
         std::string g = name + "_figure" + std::to_string(f);
         int geom = mj_name2id(m, mjOBJ_GEOM, g.c_str());
+        int leg = mj_name2id(m, mjOBJ_GEOM, (g + "_leg").c_str());
         ASSERT_GE(geom, 0) << g;
-        double bottom = d->geom_xpos[3 * geom + 2] - m->geom_size[3 * geom + 2];
+        ASSERT_GE(leg, 0) << g;
+        EXPECT_EQ(m->geom_type[geom], mjGEOM_CAPSULE) << g;
+        EXPECT_EQ(m->geom_type[leg], mjGEOM_CAPSULE) << g;
+        const double radius = m->geom_size[3 * geom];
+        EXPECT_NEAR(2 * radius, t.figure.thickness, 1e-9) << g;
+        EXPECT_NEAR(2 * (radius + m->geom_size[3 * geom + 1]), t.figure.width, 1e-9) << g;
+        double bottom = d->geom_xpos[3 * geom + 2] - radius;
         EXPECT_NEAR(bottom, t.figure.foot_clearance, 1e-9) << g;
+        EXPECT_NEAR(t.rod.axis_height - bottom, t.leg_length(), 1e-9) << g;
+        // the foot lies along the rod (its capsule axis is the world y axis)
+        EXPECT_NEAR(std::abs(d->geom_xmat[9 * geom + 5]), 1.0, 1e-9) << g;
         EXPECT_NEAR(std::abs(d->geom_xpos[3 * geom + 1]), std::abs(figure_y(t, role, f, 0.0)), 1e-9) << g;
       }
     }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <random>
 
 #include "kicker/env/sim/sim_table.h"
 #include "sim_fixture.h"
@@ -31,7 +33,7 @@ TEST(Physics, RollingBallDeceleratesAtTheCalibratedRate) {
   for (int i = 0; i < 40; ++i) sim.write(figures_up());
   double v1 = sim.ball().velocity.x, t1 = sim.time();
   double measured = (v0 - v1) / (t1 - t0);
-  double mu_r = std::max(t.ball.friction[2], t.surface.friction[2]);
+  double mu_r = t.contacts.ball_field.friction[2];
   double expected = mu_r * t.physics.gravity / (1.4 * r);
   EXPECT_NEAR(measured, expected, 0.25 * expected) << "v0=" << v0 << " v1=" << v1;
   // "a 1 m/s ball rolls several metres"
@@ -82,33 +84,97 @@ TEST(Physics, AFigureSwungAtFullSpeedKicksARestingBallAtLeast3MetresPerSecond) {
 
 // Lock (thesis §3.1): a forward-tilted figure lowered onto a ball in the
 // positive lock band, with a low torque limit, presses it onto the surface.
+// With the 12 mm gap of a real table, the toe pins the ball from its top:
+// anywhere from the lock point to the band's outer edge.
 TEST(Physics, AFigureTiltedForwardPinsABallInThePositiveLockBandForOneSecond) {
+  for (double dx0 : {0.042, 0.047, 0.052}) {
+    SimTable sim(quiet_sim_config());
+    const TableConfig& t = sim.table();
+    const RodRole role = RodRole::Defender;
+    const int def = static_cast<int>(role);
+    double x = rod_x(t, Team::Robot, role), y = figure_y(t, role, 1, 0.0);
+    sim.place_rod(Team::Robot, role, 0, 1.2);  // pre-turned, foot raised in front
+    sim.place_ball({x + dx0, y, t.ball.radius});
+    RodCommands cmd{};
+    cmd[def].angle = 0.3;  // past the contact angle: the ball stops the figure
+    cmd[def].angle_speed = 5;
+    cmd[def].torque_limit = 0.1;
+    for (int i = 0; i < 40; ++i) sim.write(cmd);  // lower and settle (0.8 s)
+    BallState start = sim.ball();
+    double max_speed = 0;
+    for (int i = 0; i < 50; ++i) {  // 1 s
+      sim.write(cmd);
+      max_speed = std::max(max_speed, speed_xy(sim.ball()));
+    }
+    BallState end = sim.ball();
+    double dx = end.position.x - x;
+    EXPECT_EQ(band_of(t, dx), Band::PositiveLock) << "dx0=" << dx0 << " dx=" << dx;
+    EXPECT_LT(std::hypot(end.position.x - start.position.x, end.position.y - start.position.y), 0.003) << dx0;
+    EXPECT_LT(max_speed, t.speed_classes.still) << dx0;
+    // the ball, not the drive, holds the figure up: it rests above its target
+    EXPECT_GT(sim.rods(Team::Robot)[def].angle, cmd[def].angle + 0.2) << dx0;
+    EXPECT_NEAR(end.position.z, t.ball.radius, 0.002) << "pressed onto the surface, not lifted";
+  }
+}
+
+// The foot strikes the ball at its centre height (72-12-84): a full-speed
+// kick never lifts it far. Seeded sweep of where the ball lies, how it
+// rolls, and where in the swing the foot meets it.
+TEST(Physics, AFullSpeedKickAtAnyPhaseOfTheSwingKeepsTheBallBelowFiveCentimetres) {
   SimTable sim(quiet_sim_config());
   const TableConfig& t = sim.table();
-  const RodRole role = RodRole::Defender;
-  const int def = static_cast<int>(role);
-  double x = rod_x(t, Team::Robot, role), y = figure_y(t, role, 1, 0.0);
-  sim.place_rod(Team::Robot, role, 0, 1.2);  // pre-turned, foot raised in front
-  sim.place_ball({x + 0.03, y, t.ball.radius});
-  RodCommands cmd{};
-  cmd[def].angle = 0.6;  // past the contact angle: the ball stops the figure
-  cmd[def].angle_speed = 5;
-  cmd[def].torque_limit = 0.1;
-  for (int i = 0; i < 40; ++i) sim.write(cmd);  // lower and settle (0.8 s)
-  BallState start = sim.ball();
-  double max_speed = 0;
-  for (int i = 0; i < 50; ++i) {  // 1 s
-    sim.write(cmd);
-    max_speed = std::max(max_speed, speed_xy(sim.ball()));
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> dx_of(-0.035, 0.06), dy_of(-0.012, 0.012), v_of(-1.0, 1.0),
+      start_of(-1.6, -1.1);
+  double highest = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const RodRole role = static_cast<RodRole>(trial % kRodsPerTeam);
+    const int k = static_cast<int>(role);
+    sim.reset(trial);
+    clear_the_field(sim);
+    const double x = rod_x(t, Team::Robot, role), y = figure_y(t, role, 0, 0.0);
+    const double start = start_of(rng);  // wound up behind, the foot above the ball
+    sim.place_rod(Team::Robot, role, 0, start);
+    const double vx = trial % 2 ? v_of(rng) : 0.0, vy = trial % 3 ? 0.0 : 0.3 * v_of(rng);
+    sim.place_ball({x + dx_of(rng), y + dy_of(rng), t.ball.radius}, {vx, vy, 0},
+                   rolling_spin(vx, vy, t.ball.radius));
+    RodCommands cmd = figures_up();
+    cmd[k] = RodCommand{};
+    cmd[k].angle = start + 2.8;  // full speed and torque through the ball
+    double h = 0;
+    for (int i = 0; i < 25; ++i) {
+      sim.write(cmd);
+      if (std::abs(sim.ball().position.x) < t.field.length / 2) h = std::max(h, sim.ball().position.z);
+    }
+    highest = std::max(highest, h);
   }
-  BallState end = sim.ball();
-  double dx = end.position.x - x;
-  EXPECT_EQ(band_of(t, dx), Band::PositiveLock) << "dx=" << dx;
-  EXPECT_LT(std::hypot(end.position.x - start.position.x, end.position.y - start.position.y), 0.003);
-  EXPECT_LT(max_speed, t.speed_classes.still);
-  // the ball, not the drive, holds the figure up: it rests above its target
-  EXPECT_GT(sim.rods(Team::Robot)[def].angle, cmd[def].angle + 0.02);
-  EXPECT_NEAR(end.position.z, t.ball.radius, 0.002) << "pressed onto the surface, not lifted";
+  EXPECT_LT(highest, 0.05);
+}
+
+// KickLeft/KickRight hit the ball 10 mm off-centre (thesis §3.2): the
+// rounded foot deflects it sideways, away from the foot's centre.
+TEST(Physics, AnOffCentreHitDeflectsTheBallSideways) {
+  for (double side : {1.0, -1.0}) {
+    SimTable sim(quiet_sim_config());
+    const TableConfig& t = sim.table();
+    const RodRole role = RodRole::Midfield;
+    const int mid = static_cast<int>(role);
+    clear_the_field(sim);
+    const double x = rod_x(t, Team::Robot, role), y = figure_y(t, role, 2, 0.0);
+    sim.place_rod(Team::Robot, role, 0, -1.2);
+    sim.place_ball({x + 0.01, y + side * 0.01, t.ball.radius});
+    RodCommands cmd = figures_up();
+    cmd[mid] = RodCommand{};
+    cmd[mid].angle = 1.2;
+    double angle = 0;
+    for (int i = 0; i < 6; ++i) {
+      sim.write(cmd);
+      const BallState b = sim.ball();
+      if (b.velocity.x > 1.0) angle = std::atan2(b.velocity.y, b.velocity.x);
+    }
+    EXPECT_GT(side * angle, 10.0 * std::numbers::pi / 180) << "side " << side;
+    EXPECT_LT(side * angle, 45.0 * std::numbers::pi / 180) << "side " << side;
+  }
 }
 
 TEST(Physics, GoalsAreDetectedAtBothEnds) {
@@ -186,7 +252,7 @@ TEST(Physics, FiguresCollideWithTheBallOnly) {
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     if (name && std::string(name).find("_figure") != std::string::npos) ++figures;
   }
-  EXPECT_EQ(figures, 2 * (1 + 2 + 5 + 3));
+  EXPECT_EQ(figures, 2 * 2 * (1 + 2 + 5 + 3)) << "a foot and a leg per figure";
 }
 
 }  // namespace

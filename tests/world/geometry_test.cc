@@ -163,22 +163,22 @@ TEST(Geometry, BandIsKickableWithinTwoCentimetres) {
 
 TEST(Geometry, BandAheadOfTheKickableBandIsPositiveLock) {
   const TableConfig& t = table();
-  EXPECT_EQ(band_of(t, 0.0201), Band::PositiveLock);
-  EXPECT_EQ(band_of(t, 0.03), Band::PositiveLock);
+  EXPECT_EQ(band_of(t, t.bands.kickable + 1e-4), Band::PositiveLock);
+  EXPECT_EQ(band_of(t, 0.5 * (t.bands.kickable + t.bands.lock_outer)), Band::PositiveLock);
   EXPECT_EQ(band_of(t, t.bands.lock_outer), Band::PositiveLock);
 }
 
 TEST(Geometry, BandBehindTheKickableBandIsNegativeLock) {
   const TableConfig& t = table();
-  EXPECT_EQ(band_of(t, -0.0201), Band::NegativeLock);
-  EXPECT_EQ(band_of(t, -0.03), Band::NegativeLock);
+  EXPECT_EQ(band_of(t, -t.bands.kickable - 1e-4), Band::NegativeLock);
+  EXPECT_EQ(band_of(t, -0.5 * (t.bands.kickable + t.bands.lock_outer)), Band::NegativeLock);
   EXPECT_EQ(band_of(t, -t.bands.lock_outer), Band::NegativeLock);
 }
 
 TEST(Geometry, BandBeyondTheLockBandsIsNone) {
   const TableConfig& t = table();
-  EXPECT_EQ(band_of(t, 0.0451), Band::None);
-  EXPECT_EQ(band_of(t, -0.0451), Band::None);
+  EXPECT_EQ(band_of(t, t.bands.lock_outer + 1e-4), Band::None);
+  EXPECT_EQ(band_of(t, -t.bands.lock_outer - 1e-4), Band::None);
   EXPECT_EQ(band_of(t, 0.3), Band::None);
   EXPECT_EQ(band_of(t, -0.3), Band::None);
 }

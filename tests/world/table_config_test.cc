@@ -94,8 +94,9 @@ TEST(TableConfig, ShippedRodTravelMatchesSpec) {
 
 TEST(TableConfig, ShippedBandsRegionsAndSpeedClassesMatchSpec) {
   TableConfig t = TableConfig::load(config_path("table.json"));
-  EXPECT_NEAR(t.bands.kickable, 0.02, kTol);
-  EXPECT_NEAR(t.bands.lock_outer, 0.045, kTol);
+  // calibrated to the 72-12-84 figure: a pin holds 40-56 mm from the axis
+  EXPECT_NEAR(t.bands.kickable, 0.035, kTol);
+  EXPECT_NEAR(t.bands.lock_outer, 0.055, kTol);
   EXPECT_NEAR(t.regions.width, 0.136, kTol);
   EXPECT_NEAR(t.speed_classes.still, 0.03, kTol);
   EXPECT_NEAR(t.speed_classes.slow, 0.3, kTol);
@@ -106,17 +107,37 @@ TEST(TableConfig, ShippedBallAndPhysics) {
   TableConfig t = TableConfig::load(config_path("table.json"));
   EXPECT_NEAR(t.ball.radius, 0.0175, kTol);
   EXPECT_NEAR(t.ball.mass, 0.0287, kTol);
-  EXPECT_NEAR(t.ball.friction[0], 0.2, kTol);
-  EXPECT_NEAR(t.ball.solref[1], 0.32, kTol);
+  EXPECT_NEAR(t.contacts.ball_figure.friction[0], 0.3, kTol);
+  EXPECT_NEAR(t.contacts.ball_field.solref[1], 1.0, kTol);
+  EXPECT_EQ(t.contacts.ball_field.condim, 6);
   EXPECT_NEAR(t.surface.rgba[3], 0.35, kTol);
   EXPECT_NEAR(t.physics.timestep, 0.002, kTol);
   EXPECT_NEAR(t.physics.gravity, 9.81, kTol);
   EXPECT_EQ(t.cameras.offscreen_width, 1280);
 }
 
-TEST(TableConfig, LegLengthIsAxisHeightLessFootClearance) {
+// the table standard 72-12-84: axis 84 mm above the field, 72 mm to the
+// end of the foot, a 12 mm gap under it
+TEST(TableConfig, FiguresFollowTheTableStandard72_12_84) {
   TableConfig t = TableConfig::load(config_path("table.json"));
-  EXPECT_NEAR(t.leg_length(), 0.0855 - 0.002, kTol);
+  EXPECT_NEAR(t.rod.axis_height, 0.084, kTol);
+  EXPECT_NEAR(t.leg_length(), 0.072, kTol);
+  EXPECT_NEAR(t.figure.foot_clearance, 0.012, kTol);
+}
+
+TEST(TableConfig, UnknownScheduleNamesFileAndKey) {
+  EditedTable e;
+  e.json_doc()["physics"]["schedule"] = "sometimes";
+  std::string msg = e.load_error();
+  EXPECT_CONTAINS(msg, e.file().string());
+  EXPECT_CONTAINS(msg, key_of("physics.schedule"));
+}
+
+TEST(TableConfig, MinTimestepMustHalveTheTimestep) {
+  EditedTable e;
+  e.json_doc()["physics"]["min_timestep"] = 0.0003;
+  std::string msg = e.load_error();
+  EXPECT_CONTAINS(msg, key_of("physics.min_timestep"));
 }
 
 TEST(TableConfig, RodRoleNamesAreTheJsonKeys) {
@@ -212,10 +233,10 @@ TEST(TableConfig, TravelBeyondHalfTheFieldIsOutOfRange) {
 
 TEST(TableConfig, FrictionWithTwoElementsNamesFileAndKey) {
   EditedTable e;
-  e.json_doc()["walls"]["friction"] = json::array({0.2, 0.01});
+  e.json_doc()["contacts"]["ball_wall"]["friction"] = json::array({0.2, 0.01});
   std::string msg = e.load_error();
   EXPECT_CONTAINS(msg, e.file().string());
-  EXPECT_CONTAINS(msg, key_of("walls.friction"));
+  EXPECT_CONTAINS(msg, key_of("contacts.ball_wall.friction"));
 }
 
 TEST(TableConfig, SpacingNotExceedingTheBallDiameterIsRejected) {

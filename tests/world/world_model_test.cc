@@ -81,7 +81,7 @@ TEST_F(WorldModelTest, AStillBallStaysInTheStillSpeedClass) {
 }
 
 TEST_F(WorldModelTest, ASlowBallInARobotBandIsControlledByThatRod) {
-  const double x = rod_x(table_, Team::Robot, RodRole::Defender) + 0.03;
+  const double x = rod_x(table_, Team::Robot, RodRole::Defender) + 0.5 * (table_.bands.kickable + table_.bands.lock_outer);
   for (int k = 0; k < 30; ++k) see({x, 0.1 - 0.002 * k});  // 0.1 m/s along the rod
   const Situation& s = world_.situation();
   EXPECT_EQ(s.controller, Controller::Robot);
@@ -94,8 +94,8 @@ TEST_F(WorldModelTest, ASlowBallInARobotBandIsControlledByThatRod) {
 TEST_F(WorldModelTest, AStillBallUnderATiltedFigureIsLocked) {
   const RodRole d = RodRole::Defender;
   const double fy = figure_y(table_, d, 1, 0.0);
-  rods_[static_cast<int>(d)].angle = 0.8;  // tilted forwards, onto the ball ahead
-  const double x = rod_x(table_, Team::Robot, d) + 0.032;
+  rods_[static_cast<int>(d)].angle = 0.84;  // tilted forwards, its toe on the ball ahead
+  const double x = rod_x(table_, Team::Robot, d) + 0.047;
   for (int k = 0; k < 40; ++k) see({x, fy});
   EXPECT_TRUE(world_.situation().locked);
   EXPECT_EQ(world_.situation().band, Band::PositiveLock);

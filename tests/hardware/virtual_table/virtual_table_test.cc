@@ -84,7 +84,8 @@ TEST(VirtualTable, FeedbackAtCycleKIsTheRodAtTheSyncOfCycleKMinus1) {
 
 // the sim's drive model accelerates at most at the table's limit, the
 // master's per-cycle profile asks up to twice that in a step: the rod trails
-// by up to ~v·T/2 while speeding up, and ends on the last setpoint
+// by up to ~v·T/2 while speeding up (and the servo tracks its reference at
+// the middle of each physics step), and ends on the last setpoint
 TEST(VirtualTable, TheRodFollowsCspSetpointsWithinMillimetresAndEndsOnTheLastWithoutOvershoot) {
   TableRig rig;
   rig.boot_and_enable();
@@ -101,7 +102,7 @@ TEST(VirtualTable, TheRodFollowsCspSetpointsWithinMillimetresAndEndsOnTheLastWit
     furthest = std::max(furthest, rig.table.sim().rods(Team::Robot)[r].slide);
   }
   EXPECT_NEAR(rig.table.sim().rods(Team::Robot)[r].slide, 0.08, 1e-3);
-  EXPECT_LT(worst, 0.004);  // the rod follows the csp interpolation within a few mm
+  EXPECT_LT(worst, 0.005);  // the rod follows the csp interpolation within a few mm
   EXPECT_LT(furthest, 0.08 + 5e-4);
 }
 

@@ -1,0 +1,67 @@
+// StepSchedule: how finely SimTable steps the next slot of a control cycle.
+//
+// A figure's toe swings at up to 7–8 m/s. Stepped at 2 ms, its contact with
+// the ball is found up to 16 mm late, in the follow-through, and pushes the
+// ball from below; about 0.5 ms (0.25 ms above 8 m/s) is needed. Paying for
+// that everywhere would cost 4–8× the physics, so each slot (the model's
+// coarse timestep) is split only when a contact can happen in it:
+//
+//   for each figure: a conservative bound on the distance between the ball
+//   and the figure (its leg and foot lie within width/2 of the segment from
+//   top_offset to the foot centre), against what the two can close in one
+//   slot: the ball's speed plus the fastest point of the figure, its rod's
+//   slide and turn speeds raised by the largest acceleration the drive's
+//   force/torque limit allows in a slot; the same for the ball and the walls
+//   and field. Where a contact is possible, the slot is halved until no step
+//   lets the two close more than max_approach, down to min_timestep.
+//
+// Exact where it matters: when no contact is possible, a coarse step
+// integrates the ball and the rods as a fine one would, up to integration
+// error of free motion. Contacts already in touch (a pinned ball) are
+// stepped by their relative speed, which is small. The schedule is a pure
+// function of the state, so save()/restore() stays bit for bit.
+#pragma once
+
+#include <array>
+
+#include "kicker/env/world/table_config.h"
+
+namespace kicker {
+
+// one rod axis as the schedule sees it (world frame: slide along the team's
+// +y, angle positive towards the team's forward)
+struct AxisKinematics {
+  double slide = 0, slide_velocity = 0;
+  double angle = 0, angle_velocity = 0;
+  double force_limit = 0, torque_limit = 0;  // what the drive may apply now
+};
+
+class StepSchedule {
+ public:
+  explicit StepSchedule(const TableConfig& table);
+
+  // the number of equal steps the next slot (table.physics.timestep) takes:
+  // a power of two, 1 when no contact can happen in the slot; axes are
+  // robot rods 0–3 then opponent rods 0–3 (RodRole order)
+  int steps(const std::array<double, 3>& ball_position, const std::array<double, 3>& ball_velocity,
+            const std::array<AxisKinematics, 2 * kRodsPerTeam>& axes) const;
+
+  int max_steps() const { return max_steps_; }
+
+ private:
+  // steps needed for a gap closing at up to `speed` within the slot
+  int steps_for(double gap, double speed) const;
+
+  const TableConfig& table_;
+  double slot_ = 0;
+  int max_steps_ = 1;
+  struct Rod {
+    double x = 0, mirror = 1;           // axis x (world), +1 robot / −1 opponent
+    double inv_mass = 0, inv_inertia = 0;  // slide mass and hinge inertia, armature included
+    double gravity_accel = 0;           // largest angular acceleration gravity gives the figures
+    RodRole role = RodRole::Goalkeeper;
+  };
+  std::array<Rod, 2 * kRodsPerTeam> rods_{};
+};
+
+}  // namespace kicker
