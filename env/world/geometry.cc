@@ -40,6 +40,14 @@ int figure_for(const TableConfig& t, RodRole role, double y, int preferred) {
   return best;
 }
 
+std::array<double, 2> figures_y_reach(const TableConfig& t, RodRole role, double margin) {
+  const RodTypeConfig& r = t.rod_type(role);
+  double lo = figure_y(t, role, 0, -r.travel);
+  double hi = figure_y(t, role, r.figures - 1, r.travel);
+  double wall = 0.5 * t.field.width - t.ball.radius;
+  return {std::max(lo, -wall) + margin, std::min(hi, wall) - margin};
+}
+
 double rod_reach(const TableConfig& t) {
   double drop = t.rod.axis_height - t.ball.radius;  // axis above the ball centre
   double l = t.leg_length();

@@ -4,6 +4,7 @@
 // position, speed classes, and the robot/opponent mirror.
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "kicker/env/world/table_config.h"
@@ -27,6 +28,11 @@ double figure_y(const TableConfig& t, RodRole role, int figure, double slide);
 int figure_for(const TableConfig& t, RodRole role, double y, int preferred = -1);
 // the slide value that puts figure i at y, clamped to the rod's travel
 double slide_for(const TableConfig& t, RodRole role, int figure, double y);
+
+// the y interval {lo, hi} of the ball's centre that the rod's figures cover
+// over their travel, inside the side walls, narrowed by `margin` at both
+// ends (the team's own frame)
+std::array<double, 2> figures_y_reach(const TableConfig& t, RodRole role, double margin = 0.0);
 
 // the largest |ball x − rod x| at which a figure can still touch the ball:
 // a foot swung to the height of the ball's centre, plus half the foot and
