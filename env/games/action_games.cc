@@ -32,11 +32,7 @@ Region region_from_name(const JsonConfig::Node& n, const char* key) {
 
 // the y range the rod's figures cover, inside the walls
 std::array<double, 2> reach_of(const TableConfig& t, RodRole rod, double margin) {
-  const RodTypeConfig& r = t.rod_type(rod);
-  double lo = kicker::figure_y(t, rod, 0, -r.travel);
-  double hi = kicker::figure_y(t, rod, r.figures - 1, r.travel);
-  double wall = 0.5 * t.field.width - t.ball.radius;
-  return {std::max(lo, -wall) + margin, std::min(hi, wall) - margin};
+  return figures_y_reach(t, rod, margin);
 }
 
 // the y interval of a region for a rod, narrowed by margin and the reach
@@ -338,6 +334,11 @@ void play_kick(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
     kick = std::make_unique<Kick>(rod, g.actions(), sp, want);
   }
   ++r.trials;
+  AimedKicks* aimed = nullptr;
+  if (r.options.kind != GameKind::KickImmediately) {
+    aimed = want == KickDirection::Left ? &r.kick_left : &r.kick_right;
+    ++aimed->kicks;
+  }
   const double x_rod = rod_x(t, Team::Robot, rod);
   std::string outcome = "missed";
   for (int k = 0; k < cycles_of(g, c.kick_seconds); ++k) {
@@ -353,10 +354,16 @@ void play_kick(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
       speed_sum += v;
       bool ok = r.options.kind == GameKind::KickImmediately ? true : got == want;
       r.successes += ok;
+      if (aimed) {
+        if (got == want) ++aimed->intended;
+        else if (got == KickDirection::Forward) ++aimed->forward;
+        else ++aimed->wrong_side;
+      }
       break;
     }
     if (g.sim().goal() != GoalEvent::None || g.sim().ball_out_of_play()) break;
   }
+  if (aimed && outcome == "missed") ++aimed->missed;
   add_outcome(r, outcome);
 }
 
@@ -454,6 +461,11 @@ GameResult play_game(GameTable& table, const GameConfig& config, const GameOptio
   return r;
 }
 
+nlohmann::json AimedKicks::to_json() const {
+  return {{"kicks", kicks}, {"intended", intended}, {"forward", forward}, {"wrong_side", wrong_side},
+          {"missed", missed}};
+}
+
 nlohmann::json GameResult::to_json() const {
   nlohmann::json j;
   j["game"] = game_name(options.kind);
@@ -482,6 +494,8 @@ nlohmann::json GameResult::to_json() const {
                             {"stay_short", c.stay_short}, {"stay_mid", c.stay_mid},
                             {"stay_long", c.stay_long}});
   }
+  if (options.kind == GameKind::KickSlow || options.kind == GameKind::KickFast)
+    j["aimed"] = {{"left", kick_left.to_json()}, {"right", kick_right.to_json()}};
   if (mean_kick_speed > 0) j["mean_kick_speed"] = mean_kick_speed;
   return j;
 }

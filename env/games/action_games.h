@@ -11,7 +11,8 @@
 //   passlongback     the same with PassLongBack, from near the wall (Fig. 7.4)
 //   touch            ball set still in the control range → Touch while still, LockSlow while moving (Table 7.1)
 //   kickimmediately  pass → SoftBlock → KickFastForward as soon as kick-able
-//   kickslow         LockFast → KickSlowRight/Left (ball left/right of the middle)
+//   kickslow         LockFast → KickSlowRight/Left (ball left/right of the middle);
+//                    outcomes also by the side aimed at (kick_left, kick_right)
 //   kickfast         the same with KickFastRight/Left
 //
 // Diagnostics: with the environment variable KICKER_GAME_TRACE set, the pass
@@ -88,6 +89,16 @@ struct SpeedClassCount {
   int trials = 0, successes = 0;
 };
 
+// kickslow, kickfast: where the kicks aimed to one side went (games 7, 8)
+struct AimedKicks {
+  int kicks = 0;       // trials that aimed to this side
+  int intended = 0;    // left the rod towards the intended side
+  int forward = 0;     // straight forward (|direction| ≤ kick_forward_deg)
+  int wrong_side = 0;  // towards the other side
+  int missed = 0;      // not kicked (no forward ball at kick_speed_min within kick_seconds)
+  nlohmann::json to_json() const;
+};
+
 struct GameResult {
   GameOptions options;
   int trials = 0;        // trials played (pass/kick games: those that started with a lock)
@@ -103,6 +114,7 @@ struct GameResult {
   // kick-able band without a press (touched again, not counted as a trial)
   int touch_success = 0, touch_failure = 0, lockslow_success = 0, lockslow_failure = 0;
   int lockslow_no_chance = 0;
+  AimedKicks kick_left, kick_right;  // kickslow, kickfast: KickLeft (+y) and KickRight (−y)
   double mean_kick_speed = 0;  // kick games: mean speed of kicked balls (m/s)
   double sim_seconds = 0;
 

@@ -69,6 +69,30 @@ TEST(ActionGames, AFastKickIsFasterThanASlowOne) {
   EXPECT_GT(fast.mean_kick_speed, 1.5 * slow.mean_kick_speed);
 }
 
+// every aimed kick is counted once, by the side it aimed at: in the
+// intended direction, forward, to the wrong side, or missed; the intended
+// ones are the game's successes, and the named outcomes still add up
+TEST(ActionGames, AimedKicksAreCountedBySideAimedAt) {
+  for (GameKind kind : {GameKind::KickSlow, GameKind::KickFast}) {
+    GameResult r = play(kind, 8, 6);
+    ASSERT_GT(r.trials, 0) << game_name(kind);
+    EXPECT_EQ(r.kick_left.kicks + r.kick_right.kicks, r.trials) << game_name(kind);
+    for (const AimedKicks* a : {&r.kick_left, &r.kick_right})
+      EXPECT_EQ(a->intended + a->forward + a->wrong_side + a->missed, a->kicks) << game_name(kind);
+    EXPECT_EQ(r.kick_left.intended + r.kick_right.intended, r.successes) << game_name(kind);
+    int missed = 0, forward = 0;
+    for (auto& [name, n] : r.outcomes) {
+      if (name == "missed") missed = n;
+      if (name == "kicked forward") forward = n;
+    }
+    EXPECT_EQ(r.kick_left.missed + r.kick_right.missed, missed) << game_name(kind);
+    EXPECT_EQ(r.kick_left.forward + r.kick_right.forward, forward) << game_name(kind);
+    const nlohmann::json j = r.to_json();
+    EXPECT_EQ(j["aimed"]["left"]["kicks"], r.kick_left.kicks);
+    EXPECT_EQ(j["aimed"]["right"]["wrong_side"], r.kick_right.wrong_side);
+  }
+}
+
 TEST(ActionGames, PassMapsCountEveryStayOfAReachedCell) {
   GameResult r = play(GameKind::PassParallel, 6, 3);
   ASSERT_GT(r.trials, 0);
