@@ -53,7 +53,7 @@ int cmd_play(int argc, char** argv) {
   std::string video_path = args.has("video") ? args.str("video") : "";
   if (!video_path.empty()) {
     video = std::make_unique<TopVideo>(env.sim(), video_path);
-    env.set_frame_callback([&](const SimTable& sim) {
+    env.set_cycle_observer([&](const SimTable& sim) {
       if (video) video->cycle(sim);
     });
   }

@@ -1,12 +1,14 @@
 #include "kicker/env/gym/mdp_env.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
 #include "kicker/env/opponents/registry.h"
+#include "kicker/env/world/geometry.h"
 #include "kicker/env/world/json_config.h"
 
 namespace kicker {
@@ -33,12 +35,39 @@ MdpEnvConfig MdpEnvConfig::load(const std::filesystem::path& file) {
   c.own_goal_reward = r.number("own_goal", -1e3, 1e3);
   c.step_reward = r.number("step", -1e3, 1e3);
   JsonConfig::Node s = n.at("serve");
+  std::string mode = s.string("mode");
+  std::optional<ServeMode> m = serve_mode_from_name(mode);
+  if (!m) s.fail("mode", "'" + mode + "' is not throw_in or pass_to_attacker");
+  c.serve.mode = *m;
   auto x = s.numbers<2>("x_range", -0.6, 0.6);
   auto y = s.numbers<2>("y_range", -0.34, 0.34);
   auto v = s.numbers<2>("speed_range", 0.0, 10.0);
-  c.serve = {x[0], x[1], y[0], y[1], v[0], v[1], s.number("at_rod_fraction", 0.0, 1.0)};
+  c.serve.x_lo = x[0];
+  c.serve.x_hi = x[1];
+  c.serve.y_lo = y[0];
+  c.serve.y_hi = y[1];
+  c.serve.speed_lo = v[0];
+  c.serve.speed_hi = v[1];
+  c.serve.at_rod_fraction = s.number("at_rod_fraction", 0.0, 1.0);
+  JsonConfig::Node p = s.at("pass_to_attacker");
+  c.serve.pass_release_gap = p.number("release_gap", 0.0, 0.1);
+  c.serve.pass_y_margin = p.number("y_margin", 0.0, 0.1);
+  auto pv = p.numbers<2>("speed_range", 0.01, 10.0);
+  if (pv[0] > pv[1]) p.fail("speed_range", "needs lo <= hi");
+  c.serve.pass_speed_lo = pv[0];
+  c.serve.pass_speed_hi = pv[1];
   doc.finish();
   return c;
+}
+
+const char* serve_mode_name(ServeMode m) {
+  return m == ServeMode::ThrowIn ? "throw_in" : "pass_to_attacker";
+}
+
+std::optional<ServeMode> serve_mode_from_name(const std::string& name) {
+  for (ServeMode m : {ServeMode::ThrowIn, ServeMode::PassToAttacker})
+    if (name == serve_mode_name(m)) return m;
+  return std::nullopt;
 }
 
 OpponentFactory default_opponent_factory() {
@@ -85,16 +114,27 @@ void serve_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& si
     sim.place_ball({x, y, t.ball.radius});
     return;
   }
+  const double r = t.ball.radius;
+  if (s.mode == ServeMode::PassToAttacker) {
+    // from just in front of the opponent attacker, out of its figures'
+    // reach, rolling along +x to the robot's attacker, inside the reach of
+    // its figures
+    std::array<double, 2> reach = figures_y_reach(t, RodRole::Attacker, s.pass_y_margin);
+    double x = rod_x(t, Team::Opponent, RodRole::Attacker) + rod_reach(t) + s.pass_release_gap;
+    double y = reach[0] + (reach[1] - reach[0]) * u(rng);
+    double v = s.pass_speed_lo + (s.pass_speed_hi - s.pass_speed_lo) * u(rng);
+    sim.place_ball({x, y, r}, {v, 0, 0}, {0, v / r, 0});
+    return;
+  }
   double x = s.x_lo + (s.x_hi - s.x_lo) * u(rng);
   double y = s.y_lo + (s.y_hi - s.y_lo) * u(rng);
   double v = s.speed_lo + (s.speed_hi - s.speed_lo) * u(rng);
   double a = 2 * M_PI * u(rng);
-  const double r = t.ball.radius;
   double vx = v * std::cos(a), vy = v * std::sin(a);
   sim.place_ball({x, y, r}, {vx, vy, 0}, {-vy / r, vx / r, 0});
 }
 
-// the ball thrown in near the centre line (serve_ball)
+// the ball into play (serve_ball)
 void MdpEnv::serve() {
   serve_ball(config_.serve, rng_, sim_);
   last_progress_ = sim_.time();
@@ -108,7 +148,7 @@ bool MdpEnv::goal_confirmed() {
   while (sim_.goal() == GoalEvent::None && !sim_.ball_out_of_play() &&
          sim_.time() - t0 < config_.goal_confirm_seconds) {
     sim_.write(commands_);
-    if (on_frame_) on_frame_(sim_);
+    if (on_cycle_) on_cycle_(sim_);
   }
   return sim_.goal() == want;
 }
@@ -165,7 +205,7 @@ void MdpEnv::play(MdpStepResult& r) {
       continue;
     }
     sim_.write(commands_);
-    if (on_frame_) on_frame_(sim_);
+    if (on_cycle_) on_cycle_(sim_);
     if (sim_.time() >= config_.episode_seconds) {
       r.truncated = true;
       break;

@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -42,6 +43,11 @@
 #include "kicker/env/world/opponent_policy.h"
 
 namespace kicker {
+
+// how MdpEnv puts the ball into play (configs/mdp_env.json "serve.mode")
+enum class ServeMode { ThrowIn, PassToAttacker };
+const char* serve_mode_name(ServeMode m);  // "throw_in", "pass_to_attacker"
+std::optional<ServeMode> serve_mode_from_name(const std::string& name);
 
 struct MdpEnvConfig {
   SimConfig sim;
@@ -58,11 +64,25 @@ struct MdpEnvConfig {
   double goal_confirm_seconds = 1;
   double step_reward = -0.001, goal_reward = 1.0, own_goal_reward = -1.0;
   struct Serve {
-    double x_lo, x_hi, y_lo, y_hi, speed_lo, speed_hi;  // m, m/s; direction uniform
-    // exploring starts: this fraction of serves sets the ball at rest in
-    // the control range of a random robot rod, anywhere its figures reach
+    // throw_in: the ball thrown in near the centre line, direction uniform;
+    // pass_to_attacker (thesis Table 7.3's setting): the ball passed from
+    // the opponent attacker to the robot's attacker
+    ServeMode mode = ServeMode::ThrowIn;
+    double x_lo = -0.02, x_hi = 0.02, y_lo = -0.25, y_hi = 0.25;  // throw-in: where (m)
+    double speed_lo = 0.2, speed_hi = 1.0;                        // throw-in: how fast (m/s)
+    // exploring starts (either mode): this fraction of serves sets the
+    // ball at rest in the control range of a random robot rod, anywhere its
+    // figures reach
     double at_rod_fraction = 0;
-  } serve{-0.02, 0.02, -0.25, 0.25, 0.2, 1.0, 0.0};
+    // pass_to_attacker: released rolling (no slip) just in front of the
+    // opponent attacker (towards the robot's attacker, +x), pass_release_gap
+    // beyond the reach of its figures (rod_reach: a figure still turning up
+    // at the start of an episode cannot strike it), straight along x at a y
+    // uniform in the robot attacker's reach narrowed by pass_y_margin, at a
+    // speed uniform in [pass_speed_lo, pass_speed_hi]
+    double pass_release_gap = 0.005, pass_y_margin = 0.03;  // m
+    double pass_speed_lo = 0.5, pass_speed_hi = 1.0;          // m/s
+  } serve;
 
   static MdpEnvConfig load(const std::filesystem::path& file);
 };
@@ -90,7 +110,8 @@ using OpponentFactory =
     std::function<std::shared_ptr<OpponentPolicy>(const MdpEnvConfig& config)>;
 OpponentFactory default_opponent_factory();
 
-// the serve of `s` on `sim`: the ball thrown in near the centre line, or
+// the serve of `s` on `sim`: the ball thrown in near the centre line or
+// passed from the opponent attacker to the robot's attacker (s.mode), or
 // (at_rod_fraction of the serves) laid at rest in a robot rod's control
 // range; every random number is drawn from `rng`. MdpEnv serves with it, and
 // so does the virtual table's referee.
@@ -116,8 +137,11 @@ class MdpEnv {
   SimTable& sim() { return sim_; }
   const Player& player() const { return *player_; }
   OpponentPolicy& opponent() { return *opponent_; }
-  // a frame callback for videos: called after every simulated cycle
-  void set_frame_callback(std::function<void(const SimTable&)> f) { on_frame_ = std::move(f); }
+  // an observer of the table (videos, measurements of the true ball):
+  // called after every 20 ms control cycle, also those played while a
+  // perceived goal waits for confirmation; it only looks, so the episode is
+  // the same with or without it. Unset (the default) it costs one branch.
+  void set_cycle_observer(std::function<void(const SimTable&)> f) { on_cycle_ = std::move(f); }
 
  private:
   void serve();
@@ -134,7 +158,7 @@ class MdpEnv {
   std::mt19937_64 rng_;
   double last_progress_ = 0;
   int overruled_ = 0;  // goals overruled since reset
-  std::function<void(const SimTable&)> on_frame_;
+  std::function<void(const SimTable&)> on_cycle_;
   bool trace_ = false;  // KICKER_PLAYER_TRACE: serves to stderr
 };
 

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "../world/world_test_util.h"
+
 #include "kicker/env/mdp/selector.h"
+#include "kicker/env/world/geometry.h"
 
 namespace kicker {
 namespace {
@@ -244,6 +247,89 @@ TEST(MdpEnv, AVectorEnvGivesTheSameResultsOnOneOrTwoThreads) {
     return seen;
   };
   EXPECT_EQ(run(1), run(2));
+}
+
+// the cycle observer sees every 20 ms cycle once, in order (also those of a
+// goal waiting for confirmation), and the episode is the same without it
+TEST(MdpEnv, TheCycleObserverSeesEveryCycleAndDoesNotChangeTheEpisode) {
+  MdpEnv watched(config("blocked")), plain(config("blocked"));
+  std::vector<std::int64_t> cycles;
+  watched.set_cycle_observer([&](const SimTable& sim) { cycles.push_back(sim.cycle()); });
+  const Played with = play(watched, 11, 25), without = play(plain, 11, 25);
+  EXPECT_TRUE(with == without);
+  ASSERT_FALSE(cycles.empty());
+  EXPECT_EQ(cycles.front(), 1);
+  // each call sees the next cycle, or the first of a new episode
+  for (std::size_t i = 1; i < cycles.size(); ++i)
+    ASSERT_TRUE(cycles[i] == cycles[i - 1] + 1 || cycles[i] == 1) << "call " << i << ": cycle " << cycles[i]
+                                                                   << " after " << cycles[i - 1];
+  EXPECT_EQ(cycles.back(), watched.sim().cycle());
+}
+
+TEST(MdpEnv, TheDefaultServeIsTheThrowIn) {
+  EXPECT_EQ(config().serve.mode, ServeMode::ThrowIn);
+  EXPECT_EQ(serve_mode_from_name("pass_to_attacker"), ServeMode::PassToAttacker);
+  EXPECT_FALSE(serve_mode_from_name("penalty").has_value());
+}
+
+// Table 7.3's setting: the ball leaves just in front of the opponent
+// attacker (out of its figures' reach), rolling without slip straight along +x at a configured speed, at
+// a y inside the reach of the robot attacker's figures, and rolls on to it
+TEST(MdpEnv, PassToAttackerServeRollsTheBallFromTheOpponentAttackerToTheRobotsAttacker) {
+  MdpEnvConfig c = config("clear");
+  c.serve.mode = ServeMode::PassToAttacker;
+  const MdpEnvConfig::Serve& s = c.serve;
+  const TableConfig& t = c.sim.table;
+  const double x_from = rod_x(t, Team::Opponent, RodRole::Attacker);
+  const double x_to = rod_x(t, Team::Robot, RodRole::Attacker);
+  const std::array<double, 2> reach = figures_y_reach(t, RodRole::Attacker);
+  SimTable sim(c.sim);
+  sim.set_opponent(default_opponent_factory()(c));
+  std::mt19937_64 rng(3);
+  for (std::uint64_t k = 0; k < 8; ++k) {
+    sim.reset(k);
+    // the robot's figures turned up out of the ball's way
+    RodCommands up{};
+    for (int r = 0; r < kRodsPerTeam; ++r) {
+      sim.place_rod(Team::Robot, static_cast<RodRole>(r), 0.0, c.actions.angles.up);
+      up[r].angle = c.actions.angles.up;
+    }
+    serve_ball(s, rng, sim);
+    const BallState b = sim.ball();
+    // in front of the opponent attacker, just out of its figures' reach
+    EXPECT_NEAR(b.position.x, x_from + rod_reach(t) + s.pass_release_gap, 1e-9);
+    EXPECT_GT(b.position.x - x_from, rod_reach(t));
+    EXPECT_LT(b.position.x - x_from, rod_reach(t) + 0.02);
+    EXPECT_NEAR(b.position.z, t.ball.radius, 1e-9);
+    EXPECT_GE(b.position.y, reach[0] + s.pass_y_margin - 1e-9);
+    EXPECT_LE(b.position.y, reach[1] - s.pass_y_margin + 1e-9);
+    EXPECT_GE(b.velocity.x, s.pass_speed_lo - 1e-9);
+    EXPECT_LE(b.velocity.x, s.pass_speed_hi + 1e-9);
+    EXPECT_EQ(b.velocity.y, 0.0);
+    EXPECT_NEAR(b.angular_velocity.y * t.ball.radius, b.velocity.x, 1e-9);  // no slip
+    // it arrives at the attacker's axis, still inside the figures' reach
+    bool arrived = false;
+    for (int i = 0; i < 100 && !arrived; ++i) {
+      sim.write(up);
+      arrived = sim.ball().position.x >= x_to;
+    }
+    EXPECT_TRUE(arrived) << "serve " << k << " stopped at x = " << sim.ball().position.x;
+    EXPECT_GT(sim.ball().position.y, reach[0]);
+    EXPECT_LT(sim.ball().position.y, reach[1]);
+  }
+}
+
+TEST(MdpEnv, AnUnknownServeModeIsAConfigErrorNamingFileAndKey) {
+  test::ScratchDir dir;
+  for (const auto& f : std::filesystem::directory_iterator(test::source_dir() / "configs"))
+    std::filesystem::copy(f.path(), dir / f.path().filename(), std::filesystem::copy_options::recursive);
+  nlohmann::json j = test::read_json(dir / "mdp_env.json");
+  j["serve"]["mode"] = "penalty";
+  test::write_json(dir / "mdp_env.json", j);
+  const std::string msg = test::config_error_of([&] { MdpEnvConfig::load(dir / "mdp_env.json"); });
+  EXPECT_CONTAINS(msg, "mdp_env.json");
+  EXPECT_CONTAINS(msg, test::key_of("serve.mode"));
+  EXPECT_CONTAINS(msg, "penalty");
 }
 
 }  // namespace
