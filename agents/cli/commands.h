@@ -9,6 +9,7 @@ int cmd_sim(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 int cmd_mdp(int argc, char** argv);
 int cmd_game(int argc, char** argv);
+int cmd_fidelity(int argc, char** argv);
 int cmd_play(int argc, char** argv);
 int cmd_train(int argc, char** argv);
 int cmd_eval(int argc, char** argv);

@@ -33,6 +33,7 @@ constexpr Subcommand kCommands[] = {
     {"virtual-table", kicker::cli::cmd_virtual_table, "the hardware runner through the simulated table (rendered camera, emulated drives)"},
     {"drives-emulator", kicker::cli::cmd_drives_emulator, "the eight CiA 402 drives emulated over UDP, for kicker run --can udp"},
     {"game", kicker::cli::cmd_game, "play an action game of thesis 6.2.2 and count its outcomes"},
+    {"fidelity", kicker::cli::cmd_fidelity, "how closely the simulated table plays like the real one: targets met or missed"},
     {"mdp", kicker::cli::cmd_mdp, "describe the MDP: states, actions, modules, transition counts"},
 };
 
