@@ -61,6 +61,7 @@ int cmd_fidelity(int argc, char** argv) {
                 {"combined-table", "T", "Table 7.3's Combined-Dribble table (default: one learning from scratch)", ""},
                 {"single-table", "T", "Table 7.3's Single-Dribble table (default: one learning from scratch)", ""},
                 {"threads", "K", "threads (results do not depend on them)", "2"},
+                {"schedule", "S", "physics steps: adaptive|fine|coarse (default: the table config's)", ""},
                 {"json", "", "print everything as JSON", ""},
                 {"plot", "FILE.png", "draw measured against target per row", ""},
                 {"config", "FILE", "MdpEnv config (table, world model, actions, Player)", "configs/mdp_env.json"},
@@ -96,6 +97,14 @@ int cmd_fidelity(int argc, char** argv) {
                     GameConfig::load(data_path(args.str("games"))),
                     AdpConfig::load(data_path(args.str("adp"))),
                     FidelityConfig::load(data_path(args.str("fidelity")))};
+  // the adaptive schedule is held to fine steps everywhere by running both
+  if (const std::string sc = args.optional_str("schedule"); !sc.empty()) {
+    TableConfig::Schedule& schedule = in.env.sim.table.physics.schedule;
+    if (sc == "adaptive") schedule = TableConfig::Schedule::Adaptive;
+    else if (sc == "fine") schedule = TableConfig::Schedule::Fine;
+    else if (sc == "coarse") schedule = TableConfig::Schedule::Coarse;
+    else throw UsageError("kicker fidelity: --schedule must be adaptive, fine or coarse");
+  }
 
   PartProgress bar;
   FidelityReport report = run_fidelity(in, o, [&](FidelityPart p, double done, double total) { bar(p, done, total); });

@@ -1,6 +1,24 @@
 #include "kicker/env/actions/action_config.h"
 
+#include <fstream>
+#include <string>
+
 namespace kicker {
+
+namespace {
+// ActionParams as the doubles it is made of
+constexpr std::size_t kParams = sizeof(ActionParams) / sizeof(double);
+static_assert(sizeof(ActionParams) % sizeof(double) == 0, "ActionParams holds doubles only");
+double* params(ActionParams& p) { return reinterpret_cast<double*>(&p); }
+const double* params(const ActionParams& p) { return reinterpret_cast<const double*>(&p); }
+}  // namespace
+
+ActionConfig ActionConfig::for_rod(RodRole rod) const {
+  ActionConfig c;
+  static_cast<ActionParams&>(c) = *this;
+  for (const auto& [i, v] : rod_keys_[static_cast<std::size_t>(rod)]) params(c)[i] = v;
+  return c;
+}
 
 ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   ActionConfig c;
@@ -77,6 +95,46 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
 ActionConfig ActionConfig::load(const std::filesystem::path& file) {
   JsonConfig doc = JsonConfig::load(file);
   ActionConfig c = read(doc.root());
+  if (doc.root().has("rods")) {
+    // each rod's parameters: the shared sections with the rod's keys set,
+    // read (and range-checked) as a whole
+    std::ifstream in(file);
+    nlohmann::json raw = nlohmann::json::parse(in);
+    nlohmann::json shared = raw;
+    shared.erase("rods");
+    JsonConfig::Node rods = doc.root().at("rods");
+    for (auto it = raw["rods"].begin(); it != raw["rods"].end(); ++it) {
+      bool known = false;
+      for (int r = 0; r < kRodsPerTeam; ++r) known |= it.key() == rod_role_name(static_cast<RodRole>(r));
+      if (!known && it.key().rfind('_', 0) != 0)
+        rods.fail(it.key(), "not a rod: goalkeeper, defender, midfield or attacker");
+    }
+    for (int r = 0; r < kRodsPerTeam; ++r) {
+      const std::string name = rod_role_name(static_cast<RodRole>(r));
+      nlohmann::json merged = shared;
+      if (rods.has(name)) {
+        JsonConfig::Node rod = rods.at(name);
+        const nlohmann::json& patch = raw["rods"][name];
+        if (!patch.is_object()) rods.fail(name, "expected an object of sections");
+        for (auto sec = patch.begin(); sec != patch.end(); ++sec) {
+          if (sec.key().rfind('_', 0) == 0) continue;
+          if (!shared.contains(sec.key())) rod.fail(sec.key(), "not a section of this file");
+          JsonConfig::Node section = rod.at(sec.key());
+          if (!sec->is_object()) rod.fail(sec.key(), "expected an object of keys");
+          for (auto k = sec->begin(); k != sec->end(); ++k) {
+            if (!shared[sec.key()].contains(k.key())) section.fail(k.key(), "not a key of this section");
+            section.number(k.key(), -1e9, 1e9);  // a number; its range is checked below
+            merged[sec.key()][k.key()] = *k;
+          }
+        }
+      }
+      JsonConfig one = JsonConfig::parse(merged.dump(), file.string() + " (rods." + name + ")");
+      const ActionConfig mine = read(one.root());
+      // the rod's keys: the doubles its parameters differ in
+      for (std::size_t i = 0; i < kParams; ++i)
+        if (params(mine)[i] != params(c)[i]) c.rod_keys_[static_cast<std::size_t>(r)].emplace_back(i, params(mine)[i]);
+    }
+  }
   doc.finish();
   return c;
 }

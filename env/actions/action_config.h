@@ -4,13 +4,19 @@
 // simulated table and kept in one file.
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include "kicker/env/world/json_config.h"
+#include "kicker/env/world/table_config.h"
 
 namespace kicker {
 
-struct ActionConfig {
+// every parameter, in sections of doubles only (ActionConfig patches them
+// per rod as an array of doubles)
+struct ActionParams {
   // moving and turning without touching the ball (LockSlow, Touch, kicks)
   struct Motion {
     double aside = 0.06;      // move a figure this far from the ball's y before turning (m)
@@ -80,9 +86,22 @@ struct ActionConfig {
     double turn = 0.3;        // kick-able band: turn the leg this much while pushing (rad)
     double turn_speed = 1.0;  // ... at this speed (rad/s)
   } touch;
+};
+
+struct ActionConfig : ActionParams {
+  // the parameters one rod plays: these, with the keys the file's "rods"
+  // object sets for that rod ({"midfield": {"lock": {"torque": 0.6}}}).
+  // Actions keep this copy, so a change made to the shared values before an
+  // action is built (a scripted opponent's kick speeds) reaches every rod,
+  // and the rod's own keys still win.
+  ActionConfig for_rod(RodRole rod) const;
 
   static ActionConfig load(const std::filesystem::path& file);
   static ActionConfig read(const JsonConfig::Node& node);
+
+ private:
+  // per rod: (index of a double in ActionParams, value) set by "rods"
+  std::array<std::vector<std::pair<std::size_t, double>>, kRodsPerTeam> rod_keys_{};
 };
 
 }  // namespace kicker

@@ -11,12 +11,12 @@ namespace kicker {
 // figures hanging down, rod centred; done once there
 class DefaultAction final : public AtomicAction {
  public:
-  DefaultAction(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config) {}
+  DefaultAction(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config.for_rod(rod)) {}
   const char* name() const override { return "DefaultAction"; }
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
  private:
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
 };
 
 // BlockBall: a hanging figure in the ball's way, at the y where the ball
@@ -25,12 +25,12 @@ class DefaultAction final : public AtomicAction {
 class Block final : public AtomicAction {
  public:
   Block(RodRole rod, const ActionConfig& config, bool soft = false)
-      : AtomicAction(rod), config_(config), soft_(soft) {}
+      : AtomicAction(rod), config_(config.for_rod(rod)), soft_(soft) {}
   const char* name() const override { return soft_ ? "SoftBlock" : "Block"; }
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
  private:
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   bool soft_;
 };
 
@@ -38,25 +38,25 @@ class Block final : public AtomicAction {
 class BlockAtPos final : public AtomicAction {
  public:
   BlockAtPos(RodRole rod, const ActionConfig& config, double y)
-      : AtomicAction(rod), config_(config), y_(y) {}
+      : AtomicAction(rod), config_(config.for_rod(rod)), y_(y) {}
   const char* name() const override { return "BlockAtPos"; }
   void set_position(double y) { y_ = y; }
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
  private:
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   double y_;
 };
 
 // ClearBall: figures turned up so the ball passes under the rod
 class Clear final : public AtomicAction {
  public:
-  Clear(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config) {}
+  Clear(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config.for_rod(rod)) {}
   const char* name() const override { return "Clear"; }
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
  private:
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
 };
 
 // ClearAtPos: figures hanging, the rod slid so that y lies midway between
@@ -65,13 +65,13 @@ class Clear final : public AtomicAction {
 class ClearAtPos final : public AtomicAction {
  public:
   ClearAtPos(RodRole rod, const ActionConfig& config, double y)
-      : AtomicAction(rod), config_(config), y_(y) {}
+      : AtomicAction(rod), config_(config.for_rod(rod)), y_(y) {}
   const char* name() const override { return "ClearAtPos"; }
   void set_position(double y) { y_ = y; }
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
  private:
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   double y_;
 };
 

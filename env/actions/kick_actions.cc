@@ -17,7 +17,7 @@ const char* kick_name(KickSpeed s, KickDirection d) {
 }  // namespace
 
 Kick::Kick(RodRole rod, const ActionConfig& config, KickSpeed speed, KickDirection direction)
-    : AtomicAction(rod), config_(config), speed_(speed), direction_(direction),
+    : AtomicAction(rod), config_(config.for_rod(rod)), speed_(speed), direction_(direction),
       name_(kick_name(speed, direction)), block_(rod, config) {}
 
 void Kick::reset() {

@@ -28,7 +28,7 @@ class Kick final : public AtomicAction {
 
  private:
   enum class Phase { Ready, Swing };
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   KickSpeed speed_;
   KickDirection direction_;
   const char* name_;

@@ -19,21 +19,21 @@ RodCommand press_command(const WorldModel& world, const ActionConfig& config, Ro
 
 class LockFast final : public AtomicAction {
  public:
-  LockFast(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config) {}
+  LockFast(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config.for_rod(rod)) {}
   const char* name() const override { return "LockFast"; }
   void reset() override;
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
 
  private:
   enum class Phase { Approach, Press };
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   Phase phase_ = Phase::Approach;
   double side_ = 1;
 };
 
 class LockSlow final : public AtomicAction {
  public:
-  LockSlow(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config) {}
+  LockSlow(RodRole rod, const ActionConfig& config) : AtomicAction(rod), config_(config.for_rod(rod)) {}
   const char* name() const override { return "LockSlow"; }
   void reset() override;
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
@@ -42,7 +42,7 @@ class LockSlow final : public AtomicAction {
 
  private:
   enum class Phase { Prepare, Follow, Press };
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   Phase phase_ = Phase::Prepare;
   double side_ = 1;
   SafeTurn turn_;

@@ -17,7 +17,7 @@ double sign_of(PassDirection d) { return d == PassDirection::Left ? 1.0 : -1.0; 
 }  // namespace
 
 LockedPass::LockedPass(RodRole rod, const ActionConfig& config, Kind kind, PassDirection direction)
-    : AtomicAction(rod), config_(config), kind_(kind), direction_(direction),
+    : AtomicAction(rod), config_(config.for_rod(rod)), kind_(kind), direction_(direction),
       name_(locked_pass_name(kind, direction)) {}
 
 void LockedPass::reset() {
@@ -114,7 +114,7 @@ ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
 }
 
 Touch::Touch(RodRole rod, const ActionConfig& config, PassDirection direction)
-    : AtomicAction(rod), config_(config), direction_(direction),
+    : AtomicAction(rod), config_(config.for_rod(rod)), direction_(direction),
       name_(direction == PassDirection::Left ? "TouchLeft" : "TouchRight") {}
 
 void Touch::reset() {

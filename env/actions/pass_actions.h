@@ -28,7 +28,7 @@ class LockedPass final : public AtomicAction {
 
  private:
   enum class Phase { Start, Move, Escape, Lift };
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   Kind kind_;
   PassDirection direction_;
   const char* name_;
@@ -63,7 +63,7 @@ class Touch final : public AtomicAction {
 
  private:
   enum class Phase { Start, Prepare, Push };
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   PassDirection direction_;
   const char* name_;
   Phase phase_ = Phase::Start;

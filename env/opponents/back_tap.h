@@ -19,7 +19,7 @@ class BackTap final : public AtomicAction {
   // speed (rad/s) and torque (N m) are read at every tap (a caller may
   // change them between taps)
   BackTap(RodRole rod, const ActionConfig& config, const double& speed, const double& torque)
-      : AtomicAction(rod), config_(config), speed_(speed), torque_(torque) {}
+      : AtomicAction(rod), config_(config.for_rod(rod)), speed_(speed), torque_(torque) {}
   const char* name() const override { return "BackTap"; }
   void reset() override;
   ActionStatus tick(const WorldModel& world, RodCommands& commands) override;
@@ -28,7 +28,7 @@ class BackTap final : public AtomicAction {
 
  private:
   enum class Phase { Ready, Swing };
-  const ActionConfig& config_;
+  const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   const double& speed_;
   const double& torque_;
   Phase phase_ = Phase::Ready;

@@ -77,7 +77,54 @@ SimTable::SimTable(const SimConfig& config)
         throw ConfigError(file + ": actuators of '" + name + "' need a positive gain");
     }
   }
+  index_pairs(file);
   reset(0);
+}
+
+void SimTable::index_pairs(const std::string& file) {
+  static_assert(mjNREF == 2 && mjNIMP == 5);
+  std::array<int, 2 * kRodsPerTeam> rod_body{};
+  for (Team team : {Team::Robot, Team::Opponent})
+    for (int i = 0; i < kRodsPerTeam; ++i) {
+      const std::string name = std::string(team_name(team)) + "_" + rod_role_name(static_cast<RodRole>(i));
+      rod_body[axis_index(team, static_cast<RodRole>(i))] = require_id(m_, mjOBJ_BODY, name, file);
+    }
+  for (int p = 0; p < m_->npair; ++p) {
+    Pair q{m_->pair_dim[p], m_->pair_geom1[p], m_->pair_geom2[p], m_->pair_signature[p], {}, {}, {},
+           m_->pair_margin[p], m_->pair_gap[p]};
+    std::copy_n(m_->pair_friction + 5 * p, 5, q.friction.begin());
+    std::copy_n(m_->pair_solref + mjNREF * p, mjNREF, q.solref.begin());
+    std::copy_n(m_->pair_solimp + mjNIMP * p, mjNIMP, q.solimp.begin());
+    int rod = -1;
+    for (int k = 0; k < 2 * kRodsPerTeam; ++k)
+      if (m_->geom_bodyid[q.geom1] == rod_body[k] || m_->geom_bodyid[q.geom2] == rod_body[k]) rod = k;
+    (rod < 0 ? static_pairs_ : rod_pairs_[rod]).push_back(q);
+  }
+  rods_in_use_ = ~StepSchedule::kAllRods;  // forces the first use_pairs to write
+  use_pairs(StepSchedule::kAllRods);
+}
+
+void SimTable::use_pairs(std::uint32_t rods) {
+  if (rods == rods_in_use_) return;
+  int n = 0;
+  auto put = [&](const Pair& q) {
+    m_->pair_dim[n] = q.dim;
+    m_->pair_geom1[n] = q.geom1;
+    m_->pair_geom2[n] = q.geom2;
+    m_->pair_signature[n] = q.signature;
+    std::copy(q.friction.begin(), q.friction.end(), m_->pair_friction + 5 * n);
+    std::copy(q.solref.begin(), q.solref.end(), m_->pair_solref + mjNREF * n);
+    std::copy(q.solimp.begin(), q.solimp.end(), m_->pair_solimp + mjNIMP * n);
+    m_->pair_margin[n] = q.margin;
+    m_->pair_gap[n] = q.gap;
+    ++n;
+  };
+  for (const Pair& q : static_pairs_) put(q);
+  for (int k = 0; k < 2 * kRodsPerTeam; ++k)
+    if (rods & (1u << k))
+      for (const Pair& q : rod_pairs_[k]) put(q);
+  m_->npair = n;
+  rods_in_use_ = rods;
 }
 
 SimTable::~SimTable() {
@@ -192,12 +239,15 @@ void SimTable::write(const RodCommands& commands) {
   const mjtNum* bp = d_->qpos + ball_qpos_;
   const mjtNum* bv = d_->qvel + ball_dof_;
   for (int i = 0; i < substeps_; ++i) {
-    const int n = schedule_.steps({bp[0], bp[1], bp[2]}, {bv[0], bv[1], bv[2]}, axis_kinematics());
+    const StepSchedule::Slot plan = schedule_.plan({bp[0], bp[1], bp[2]}, {bv[0], bv[1], bv[2]}, axis_kinematics());
+    const int n = plan.steps;
+    use_pairs(plan.rods);
     for (int j = 0; j < n; ++j) step(slot / n);
     ++step_counts_.slots;
     step_counts_.refined_slots += n > 1;
     step_counts_.steps += n;
   }
+  use_pairs(StepSchedule::kAllRods);  // between cycles the model is whole
   ++s_.cycle;
   capture_frame();
 }

@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "kicker/env/sim/motor_model.h"
@@ -122,6 +123,10 @@ class SimTable final : public Body {
     return static_cast<int>(team) * kRodsPerTeam + static_cast<int>(role);
   }
   void step(double dt);  // drives, then one mj_step of dt
+  // the ball's contact pairs MuJoCo tests: the table's own (field, walls,
+  // goals) and those of the rods in `rods` (bit k: axis k's rod)
+  void use_pairs(std::uint32_t rods);
+  void index_pairs(const std::string& file);
   std::array<AxisKinematics, 2 * kRodsPerTeam> axis_kinematics() const;
   void capture_frame();
   void check_goal();
@@ -137,6 +142,18 @@ class SimTable final : public Body {
   std::array<double, 2 * kRodsPerTeam> slide_kp_{}, slide_kv_{}, hinge_kp_{}, hinge_kv_{};
   std::shared_ptr<OpponentPolicy> opponent_;
   StepSchedule schedule_;
+  // every contact pair as the model has them, the table's own first, then
+  // by rod; m_'s pair arrays hold the ones in use (rods_in_use_)
+  struct Pair {
+    int dim, geom1, geom2, signature;
+    std::array<double, 5> friction;
+    std::array<double, 2> solref;
+    std::array<double, 5> solimp;
+    double margin, gap;
+  };
+  std::vector<Pair> static_pairs_;
+  std::array<std::vector<Pair>, 2 * kRodsPerTeam> rod_pairs_{};
+  std::uint32_t rods_in_use_ = 0;
   StepCounts step_counts_;
   SimState s_;  // the changing part outside MuJoCo (s_.mj unused here)
 };

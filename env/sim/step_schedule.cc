@@ -33,21 +33,22 @@ StepSchedule::StepSchedule(const TableConfig& t) : table_(t), slot_(t.physics.ti
 
 int StepSchedule::steps_for(double gap, double speed) const {
   const TableConfig::Physics& p = table_.physics;
-  if (gap > speed * slot_ + p.margin) return 1;
+  if (gap > speed * slot_ + p.margin) return 0;
   int n = 1;
   while (n < max_steps_ && speed * slot_ / n > p.max_approach) n *= 2;
   return n;
 }
 
-int StepSchedule::steps(const std::array<double, 3>& b, const std::array<double, 3>& v,
-                        const std::array<AxisKinematics, 2 * kRodsPerTeam>& axes) const {
+StepSchedule::Slot StepSchedule::plan(const std::array<double, 3>& b, const std::array<double, 3>& v,
+                                      const std::array<AxisKinematics, 2 * kRodsPerTeam>& axes) const {
   const TableConfig& t = table_;
-  if (t.physics.schedule == TableConfig::Schedule::Coarse) return 1;
-  if (t.physics.schedule == TableConfig::Schedule::Fine) return max_steps_;
+  if (t.physics.schedule == TableConfig::Schedule::Coarse) return {1, kAllRods};
+  if (t.physics.schedule == TableConfig::Schedule::Fine) return {max_steps_, kAllRods};
+  Slot slot;
   const double r = t.ball.radius;
   const double g = t.physics.gravity;
   const double ball_speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + g * slot_;
-  int n = 1;
+  int& n = slot.steps;
 
   // walls, goals and field: only the ball moves
   {
@@ -85,11 +86,12 @@ int StepSchedule::steps(const std::array<double, 3>& b, const std::array<double,
     for (int f = 0; f < rt.figures; ++f) {
       const double dy = b[1] - rod.mirror * figure_y(t, rod.role, f, a.slide);
       const double gap = std::sqrt(dy * dy + e2) - r - rho;
-      n = std::max(n, steps_for(gap, speed));
-      if (n == max_steps_) return n;
+      const int m = steps_for(gap, speed);
+      if (m > 0) slot.rods |= 1u << k;
+      n = std::max(n, m);
     }
   }
-  return n;
+  return slot;
 }
 
 }  // namespace kicker

@@ -15,6 +15,10 @@
 //   and field. Where a contact is possible, the slot is halved until no step
 //   lets the two close more than max_approach, down to min_timestep.
 //
+// The same bound tells which rods' figures can touch the ball in the slot at
+// all: SimTable tests only those rods' contact pairs (with a 22-figure
+// table, most slots need one or two rods' pairs of the eight).
+//
 // Exact where it matters: when no contact is possible, a coarse step
 // integrates the ball and the rods as a fine one would, up to integration
 // error of free motion. Contacts already in touch (a pinned ball) are
@@ -23,6 +27,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "kicker/env/world/table_config.h"
 
@@ -40,16 +45,27 @@ class StepSchedule {
  public:
   explicit StepSchedule(const TableConfig& table);
 
-  // the number of equal steps the next slot (table.physics.timestep) takes:
-  // a power of two, 1 when no contact can happen in the slot; axes are
-  // robot rods 0–3 then opponent rods 0–3 (RodRole order)
-  int steps(const std::array<double, 3>& ball_position, const std::array<double, 3>& ball_velocity,
+  struct Slot {
+    int steps = 1;           // equal steps the slot takes: a power of two
+    std::uint32_t rods = 0;  // bit k: rod k's figures can touch the ball in the slot
+  };
+  // how to step the next slot (table.physics.timestep); axes are robot rods
+  // 0–3 then opponent rods 0–3 (RodRole order). The fine and coarse
+  // schedules step every slot alike and test every rod.
+  Slot plan(const std::array<double, 3>& ball_position, const std::array<double, 3>& ball_velocity,
             const std::array<AxisKinematics, 2 * kRodsPerTeam>& axes) const;
+  // plan(...).steps
+  int steps(const std::array<double, 3>& ball_position, const std::array<double, 3>& ball_velocity,
+            const std::array<AxisKinematics, 2 * kRodsPerTeam>& axes) const {
+    return plan(ball_position, ball_velocity, axes).steps;
+  }
+  static constexpr std::uint32_t kAllRods = (1u << (2 * kRodsPerTeam)) - 1;
 
   int max_steps() const { return max_steps_; }
 
  private:
-  // steps needed for a gap closing at up to `speed` within the slot
+  // steps needed for a gap closing at up to `speed` within the slot (0:
+  // the gap cannot close in the slot)
   int steps_for(double gap, double speed) const;
 
   const TableConfig& table_;

@@ -2,6 +2,9 @@
 // the "move aside, turn, move back" manoeuvre, and the promise that no
 // action ever commands beyond the rod's travel or drive limits.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <functional>
+#include <filesystem>
 
 #include "../world/world_test_util.h"
 
@@ -179,6 +182,60 @@ TEST(ActionConfigTest, AnOutOfRangeValueIsNamed) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("motion.aside"), std::string::npos) << e.what();
   }
+}
+
+// per-rod parameters: "rods" overrides keys of the shared sections for one
+// rod; the other rods play the shared values
+std::filesystem::path write_actions(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+  std::ifstream in(config_path("actions.json"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  edit(j);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  std::ofstream(file) << j.dump(2);
+  return file;
+}
+
+TEST(ActionConfigTest, ARodsOverrideChangesThatRodOnly) {
+  const auto file = write_actions("kicker_actions_rods.json", [](nlohmann::json& j) {
+    j["rods"] = {{"attacker", {{"kick", {{"side_offset", 0.02}}}}}};
+  });
+  const ActionConfig c = ActionConfig::load(file);
+  EXPECT_DOUBLE_EQ(c.for_rod(RodRole::Attacker).kick.side_offset, 0.02);
+  EXPECT_DOUBLE_EQ(c.for_rod(RodRole::Defender).kick.side_offset, c.kick.side_offset);
+  EXPECT_DOUBLE_EQ(c.for_rod(RodRole::Attacker).kick.fast_speed, c.kick.fast_speed);
+  std::filesystem::remove(file);
+}
+
+TEST(ActionConfigTest, ARodsOverrideOfAnUnknownKeyOrRodIsNamed) {
+  const auto typo = write_actions("kicker_actions_typo.json", [](nlohmann::json& j) {
+    j["rods"] = {{"midfield", {{"kick", {{"side_ofset", 0.02}}}}}};
+  });
+  try {
+    ActionConfig::load(typo);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("rods.midfield.kick.side_ofset"), std::string::npos) << e.what();
+  }
+  const auto rod = write_actions("kicker_actions_rod.json", [](nlohmann::json& j) {
+    j["rods"] = {{"striker", {{"kick", {{"side_offset", 0.02}}}}}};
+  });
+  try {
+    ActionConfig::load(rod);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("rods.striker"), std::string::npos) << e.what();
+  }
+  const auto range = write_actions("kicker_actions_range.json", [](nlohmann::json& j) {
+    j["rods"] = {{"midfield", {{"kick", {{"side_offset", 0.5}}}}}};
+  });
+  try {
+    ActionConfig::load(range);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("rods.midfield"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("kick.side_offset"), std::string::npos) << e.what();
+  }
+  for (const auto& f : {typo, rod, range}) std::filesystem::remove(f);
 }
 
 }  // namespace
