@@ -206,36 +206,33 @@ TEST(ActionConfigTest, ARodsOverrideChangesThatRodOnly) {
   std::filesystem::remove(file);
 }
 
+// the message ActionConfig::load gives for a file `edit` made
+std::string load_error(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+  const auto file = write_actions(name, edit);
+  std::string what;
+  try {
+    ActionConfig::load(file);
+  } catch (const ConfigError& e) {
+    what = e.what();
+  }
+  std::filesystem::remove(file);
+  return what;
+}
+
 TEST(ActionConfigTest, ARodsOverrideOfAnUnknownKeyOrRodIsNamed) {
-  const auto typo = write_actions("kicker_actions_typo.json", [](nlohmann::json& j) {
+  const std::string typo = load_error("kicker_actions_typo.json", [](nlohmann::json& j) {
     j["rods"] = {{"midfield", {{"kick", {{"side_ofset", 0.02}}}}}};
   });
-  try {
-    ActionConfig::load(typo);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("rods.midfield.kick.side_ofset"), std::string::npos) << e.what();
-  }
-  const auto rod = write_actions("kicker_actions_rod.json", [](nlohmann::json& j) {
+  EXPECT_NE(typo.find("rods.midfield.kick.side_ofset"), std::string::npos) << typo;
+  const std::string rod = load_error("kicker_actions_rod.json", [](nlohmann::json& j) {
     j["rods"] = {{"striker", {{"kick", {{"side_offset", 0.02}}}}}};
   });
-  try {
-    ActionConfig::load(rod);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("rods.striker"), std::string::npos) << e.what();
-  }
-  const auto range = write_actions("kicker_actions_range.json", [](nlohmann::json& j) {
+  EXPECT_NE(rod.find("rods.striker"), std::string::npos) << rod;
+  const std::string range = load_error("kicker_actions_range.json", [](nlohmann::json& j) {
     j["rods"] = {{"midfield", {{"kick", {{"side_offset", 0.5}}}}}};
   });
-  try {
-    ActionConfig::load(range);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("rods.midfield"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("kick.side_offset"), std::string::npos) << e.what();
-  }
-  for (const auto& f : {typo, rod, range}) std::filesystem::remove(f);
+  EXPECT_NE(range.find("rods.midfield"), std::string::npos) << range;
+  EXPECT_NE(range.find("kick.side_offset"), std::string::npos) << range;
 }
 
 }  // namespace
