@@ -143,9 +143,7 @@ void play_lockfast(GameTable& g, const GameConfig& c, GameResult& r, std::mt1993
 void play_pass(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng) {
   const RodRole rod = r.options.rod;
   const TableConfig& t = g.table();
-  Region start = r.options.kind == GameKind::PassParallel    ? c.parallel_start
-                 : r.options.kind == GameKind::PassShortBack ? c.shortback_start
-                                                             : c.longback_start;
+  Region start = c.start(r.options.kind, rod);
   if (rod == RodRole::Goalkeeper) start = std::clamp(start, Region::Right0, Region::Left0);
   if (!start_locked(g, c, rod, rng, region_span(t, rod, start, c.y_margin))) {
     ++r.not_started;
@@ -411,8 +409,29 @@ GameConfig GameConfig::load(const std::filesystem::path& file) {
   c.parallel_start = region_from_name(s, "passparallel");
   c.shortback_start = region_from_name(s, "passshortback");
   c.longback_start = region_from_name(s, "passlongback");
+  if (s.has("rods")) {
+    JsonConfig::Node rods = s.at("rods");
+    for (int i = 0; i < kRodsPerTeam; ++i) {
+      const char* name = rod_role_name(static_cast<RodRole>(i));
+      if (!rods.has(name)) continue;
+      JsonConfig::Node r = rods.at(name);
+      RodStarts& rs = c.rod_starts[static_cast<std::size_t>(i)];
+      if (r.has("passparallel")) rs.parallel = region_from_name(r, "passparallel");
+      if (r.has("passshortback")) rs.shortback = region_from_name(r, "passshortback");
+      if (r.has("passlongback")) rs.longback = region_from_name(r, "passlongback");
+    }
+  }
   doc.finish();
   return c;
+}
+
+Region GameConfig::start(GameKind kind, RodRole rod) const {
+  const RodStarts& r = rod_starts[static_cast<std::size_t>(rod)];
+  switch (kind) {
+    case GameKind::PassParallel: return r.parallel.value_or(parallel_start);
+    case GameKind::PassShortBack: return r.shortback.value_or(shortback_start);
+    default: return r.longback.value_or(longback_start);
+  }
 }
 
 GameResult play_game(GameTable& table, const GameConfig& config, const GameOptions& options,

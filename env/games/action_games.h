@@ -65,6 +65,15 @@ struct GameConfig {
   // where the pass games start (Fig. 7.2–7.4) and which way they pass
   Region parallel_start = Region::Left0, shortback_start = Region::Left0,
          longback_start = Region::Left1;
+  // a rod whose figures cannot make the pass from there starts elsewhere
+  // ("starts.rods": the attacker's figure holding a ball in Left0 has 30 mm
+  // of travel left towards the middle)
+  struct RodStarts {
+    std::optional<Region> parallel, shortback, longback;
+  };
+  std::array<RodStarts, kRodsPerTeam> rod_starts{};
+  // where game `kind` starts on `rod`
+  Region start(GameKind kind, RodRole rod) const;
 
   static GameConfig load(const std::filesystem::path& file);
 };

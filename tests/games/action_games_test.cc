@@ -31,6 +31,15 @@ GameResult play(GameKind kind, int trials, std::uint64_t seed) {
   return play_game(table, GameConfig::load(config_path("games.json")), o);
 }
 
+// the attacker's figure holding a ball in Left0 has 30 mm of travel left
+// towards the middle: its PassParallel starts in Left1
+TEST(ActionGames, ARodWhoseFiguresCannotPassFromTheSharedStartStartsElsewhere) {
+  const GameConfig c = GameConfig::load(config_path("games.json"));
+  EXPECT_EQ(c.start(GameKind::PassParallel, RodRole::Defender), Region::Left0);
+  EXPECT_EQ(c.start(GameKind::PassParallel, RodRole::Attacker), Region::Left1);
+  EXPECT_EQ(c.start(GameKind::PassShortBack, RodRole::Attacker), c.shortback_start);
+}
+
 TEST(ActionGames, GameNamesRoundTrip) {
   for (int i = 0; i < kGameKinds; ++i)
     EXPECT_EQ(game_from_name(game_name(static_cast<GameKind>(i))), static_cast<GameKind>(i));
