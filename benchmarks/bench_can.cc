@@ -1,5 +1,5 @@
 // bench_can: what the CAN side of the robot costs per 20 ms cycle, and how
-// much of the bus it uses (issue 6).
+// much of the bus it uses.
 //
 //   BM_MasterCycle          DriveMaster::cycle() for 8 operational axes (feedback,
 //                           csp interpolation, 8 RPDOs + SYNC), no drives listening

@@ -1,4 +1,4 @@
-// bench_runner_latency: the hardware runner's latency (issue 6 §6) — from
+// bench_runner_latency: the hardware runner's latency — from
 // "a camera frame is available" to "this cycle's CAN frames (eight RPDOs
 // and the SYNC) are sent", one full Runner::cycle() on the steady clock;
 // target p99 ≤ 2 ms on this machine.

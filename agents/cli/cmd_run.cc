@@ -1,4 +1,4 @@
-// kicker run: the hardware runner on the real table (issue 6 §4): the
+// kicker run: the hardware runner on the real table: the
 // camera (V4L2) and the drives (CAN) of configs/hardware.json, the
 // calibration `kicker calibrate` saved, and a pretrained table (or a
 // baseline). Ctrl-C or SIGTERM stops the rods and saves a learning table.

@@ -1,5 +1,5 @@
 // kicker virtual-table: the hardware runner, unchanged, playing through the
-// virtual table (issue 6 §5): the simulated table renders the under-table
+// virtual table: the simulated table renders the under-table
 // camera and emulates the eight CiA 402 drives on an in-process CAN bus,
 // the scripted opponent (Blocked by default) plays the other side. The
 // runner calibrates the camera from rendered frames as `kicker calibrate`

@@ -1,4 +1,4 @@
-# hardware/runner: the hardware runner (issue 6 §4): HardwareBody, the
+# hardware/runner: the hardware runner: HardwareBody, the
 # SafetySupervisor, the 50 Hz loop and its log. Links the world model, the
 # Player and the agents, never env/sim (DESIGN.md).
 file(GLOB KICKER_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)

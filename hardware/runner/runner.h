@@ -1,4 +1,4 @@
-// Runner: the hardware runner's 50 Hz loop (issue 6 §4), ros2_control's
+// Runner: the hardware runner's 50 Hz loop, ros2_control's
 // read → update → write at a fixed, measured period:
 //   read    HardwareBody::read(): the camera's newest ball, the drives' encoders
 //   update  the Player (env/mdp, the same control program as in the

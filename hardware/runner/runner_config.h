@@ -1,4 +1,4 @@
-// RunnerConfig: the hardware runner (issue 6 §4), the "runner" section of
+// RunnerConfig: the hardware runner, the "runner" section of
 // configs/hardware.json plus the files it names: the table (geometry and
 // motor limits), the world model, the actions, the Player's transient rules
 // and the ADP agent's configuration — the same files the simulator uses, so

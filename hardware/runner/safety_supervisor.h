@@ -1,5 +1,5 @@
-// SafetySupervisor: what stands between the Player and the drives (issue 6
-// §4). Every cycle it takes the Player's four RodCommands (or none, when the
+// SafetySupervisor: what stands between the Player and the drives.
+// Every cycle it takes the Player's four RodCommands (or none, when the
 // Player produced nothing fresh) and what the hardware reports, and decides
 // what the drives are sent:
 //   - every command clamped to the axis's travel, speed, acceleration and

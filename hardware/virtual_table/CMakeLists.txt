@@ -1,5 +1,5 @@
-# hardware/virtual_table: the simulated table as the hardware runner's world
-# (issue 6 §5): eight emulated CiA 402 drives move the simulated rods, the
+# hardware/virtual_table: the simulated table as the hardware runner's world:
+# eight emulated CiA 402 drives move the simulated rods, the
 # under-table camera is rendered, a referee serves and counts goals. The one
 # hardware part that links env/sim.
 file(GLOB KICKER_VIRTUAL_TABLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)

@@ -1,5 +1,5 @@
 // VirtualTable: the simulated table as the robot's world, for the hardware
-// runner (issue 6 §5). It renders the under-table camera (OSMesa, the
+// runner. It renders the under-table camera (OSMesa, the
 // camera.json image size) into a FrameSource and emulates the robot's eight
 // CiA 402 drives (FakeCia402Drive) on a user-space CAN transport; the
 // simulated rods move as the drives command them, the opponent (Blocked by

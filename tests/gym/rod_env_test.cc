@@ -1,4 +1,4 @@
-// RodEnv: the Gymnasium-style contract (issue 2 §4).
+// RodEnv: the Gymnasium-style contract.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The table's physics, each property a test that can fail (issue 2 §6).
+// The table's physics, each property a test that can fail.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 

@@ -1,5 +1,5 @@
 // A table pretrained against Blocked beats an untrained one against
-// Blocked (issue 5) by the thesis's own measures (Table 7.3: simulated
+// Blocked by the thesis's own measures (Table 7.3: simulated
 // time and kicks to score 10): both go on learning over the same 100
 // seeded games, the way the robot would start from them. The pretrained
 // table is assets/tables/blocked_combined_30h.table (kicker train

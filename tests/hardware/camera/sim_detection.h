@@ -1,4 +1,4 @@
-// The detection experiment on the simulated table (SPEC §9, issue 6): the
+// The detection experiment on the simulated table (SPEC §9): the
 // ball is put at random known positions on the field, with the rods at
 // random slides and angles, the under-table camera is rendered (with
 // seeded Gaussian pixel noise), the ball is detected and mapped through the

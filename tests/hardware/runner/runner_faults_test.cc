@@ -1,4 +1,4 @@
-// Fault injection into the running hardware runner (issue 6 §6): each fault
+// Fault injection into the running hardware runner: each fault
 // is injected into a runner that plays (drives enabled, the camera seeing
 // the ball), and its reaction and timing are asserted in control cycles
 // (20 ms). Faults the master sees end in a commanded quick stop within two

@@ -1,4 +1,4 @@
-// The SafetySupervisor's rules, cycle by cycle (issue 6 §4): clamping,
+// The SafetySupervisor's rules, cycle by cycle: clamping,
 // command timeout → hold → quick stop, camera stale / ball lost → safe pose,
 // hard faults → quick stop → disabled, explicit recovery.
 #include "kicker/hardware/runner/safety_supervisor.h"

@@ -1,4 +1,4 @@
-// End to end (issue 6 §5): the pretrained table plays ten simulated
+// End to end: the pretrained table plays ten simulated
 // minutes through the virtual table — rendered frames in, CAN frames out,
 // the hardware runner unchanged — against Blocked, and the same table plays
 // 40 games in MdpEnv. The runner's rates must be those of MdpEnv within the

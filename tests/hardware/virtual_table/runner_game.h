@@ -1,5 +1,5 @@
-// The hardware runner, unchanged, playing through the virtual table (issue
-// 6 §5), and the same table played in MdpEnv, for the end-to-end tests: a
+// The hardware runner, unchanged, playing through the virtual table,
+// and the same table played in MdpEnv, for the end-to-end tests: a
 // pretrained table (its converged policy, no learning) against the Blocked
 // opponent; the runner calibrates the camera from rendered frames, boots
 // the drives over CAN and plays from frames and CAN frames only.

@@ -1,4 +1,4 @@
-// The hardware runner plays through the virtual table (issue 6 §5), in a
+// The hardware runner plays through the virtual table, in a
 // short seeded run: it calibrates the camera from rendered frames, boots
 // the eight drives over CAN, sees the ball, decides and kicks, with no hard
 // safety stop. The goal-rate comparison with MdpEnv is the slow test
