@@ -2,7 +2,7 @@
 // ball leaves the playing surface while MdpEnv plays random legal actions
 // against a scripted opponent, watched every 20 ms control cycle through
 // MdpEnv's cycle observer. A real ball rolls on the field; the simulated
-// one is lifted by kicks (README "Kicks lift the ball"). Heights are of the
+// one must not be lifted by kicks (docs/fidelity.md). Heights are of the
 // ball's centre (m); it rests at its radius.
 #pragma once
 

@@ -17,7 +17,7 @@
 //
 // Diagnostics: with the environment variable KICKER_GAME_TRACE set, the pass
 // games print the true ball, the acting figure and its angle every cycle to
-// stderr (how the passes were examined; see the README's fidelity section).
+// stderr (how the passes were examined; see docs/fidelity.md).
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
-// The chapter 7.1 reproduction at the README's trial counts (label `slow`):
-// the targets of the fidelity table, on the README's seeds and counts.
+// The chapter 7.1 reproduction at the fidelity page's trial counts (label `slow`):
+// the targets of the fidelity table, on its seeds and counts (docs/fidelity.md).
 #include "kicker/env/games/action_games.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The action games on the simulated table, seeded: what they measure is
-// what the README's fidelity table reports. Small trial counts here; the
+// what docs/fidelity.md reports. Small trial counts here; the
 // full runs are in action_games_slow_test.cc (label `slow`).
 #include "kicker/env/games/action_games.h"
 

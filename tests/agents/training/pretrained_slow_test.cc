@@ -4,7 +4,7 @@
 // seeded games, the way the robot would start from them. The pretrained
 // table is assets/tables/blocked_combined_30h.table (kicker train
 // --opponent blocked --sim-hours 30 --envs 8 --seed 1, on the refereed
-// MdpEnv; README "Learning results").
+// MdpEnv; docs/learning.md).
 //
 // Measured at seed 4: pretrained 49:51 goals, 223 s and 64 kicks per 10
 // goals; untrained 46:52, 264 s and 163 kicks. The goal share is not a

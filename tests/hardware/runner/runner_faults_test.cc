@@ -30,7 +30,7 @@ int cycles_to_drives_stopped(RunnerRig& rig, int max_cycles = 100) {
   return rig.cycles_until([&] { return rig.drives_stopped(); }, max_cycles);
 }
 
-// the measured reaction, for the closing note and the README
+// the measured reaction, for docs/hardware.md
 void report(const char* fault, int seen, int stopped) {
   std::printf("[ reaction ] %s: seen after %d cycles, drives stopped %d cycles later\n", fault, seen, stopped);
 }
