@@ -99,11 +99,9 @@ int cmd_fidelity(int argc, char** argv) {
                     FidelityConfig::load(data_path(args.str("fidelity")))};
   // the adaptive schedule is held to fine steps everywhere by running both
   if (const std::string sc = args.optional_str("schedule"); !sc.empty()) {
-    TableConfig::Schedule& schedule = in.env.sim.table.physics.schedule;
-    if (sc == "adaptive") schedule = TableConfig::Schedule::Adaptive;
-    else if (sc == "fine") schedule = TableConfig::Schedule::Fine;
-    else if (sc == "coarse") schedule = TableConfig::Schedule::Coarse;
-    else throw UsageError("kicker fidelity: --schedule must be adaptive, fine or coarse");
+    const std::optional<TableConfig::Schedule> schedule = TableConfig::schedule_from_name(sc);
+    if (!schedule) throw UsageError("kicker fidelity: --schedule must be adaptive, fine or coarse");
+    in.env.sim.table.physics.schedule = *schedule;
   }
 
   PartProgress bar;

@@ -1,6 +1,5 @@
 #include "kicker/env/actions/action_config.h"
 
-#include <fstream>
 #include <string>
 
 namespace kicker {
@@ -98,12 +97,11 @@ ActionConfig ActionConfig::load(const std::filesystem::path& file) {
   if (doc.root().has("rods")) {
     // each rod's parameters: the shared sections with the rod's keys set,
     // read (and range-checked) as a whole
-    std::ifstream in(file);
-    nlohmann::json raw = nlohmann::json::parse(in);
+    const nlohmann::json& raw = doc.json();
     nlohmann::json shared = raw;
     shared.erase("rods");
     JsonConfig::Node rods = doc.root().at("rods");
-    for (auto it = raw["rods"].begin(); it != raw["rods"].end(); ++it) {
+    for (auto it = raw.at("rods").begin(); it != raw.at("rods").end(); ++it) {
       bool known = false;
       for (int r = 0; r < kRodsPerTeam; ++r) known |= it.key() == rod_role_name(static_cast<RodRole>(r));
       if (!known && it.key().rfind('_', 0) != 0)
@@ -114,7 +112,7 @@ ActionConfig ActionConfig::load(const std::filesystem::path& file) {
       nlohmann::json merged = shared;
       if (rods.has(name)) {
         JsonConfig::Node rod = rods.at(name);
-        const nlohmann::json& patch = raw["rods"][name];
+        const nlohmann::json& patch = raw.at("rods").at(name);
         if (!patch.is_object()) rods.fail(name, "expected an object of sections");
         for (auto sec = patch.begin(); sec != patch.end(); ++sec) {
           if (sec.key().rfind('_', 0) == 0) continue;

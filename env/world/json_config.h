@@ -57,6 +57,8 @@ class JsonConfig {
   static JsonConfig parse(const std::string& text, const std::filesystem::path& file);
 
   Node root() const { return Node(this, json_.get(), ""); }
+  // the parsed document as it is (for loaders that merge parts of it)
+  const nlohmann::json& json() const { return *json_; }
   const std::filesystem::path& file() const { return file_; }
   // throws if the document holds keys that no accessor read
   void finish() const;

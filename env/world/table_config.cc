@@ -32,6 +32,13 @@ const char* rod_role_name(RodRole role) {
   return "?";
 }
 
+std::optional<TableConfig::Schedule> TableConfig::schedule_from_name(const std::string& name) {
+  if (name == "adaptive") return Schedule::Adaptive;
+  if (name == "fine") return Schedule::Fine;
+  if (name == "coarse") return Schedule::Coarse;
+  return std::nullopt;
+}
+
 TableConfig TableConfig::load(const std::filesystem::path& file) {
   JsonConfig doc = JsonConfig::load(file);
   JsonConfig::Node root = doc.root();
@@ -120,11 +127,9 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   t.physics.timestep = ph.number("timestep", 1e-5, 0.01);
   t.physics.gravity = ph.number("gravity", 0.0, 100.0);
   t.physics.impratio = ph.number("impratio", 1.0, 1000.0);
-  const std::string schedule = ph.string("schedule");
-  if (schedule == "adaptive") t.physics.schedule = Schedule::Adaptive;
-  else if (schedule == "fine") t.physics.schedule = Schedule::Fine;
-  else if (schedule == "coarse") t.physics.schedule = Schedule::Coarse;
-  else ph.fail("schedule", "must be adaptive, fine or coarse");
+  const std::optional<Schedule> schedule = schedule_from_name(ph.string("schedule"));
+  if (!schedule) ph.fail("schedule", "must be adaptive, fine or coarse");
+  t.physics.schedule = *schedule;
   t.physics.min_timestep = ph.number("min_timestep", 1e-6, t.physics.timestep);
   {
     const double k = std::log2(t.physics.timestep / t.physics.min_timestep);

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 namespace kicker {
 
@@ -83,6 +85,8 @@ struct TableConfig {
   // split into halves until neither closes more than max_approach in one
   // step, down to min_timestep
   enum class Schedule { Adaptive, Fine, Coarse };
+  // "adaptive", "fine", "coarse"; nullopt for anything else
+  static std::optional<Schedule> schedule_from_name(const std::string& name);
   struct Physics {
     double timestep, gravity;
     double impratio;  // friction-to-normal impedance ratio (elliptic cones)
