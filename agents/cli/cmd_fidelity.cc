@@ -56,7 +56,7 @@ int cmd_fidelity(int argc, char** argv) {
                 {"all", "", "action games on all four rods (the default)", ""},
                 {"trials", "N", "trials per action game and rod", "60"},
                 {"seed", "S", "random seed (same seed, same report)", "1"},
-                {"minutes", "M", "ball height: simulated minutes of full play", "20"},
+                {"minutes", "M", "ball height: simulated minutes of full play", "60"},
                 {"goals", "G", "Table 7.3: play until the robot scores G (default: the config's, 10)", ""},
                 {"combined-table", "T", "Table 7.3's Combined-Dribble table (default: one learning from scratch)", ""},
                 {"single-table", "T", "Table 7.3's Single-Dribble table (default: one learning from scratch)", ""},

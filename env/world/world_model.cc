@@ -27,6 +27,7 @@ WorldModelConfig WorldModelConfig::read(const JsonConfig::Node& n) {
   c.lock_angle_min = l.number("angle_min", 0.0, 1.5);
   c.lock_y_tolerance = l.number("y_tolerance", 0.0, 0.05);
   c.goal_margin = n.number("goal_margin", 0.0, 0.1);
+  c.goal_unseen = n.number("goal_unseen", 0.0, c.filter.max_coast);
   c.reach_margin = n.number("reach_margin", 0.0, 0.2);
   return c;
 }
@@ -183,12 +184,17 @@ void WorldModel::classify() {
     situation_ = s;
     return;
   }
-  // goals: the ball behind a goal line, inside the mouth
+  // goals: the ball behind a goal line, inside the mouth; seen there, or
+  // lost from view long enough that it is not a bounce off a post
   const double line = 0.5 * table_.field.length + config_.goal_margin;
-  if (std::abs(ball_.y) <= 0.5 * table_.field.goal_width && std::abs(ball_.x) >= line) {
-    s.goal_for = ball_.x > 0 ? Team::Robot : Team::Opponent;
-    situation_ = s;
-    return;
+  const bool seen = filter_.frames_missed() == 0;
+  if (seen || filter_.unseen_for() >= config_.goal_unseen) {
+    const Vec2 b = seen ? filter_.position() : ball_;
+    if (std::abs(b.y) <= 0.5 * table_.field.goal_width && std::abs(b.x) >= line) {
+      s.goal_for = b.x > 0 ? Team::Robot : Team::Opponent;
+      situation_ = s;
+      return;
+    }
   }
   // control: a controllable ball (still or slow) in a rod's control range
   const bool controllable = speed_ == SpeedClass::Still || speed_ == SpeedClass::Slow;

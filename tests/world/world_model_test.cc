@@ -126,6 +126,45 @@ TEST_F(WorldModelTest, ABallBehindTheOpponentsGoalLineIsAGoalForTheRobot) {
   EXPECT_EQ(*world_.situation().goal_for, Team::Robot);
 }
 
+TEST_F(WorldModelTest, ABallThatVanishesIntoTheMouthIsAGoalOnceItHasBeenLostLongEnough) {
+  // 2 m/s towards the robot's own goal, last seen 2 cm before the line
+  const double x_last = -0.5 * table_.field.length + 0.02;
+  for (int k = 10; k >= 0; --k) see({x_last + 0.04 * k, 0.03}, 0.0);
+  ASSERT_FALSE(world_.situation().goal_for.has_value());
+  Observation o;
+  o.rods = rods_;
+  bool goal = false;
+  double lost_for = 0;
+  for (int k = 0; k < 8 && !goal; ++k) {
+    time_ += 0.02;
+    lost_for += 0.02;
+    o.time = time_;
+    o.ball_time = time_ - 0.02;
+    o.ball.reset();  // behind the line: out of the camera's view
+    world_.update(o);
+    goal = world_.situation().goal_for.has_value();
+  }
+  ASSERT_TRUE(goal);
+  EXPECT_EQ(*world_.situation().goal_for, Team::Opponent);
+  EXPECT_GE(lost_for, world_.config().goal_unseen);
+}
+
+TEST_F(WorldModelTest, ABallBouncingOffAPostIsNoGoal) {
+  // 2 m/s into the opponent's goal mouth beside its post, the ball's edge
+  // over the post: it turns back 15 mm before the line, never out of view,
+  // while its prediction over the camera's latency runs past the line
+  const double y = 0.5 * table_.field.goal_width - 0.009;
+  const double x_turn = 0.5 * table_.field.length - 0.015;
+  for (int k = 12; k >= 0; --k) {
+    see({x_turn - 0.04 * k, y}, 0.0);
+    EXPECT_FALSE(world_.situation().goal_for.has_value()) << "approaching, " << k << " frames before the post";
+  }
+  for (int k = 1; k <= 15; ++k) {
+    see({x_turn - 0.02 * k, y}, 0.0);
+    EXPECT_FALSE(world_.situation().goal_for.has_value()) << k << " frames after the post";
+  }
+}
+
 TEST_F(WorldModelTest, TheActingFigureIsKeptWhileItCanStillReachTheBall) {
   // the defender's two figures both reach the middle of the table
   const RodRole m = RodRole::Defender;
