@@ -48,6 +48,8 @@ SimTable::SimTable(const SimConfig& config)
   if (std::abs(m_->opt.timestep - config_.table.physics.timestep) > 1e-12)
     throw ConfigError(file + ": timestep differs from the table config; regenerate with `kicker mjcf`");
   substeps_ = config_.substeps();
+  if (m_->opt.integrator != mjINT_EULER)
+    throw ConfigError(file + ": SimTable steps with the Euler integrator; regenerate with `kicker mjcf`");
 
   int ball_joint = require_id(m_, mjOBJ_JOINT, "ball", file);
   ball_qpos_ = m_->jnt_qposadr[ball_joint];
@@ -100,14 +102,24 @@ void SimTable::index_pairs(const std::string& file) {
       if (m_->geom_bodyid[q.geom1] == rod_body[k] || m_->geom_bodyid[q.geom2] == rod_body[k]) rod = k;
     (rod < 0 ? static_pairs_ : rod_pairs_[rod]).push_back(q);
   }
-  rods_in_use_ = ~StepSchedule::kAllRods;  // forces the first use_pairs to write
+  // the moving geoms each group of pairs tests (the ball's among the
+  // table's own), each geom once
+  auto add_live = [&](std::vector<int>& out, const std::vector<Pair>& pairs) {
+    for (const Pair& q : pairs)
+      for (int g : {q.geom1, q.geom2})
+        if (m_->geom_bodyid[g] != 0 && std::find(out.begin(), out.end(), g) == out.end() &&
+            std::find(static_live_geoms_.begin(), static_live_geoms_.end(), g) == static_live_geoms_.end())
+          out.push_back(g);
+  };
+  add_live(static_live_geoms_, static_pairs_);
+  for (int k = 0; k < 2 * kRodsPerTeam; ++k) add_live(rod_live_geoms_[k], rod_pairs_[k]);
+  rods_in_use_ = kNoRodsWritten;  // the first use_pairs writes every pair
   use_pairs(StepSchedule::kAllRods);
 }
 
 void SimTable::use_pairs(std::uint32_t rods) {
   if (rods == rods_in_use_) return;
-  int n = 0;
-  auto put = [&](const Pair& q) {
+  auto put = [&](int n, const Pair& q) {
     m_->pair_dim[n] = q.dim;
     m_->pair_geom1[n] = q.geom1;
     m_->pair_geom2[n] = q.geom2;
@@ -117,12 +129,17 @@ void SimTable::use_pairs(std::uint32_t rods) {
     std::copy(q.solimp.begin(), q.solimp.end(), m_->pair_solimp + mjNIMP * n);
     m_->pair_margin[n] = q.margin;
     m_->pair_gap[n] = q.gap;
-    ++n;
   };
-  for (const Pair& q : static_pairs_) put(q);
+  // the table's own pairs come first and stay; only the rods' follow
+  int n = static_cast<int>(static_pairs_.size());
+  if (rods_in_use_ == kNoRodsWritten)
+    for (int p = 0; p < n; ++p) put(p, static_pairs_[static_cast<std::size_t>(p)]);
+  live_geoms_ = static_live_geoms_;
   for (int k = 0; k < 2 * kRodsPerTeam; ++k)
-    if (rods & (1u << k))
-      for (const Pair& q : rod_pairs_[k]) put(q);
+    if (rods & (1u << k)) {
+      for (const Pair& q : rod_pairs_[k]) put(n++, q);
+      live_geoms_.insert(live_geoms_.end(), rod_live_geoms_[k].begin(), rod_live_geoms_[k].end());
+    }
   m_->npair = n;
   rods_in_use_ = rods;
 }
@@ -150,6 +167,7 @@ void SimTable::place_ball(const Vec3& p, const Vec3& v, const Vec3& w) {
   qd[3] = w.x, qd[4] = w.y, qd[5] = w.z;
   s_.goal = GoalEvent::None;
   mj_forward(m_, d_);
+  poses_complete_ = true;
   // the camera has seen the ball there for as long as its latency
   s_.frames.clear();
   for (int i = 0; i <= config_.camera.latency_cycles; ++i) capture_frame();
@@ -170,6 +188,7 @@ void SimTable::place_rod(Team team, RodRole role, double slide, double angle) {
   s_.commands[k].slide = slide;
   s_.commands[k].angle = angle;
   mj_forward(m_, d_);
+  poses_complete_ = true;
 }
 
 double SimTable::time() const { return d_->time; }
@@ -291,8 +310,83 @@ void SimTable::step(double dt) {
                                           d_->qpos[a.hinge_qpos], d_->qvel[a.hinge_dof],
                                           std::min(c.torque_limit, rt.torque_max));
   }
-  mj_step(m_, d_);
+  if (use_mj_step_) {
+    mj_step(m_, d_);
+  } else {
+    mj_step_live();
+  }
   check_goal();
+}
+
+// the sequence below is MuJoCo 2.2.2's (engine_forward.c); another version
+// may order or add stages differently
+static_assert(mjVERSION_HEADER == 222, "check SimTable::mj_step_live against this MuJoCo's mj_step");
+
+void SimTable::mj_step_live() {
+  // MuJoCo 2.2.2's mj_step and mj_fwdPosition, in their order, with
+  // mj_kinematics posing the bodies only (ngeom and nsite 0 for the call)
+  // and mj_camlight left out
+  const bool timed = mjcb_time != nullptr;
+  const mjtNum t0 = timed ? mjcb_time() : 0;
+  mj_checkPos(m_, d_);
+  mj_checkVel(m_, d_);
+  const int ngeom = m_->ngeom, nsite = m_->nsite;
+  m_->ngeom = 0, m_->nsite = 0;
+  mj_kinematics(m_, d_);
+  m_->ngeom = ngeom, m_->nsite = nsite;
+  for (int g : live_geoms_)
+    mj_local2Global(d_, d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, m_->geom_pos + 3 * g, m_->geom_quat + 4 * g,
+                    m_->geom_bodyid[g], m_->geom_sameframe[g]);
+  for (int i : goal_site_)  // check_goal reads them
+    mj_local2Global(d_, d_->site_xpos + 3 * i, d_->site_xmat + 9 * i, m_->site_pos + 3 * i, m_->site_quat + 4 * i,
+                    m_->site_bodyid[i], m_->site_sameframe[i]);
+  poses_complete_ = false;
+  mj_comPos(m_, d_);
+  mj_tendon(m_, d_);
+  const mjtNum t1 = timed ? mjcb_time() : 0;
+  mj_crb(m_, d_);
+  mj_factorM(m_, d_);
+  const mjtNum t2 = timed ? mjcb_time() : 0;
+  mj_collision(m_, d_);
+  const mjtNum t3 = timed ? mjcb_time() : 0;
+  mj_makeConstraint(m_, d_);
+  mj_transmission(m_, d_);
+  const mjtNum t4 = timed ? mjcb_time() : 0;
+  mj_projectConstraint(m_, d_);
+  const mjtNum t5 = timed ? mjcb_time() : 0;
+  mj_sensorPos(m_, d_);
+  if (m_->opt.enableflags & mjENBL_ENERGY) mj_energyPos(m_, d_);
+  mj_forwardSkip(m_, d_, mjSTAGE_POS, 0);  // velocity onwards, as mj_forward
+  mj_checkAcc(m_, d_);
+  if (m_->opt.enableflags & mjENBL_FWDINV) mj_compareFwdInv(m_, d_);
+  mj_Euler(m_, d_);  // the model's integrator (the constructor checks)
+  if (timed) {
+    const mjtNum t6 = mjcb_time();
+    auto add = [&](int timer, mjtNum a, mjtNum b) {
+      d_->timer[timer].duration += b - a;
+      ++d_->timer[timer].number;
+    };
+    add(mjTIMER_POS_KINEMATICS, t0, t1), add(mjTIMER_POS_INERTIA, t1, t2), add(mjTIMER_POS_COLLISION, t2, t3);
+    add(mjTIMER_POS_MAKE, t3, t4), add(mjTIMER_POS_PROJECT, t4, t5), add(mjTIMER_POSITION, t0, t5);
+    add(mjTIMER_STEP, t0, t6);
+  }
+}
+
+void SimTable::complete_poses() {
+  if (poses_complete_) return;
+  for (int g = 0; g < m_->ngeom; ++g)
+    mj_local2Global(d_, d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, m_->geom_pos + 3 * g, m_->geom_quat + 4 * g,
+                    m_->geom_bodyid[g], m_->geom_sameframe[g]);
+  for (int i = 0; i < m_->nsite; ++i)
+    mj_local2Global(d_, d_->site_xpos + 3 * i, d_->site_xmat + 9 * i, m_->site_pos + 3 * i, m_->site_quat + 4 * i,
+                    m_->site_bodyid[i], m_->site_sameframe[i]);
+  mj_camlight(m_, d_);
+  poses_complete_ = true;
+}
+
+mjData* SimTable::data() {
+  complete_poses();
+  return d_;
 }
 
 void SimTable::check_goal() {
@@ -348,6 +442,7 @@ void SimTable::restore(const SimState& st) {
   // copying the whole mjData (not mj_forward after a partial copy) keeps the
   // solver's inputs exactly as they were: the continuation is bit for bit
   mj_copyData(d_, m_, st.mj.get());
+  poses_complete_ = false;  // the saved poses may be a step's partial ones
   s_ = st;
   s_.mj.reset();
 }

@@ -99,6 +99,11 @@ class SimTable final : public Body {
   SimState save() const;
   void restore(const SimState& state);
 
+  // step with MuJoCo's own mj_step, posing every geom, site, camera and
+  // light each step: the reference the shortened position stage is tested
+  // and benchmarked against (default off; the physics is the same bit for bit)
+  void use_mj_step(bool on) { use_mj_step_ = on; }
+
   // one coarse physics step with the current commands (benchmarks)
   void substep();
   // slots per control cycle (each the model's coarse timestep; StepSchedule
@@ -113,7 +118,9 @@ class SimTable final : public Body {
   const SimConfig& config() const { return config_; }
   const TableConfig& table() const { return config_.table; }
   const mjModel_* model() const { return m_; }
-  mjData_* data() { return d_; }
+  // the whole mjData, as mj_step would leave it: the poses of geoms, sites,
+  // cameras and lights that the last steps did not need are completed first
+  mjData_* data();
 
  private:
   struct AxisIds {
@@ -123,6 +130,12 @@ class SimTable final : public Body {
     return static_cast<int>(team) * kRodsPerTeam + static_cast<int>(role);
   }
   void step(double dt);  // drives, then one mj_step of dt
+  // mj_step with a position stage that poses only the geoms the ball's
+  // contact pairs in use test (live_geoms_); every other result is
+  // mj_step's, bit for bit
+  void mj_step_live();
+  // the poses mj_step_live skipped: every geom and site, cameras and lights
+  void complete_poses();
   // the ball's contact pairs MuJoCo tests: the table's own (field, walls,
   // goals) and those of the rods in `rods` (bit k: axis k's rod)
   void use_pairs(std::uint32_t rods);
@@ -154,6 +167,14 @@ class SimTable final : public Body {
   std::vector<Pair> static_pairs_;
   std::array<std::vector<Pair>, 2 * kRodsPerTeam> rod_pairs_{};
   std::uint32_t rods_in_use_ = 0;
+  static constexpr std::uint32_t kNoRodsWritten = ~StepSchedule::kAllRods;  // no pair written yet
+  // the moving geoms the pairs in use test (the world's never move: their
+  // poses stay as the last full position stage left them): the table's
+  // own pairs' (the ball) and each rod's
+  std::vector<int> live_geoms_, static_live_geoms_;
+  std::array<std::vector<int>, 2 * kRodsPerTeam> rod_live_geoms_{};
+  bool poses_complete_ = true;
+  bool use_mj_step_ = false;
   StepCounts step_counts_;
   SimState s_;  // the changing part outside MuJoCo (s_.mj unused here)
 };

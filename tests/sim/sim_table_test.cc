@@ -2,7 +2,10 @@
 // hook.
 #include <gtest/gtest.h>
 
+#include <mujoco/mujoco.h>
+
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "kicker/env/opponents/tracker.h"
@@ -56,6 +59,62 @@ TEST(SimTable, RestoreContinuesExactlyAsAfterSave) {
   sim.restore(saved);
   std::vector<double> again = trajectory(sim, 120, 40);
   EXPECT_EQ(first, again);
+}
+
+// n numbers bit for bit
+bool same_bits(const mjtNum* a, const mjtNum* b, int n) {
+  return std::memcmp(a, b, sizeof(mjtNum) * static_cast<std::size_t>(n)) == 0;
+}
+
+// the state SimTable integrates, read without data() (which completes the poses)
+std::vector<double> state(const SimTable& s) {
+  const BallState b = s.ball();
+  std::vector<double> out{s.time(), b.position.x, b.position.y, b.position.z, b.velocity.x, b.velocity.y,
+                          b.velocity.z, b.angular_velocity.x, b.angular_velocity.y, b.angular_velocity.z};
+  for (Team t : {Team::Robot, Team::Opponent})
+    for (const RodState& r : s.rods(t)) out.insert(out.end(), {r.slide, r.angle, r.slide_velocity, r.angle_velocity});
+  return out;
+}
+
+// SimTable's position stage poses only the geoms its contact pairs in use
+// test; stepping with MuJoCo's mj_step must give the same simulation, and
+// data() the same poses of everything, bit for bit
+TEST(SimTable, StepsAsMjStepBitForBit) {
+  SimConfig c = SimConfig::load(KICKER_SOURCE_DIR "/configs/sim.json");
+  SimTable live(c), reference(c);
+  reference.use_mj_step(true);
+  const mjModel* m = live.model();
+  // balls thrown at every rod, the robot's goalkeeper last
+  for (std::uint64_t seed : {5, 6, 7, 8, 9}) {
+    for (SimTable* s : {&live, &reference}) {
+      s->set_opponent(std::make_shared<Tracker>(s->table()));
+      s->reset(seed);
+      const double v = 0.5 * static_cast<double>(seed);
+      if (seed == 9)
+        s->place_ball({-0.45, 0.0, s->table().ball.radius}, {-0.6, 0.05, 0});
+      else
+        s->place_ball({0.3, 0.04 * static_cast<double>(seed) - 0.25, s->table().ball.radius}, {-v, 0.4, 0});
+    }
+    for (int k = 0; k < 300; ++k) {
+      for (SimTable* s : {&live, &reference}) {
+        s->read();
+        s->write(wiggle(k, s->table()));
+      }
+      ASSERT_EQ(state(live), state(reference)) << "seed " << seed << ", cycle " << k;
+      ASSERT_EQ(live.goal(), reference.goal()) << "seed " << seed << ", cycle " << k;
+      if (k % 100 != 99) continue;
+      const mjData* a = live.data();
+      const mjData* b = reference.data();
+      EXPECT_TRUE(same_bits(a->qacc_warmstart, b->qacc_warmstart, m->nv));
+      EXPECT_TRUE(same_bits(a->geom_xpos, b->geom_xpos, 3 * m->ngeom));
+      EXPECT_TRUE(same_bits(a->geom_xmat, b->geom_xmat, 9 * m->ngeom));
+      EXPECT_TRUE(same_bits(a->site_xpos, b->site_xpos, 3 * m->nsite));
+      EXPECT_TRUE(same_bits(a->cam_xpos, b->cam_xpos, 3 * m->ncam));
+    }
+  }
+  // the runs had slots near figures
+  EXPECT_GT(live.step_counts().refined_slots, 0);
+  EXPECT_EQ(live.step_counts().steps, reference.step_counts().steps);
 }
 
 TEST(SimTable, CameraNoiseHasTheConfiguredSigma) {
