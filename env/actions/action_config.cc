@@ -50,6 +50,7 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.kick.follow_angle = k.number("follow_angle", 0.0, 3.2);
   c.kick.side_offset = k.number("side_offset", 0.0, 0.05);
   c.kick.lift_speed = k.positive("lift_speed");
+  c.kick.lift_margin = k.positive("lift_margin");
   c.kick.fast_speed = k.positive("fast_speed");
   c.kick.fast_torque = k.positive("fast_torque");
   c.kick.slow_speed = k.positive("slow_speed");

@@ -53,6 +53,8 @@ struct ActionParams {
     double follow_angle = 1.2;// swing to +follow_angle (rad)
     double side_offset = 0.01;// Left/Right: figure y this far beside the ball's y (m)
     double lift_speed = 3;    // a figure pinning the ball lifts off it this slowly first (rad/s)
+    double lift_margin = 0.02;// ... with a torque limit this far above what holds the
+                              // figures against gravity (N m)
     double fast_speed = 100, fast_torque = 3.0;  // rad/s, N m
     double slow_speed = 20, slow_torque = 0.6;
   } kick;

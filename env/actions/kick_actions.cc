@@ -9,6 +9,13 @@
 namespace kicker {
 
 namespace {
+// the rotary torque that holds the rod's figures against gravity at angle a
+// (each figure's mass taken at the middle of its leg)
+double weight_torque(const TableConfig& t, RodRole rod, double a) {
+  const double arm = 0.5 * (t.figure.top_offset + t.leg_length());
+  return t.rod_type(rod).figures * t.figure.mass * t.physics.gravity * arm * std::abs(std::sin(a));
+}
+
 const char* kick_name(KickSpeed s, KickDirection d) {
   static const char* names[2][3] = {{"KickFastForward", "KickFastLeft", "KickFastRight"},
                                     {"KickSlowForward", "KickSlowLeft", "KickSlowRight"}};
@@ -57,6 +64,12 @@ ActionStatus Kick::tick(const WorldModel& world, RodCommands& commands) {
       c.slide = world.rod(rod()).slide;
       c.angle = angle_nearest(a, side * config_.angles.raised);
       c.angle_speed = k.lift_speed;
+      // gently, with little more torque than the figures' weight: the
+      // drive's reference may still lie below the contact (the lock's press
+      // aims there), and at full torque the foot squeezes the ball out
+      // forwards or presses it into the field, and it springs out of the
+      // feet's reach once the foot lifts
+      c.torque_limit = weight_torque(world.table(), rod(), a) + k.lift_margin;
       return ActionStatus::Running;
     }
     if (!wound_set_) {

@@ -148,6 +148,36 @@ TEST_F(ActionsTest, AFarBallMakesAKickABlock) {
   EXPECT_NEAR(figure_y(table_, a, f, cmds[3].slide), 0.15, 1e-9);
 }
 
+// a kick from a pin first lifts the toe off the ball slowly, with a torque
+// limit just above what holds the figures up: the drive's reference still
+// lies where the lock's press aimed, below the contact, and a full-torque
+// lift squeezed the ball out forwards or sprang it beyond the feet's reach
+TEST_F(ActionsTest, AKickFromAPinLiftsOffTheBallWithLittleMoreThanTheFiguresWeight) {
+  double previous = 0;
+  for (RodRole r : {RodRole::Goalkeeper, RodRole::Defender, RodRole::Attacker, RodRole::Midfield}) {
+    const double dx = 0.048;  // pinned in the positive lock band
+    ASSERT_EQ(band_of(table_, dx), Band::PositiveLock);
+    RodStates rods{};
+    rods[static_cast<int>(r)].angle = contact_angle(table_, dx);  // the toe on the ball
+    const Vec2 ball{rod_x(table_, Team::Robot, r) + dx, figure_y(table_, r, 0, 0.0)};
+    for (int k = 0; k < 5; ++k) see(ball, rods);
+    Kick kick(r, actions_, KickSpeed::Fast, KickDirection::Left);
+    RodCommands cmds{};
+    ASSERT_EQ(kick.tick(world_, cmds), ActionStatus::Running);
+    const RodCommand& c = cmds[static_cast<int>(r)];
+    const ActionConfig mine = actions_.for_rod(r);
+    EXPECT_GT(c.angle, rods[static_cast<int>(r)].angle) << rod_role_name(r) << ": lifts forwards";
+    EXPECT_DOUBLE_EQ(c.angle_speed, mine.kick.lift_speed) << rod_role_name(r);
+    const double arm = 0.5 * (table_.figure.top_offset + table_.leg_length());
+    const double weight = table_.rod_type(r).figures * table_.figure.mass * table_.physics.gravity * arm *
+                          std::sin(rods[static_cast<int>(r)].angle);
+    EXPECT_NEAR(c.torque_limit, weight + mine.kick.lift_margin, 1e-9) << rod_role_name(r);
+    EXPECT_LT(c.torque_limit, mine.lock.torque) << rod_role_name(r) << ": no harder than the lock";
+    EXPECT_GT(c.torque_limit, previous) << rod_role_name(r) << ": more figures, more torque";
+    previous = c.torque_limit;
+  }
+}
+
 TEST_F(ActionsTest, SoftBlockIsBlockWithTheLowTorqueLimit) {
   RodStates rods{};
   for (int k = 0; k < 5; ++k) see({0.3, 0.0}, rods);
