@@ -88,6 +88,7 @@ ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
     if (reached && !delayed) {
       phase_ = kind_ == Kind::Parallel && config_.pass_parallel.escape > 0 ? Phase::Escape : Phase::Lift;
       escape_y_ = world.figure_y(rod(), figure_) + d * config_.pass_parallel.escape;
+      escape_angle_ = world.rod(rod()).angle;
     }
   }
   if (phase_ == Phase::Escape) {
@@ -96,6 +97,12 @@ ActionStatus LockedPass::tick(const WorldModel& world, RodCommands& commands) {
     c.slide = slide_to(world, rod(), figure_, escape_y_);
     c.slide_speed = RodCommand::kMax;
     c.slide_accel = RodCommand::kMax;
+    // the leg held where it is: under the move's low torque limit it falls
+    // (its own weight) once its foot leaves the ball's top, and strikes the
+    // ball's side (balls shot off at 0.5 m/s where the travel ends first)
+    c.angle = escape_angle_;
+    c.angle_speed = RodCommand::kMax;
+    c.torque_limit = RodCommand::kMax;
     if (std::abs(world.rod(rod()).slide - c.slide) < config_.motion.aligned ||
         (world.ball_known() && std::abs(world.figure_y(rod(), figure_) - world.ball().y) > config_.motion.clear_y))
       phase_ = Phase::Lift;

@@ -46,6 +46,7 @@ class LockedPass final : public AtomicAction {
   } move_;
   double lift_time_ = -1;
   double escape_y_ = 0;
+  double escape_angle_ = 0;  // the leg's angle held while escaping (rad)
 };
 
 // Touch: the still ball placed between two figures, one figure moved

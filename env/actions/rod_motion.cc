@@ -83,17 +83,33 @@ bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole
     const bool on_top = std::abs(a0) >= contact_angle(world.table(), dx) - m.turned;
     const bool lifts_off = a0 * dx > 0 && (angle_ - a) * dx > 0 && on_top;
     const bool sweeps = sweeps_low(a, angle_, m.low_zone) || (starts_low && !lifts_off);
+    // the figure that could touch the ball on the turn: the acting one, or
+    // another figure of the rod standing over the ball (the acting figure
+    // may be a neighbour coming from far away)
+    int over = figure;
     risky_ = sweeps && figure_over_ball(world, rod, figure, m.clear_y);
+    for (int f = 0; sweeps && !risky_ && f < world.table().rod_type(rod).figures; ++f)
+      if (f != figure && figure_over_ball(world, rod, f, m.clear_y)) {
+        over = f;
+        risky_ = true;
+      }
     if (risky_) {
-      // aside on the side the figure is already on, if the travel allows it
+      // aside on the side the figure is already on, if the travel allows it;
+      // another figure goes aside on the side it ends on, so that moving
+      // the turned rod back to the target does not sweep it through the ball
       double by = world.ball().y;
-      double side = world.figure_y(rod, figure) >= by ? 1.0 : -1.0;
-      if (aside_side != 0) side = aside_side > 0 ? 1.0 : -1.0;
+      double side = world.figure_y(rod, over) >= by ? 1.0 : -1.0;
+      if (over != figure) {
+        const double end = figure_y_at(world, rod, over, slide_to(world, rod, figure, y));
+        side = end >= by ? 1.0 : -1.0;
+      } else if (aside_side != 0) {
+        side = aside_side > 0 ? 1.0 : -1.0;
+      }
       double want = by + side * m.aside;
-      double reach = figure_y_at(world, rod, figure, slide_to(world, rod, figure, want));
+      double reach = figure_y_at(world, rod, over, slide_to(world, rod, over, want));
       if (std::abs(reach - by) < m.clear_y) want = by - side * m.aside;
-      reach = figure_y_at(world, rod, figure, slide_to(world, rod, figure, want));
-      aside_y_ = want;
+      aside_slide_ = slide_to(world, rod, over, want);
+      reach = figure_y_at(world, rod, over, aside_slide_);
       phase_ = Phase::Aside;
       // no room on either side (the end of the travel): turn where it is
       if (std::abs(reach - by) < m.clear_y) {
@@ -107,7 +123,7 @@ bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole
   command.angle = angle_;
   switch (phase_) {
     case Phase::Aside:
-      command.slide = slide_to(world, rod, figure, aside_y_);
+      command.slide = aside_slide_;
       command.angle = a;  // no turning until the figure is clear of the ball
       if (std::abs(world.rod(rod).slide - command.slide) < m.aligned) phase_ = Phase::Turn;
       return false;

@@ -38,6 +38,9 @@ bool figure_over_ball(const WorldModel& world, RodRole rod, int figure, double c
 // foot touching the ball on the way. Call every cycle with the same target
 // (or a moving y); it returns true once the figure is there. aside_side
 // (+1/−1) forces the side of the ball the figure waits on; 0 = its own side.
+// Any figure of the rod standing over the ball makes the turn risky: a
+// neighbour of the acting figure is moved aside instead, to the side of the
+// ball it ends on at the target.
 class SafeTurn {
  public:
   void reset() { phase_ = Phase::Start; }
@@ -47,7 +50,7 @@ class SafeTurn {
  private:
   enum class Phase { Start, Aside, Turn, Back, There };
   Phase phase_ = Phase::Start;
-  double aside_y_ = 0;
+  double aside_slide_ = 0;  // the slide of the Aside phase
   double angle_ = 0;
   bool risky_ = false;
 };

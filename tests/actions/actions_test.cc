@@ -87,6 +87,28 @@ TEST_F(ActionsTest, SafeTurnMovesTheFigureAsideBeforeTurningOverTheBall) {
   EXPECT_GT(std::abs(figure_y(table_, d, 1, c.slide) - by), actions_.motion.clear_y);
 }
 
+TEST_F(ActionsTest, SafeTurnMovesANeighbourStandingOverTheBallAsideTowardsTheSideItEndsOn) {
+  // the defender near the end of its travel: figure 1 stands over the ball,
+  // figure 0 (far away) is the one asked to the ball's side. Turning there
+  // would sweep figure 1's foot through the ball (Touch kicked it away so).
+  const RodRole d = RodRole::Defender;
+  RodStates rods{};
+  rods[1].slide = -0.16;
+  rods[1].angle = -1.2;
+  const double by = figure_y(table_, d, 1, rods[1].slide);
+  const double bx = rod_x(table_, Team::Robot, d) - 0.014;
+  for (int k = 0; k < 5; ++k) see({bx, by}, rods);
+  SafeTurn turn;
+  RodCommand c;
+  const double target_y = by - 0.0315;  // figure 0 at the ball's right side
+  turn.tick(world_, actions_, d, 0, target_y, -0.2, c);
+  EXPECT_DOUBLE_EQ(c.angle, rods[1].angle) << "no turning before the neighbour is aside";
+  const double aside = figure_y(table_, d, 1, c.slide);
+  EXPECT_GT(aside - by, actions_.motion.clear_y) << "aside on the side figure 1 ends on (+y)";
+  const double end = figure_y(table_, d, 1, slide_for(table_, d, 0, target_y));
+  EXPECT_GT(end, by);
+}
+
 TEST_F(ActionsTest, NoActionCommandsBeyondTravelOrDriveLimits) {
   std::vector<std::unique_ptr<AtomicAction>> all;
   for (int r = 0; r < kRodsPerTeam; ++r) {
@@ -167,6 +189,28 @@ TEST_F(ActionsTest, APassWithoutALockedBallFails) {
   LockedPass pass(RodRole::Defender, actions_, LockedPass::Kind::Parallel, PassDirection::Left);
   RodCommands cmds{};
   EXPECT_EQ(pass.tick(world_, cmds), ActionStatus::Failed);
+}
+
+TEST_F(ActionsTest, PassParallelHoldsTheLegWhileItRunsOffTheBall) {
+  // the figure ran ahead of the ball it drags: PassParallel escapes
+  // sideways with the leg held at full torque where it is; under the move's
+  // low torque limit the leg would fall onto the ball's side
+  const RodRole d = RodRole::Defender;
+  RodStates rods{};
+  rods[1].angle = 0.84;
+  const double by = figure_y(table_, d, 1, 0.0);
+  const Vec2 ball{rod_x(table_, Team::Robot, d) + 0.047, by};
+  for (int k = 0; k < 5; ++k) see(ball, rods);
+  LockedPass pass(d, actions_, LockedPass::Kind::Parallel, PassDirection::Right);
+  RodCommands cmds{};
+  ASSERT_EQ(pass.tick(world_, cmds), ActionStatus::Running);
+  EXPECT_DOUBLE_EQ(cmds[1].torque_limit, actions_.pass_parallel.torque) << "pressing while it moves";
+  rods[1].slide = -0.02;  // 20 mm ahead of the ball: past slip_offset
+  see(ball, rods);
+  ASSERT_EQ(pass.tick(world_, cmds), ActionStatus::Running);
+  EXPECT_LT(figure_y(table_, d, 1, cmds[1].slide), figure_y(table_, d, 1, rods[1].slide)) << "running on";
+  EXPECT_NEAR(cmds[1].angle, 0.84, 1e-9);
+  EXPECT_EQ(cmds[1].torque_limit, RodCommand::kMax);
 }
 
 TEST(ActionConfigTest, AnOutOfRangeValueIsNamed) {
