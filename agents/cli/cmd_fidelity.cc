@@ -58,8 +58,8 @@ int cmd_fidelity(int argc, char** argv) {
                 {"seed", "S", "random seed (same seed, same report)", "1"},
                 {"minutes", "M", "ball height: simulated minutes of full play", "60"},
                 {"goals", "G", "Table 7.3: play until the robot scores G (default: the config's, 10)", ""},
-                {"combined-table", "T", "Table 7.3's Combined-Dribble table (default: one learning from scratch)", ""},
-                {"single-table", "T", "Table 7.3's Single-Dribble table (default: one learning from scratch)", ""},
+                {"combined-table", "T", "Table 7.3's Combined-Dribble table, learning on; 'scratch': one learning from scratch (default: the fidelity config's)", ""},
+                {"single-table", "T", "Table 7.3's Single-Dribble table, likewise (default: the fidelity config's)", ""},
                 {"threads", "K", "threads (results do not depend on them)", "2"},
                 {"schedule", "S", "physics steps: adaptive|fine|coarse (default: the table config's)", ""},
                 {"json", "", "print everything as JSON", ""},
@@ -90,13 +90,20 @@ int cmd_fidelity(int argc, char** argv) {
   const std::int64_t threads = args.integer("threads");
   if (threads < 1 || threads > 256) throw UsageError("kicker fidelity: --threads must be in [1, 256]");
   o.threads = static_cast<int>(threads);
-  o.combined_table = args.optional_str("combined-table");
-  o.single_table = args.optional_str("single-table");
-
   FidelityInputs in{MdpEnvConfig::load(data_path(args.str("config"))),
                     GameConfig::load(data_path(args.str("games"))),
                     AdpConfig::load(data_path(args.str("adp"))),
                     FidelityConfig::load(data_path(args.str("fidelity")))};
+  // Table 7.3's tables: the option's, else the config's; "scratch" (or an
+  // empty config entry) is a table learning from scratch
+  auto table = [&](const char* option, const std::string& configured) -> std::filesystem::path {
+    std::string t = args.optional_str(option);
+    if (t.empty()) t = configured;
+    if (t.empty() || t == "scratch") return {};
+    return data_path(t);
+  };
+  o.combined_table = table("combined-table", in.targets.table73_combined_table);
+  o.single_table = table("single-table", in.targets.table73_single_table);
   // the adaptive schedule is held to fine steps everywhere by running both
   if (const std::string sc = args.optional_str("schedule"); !sc.empty()) {
     const std::optional<TableConfig::Schedule> schedule = TableConfig::schedule_from_name(sc);

@@ -72,6 +72,8 @@ FidelityConfig FidelityConfig::load(const std::filesystem::path& file) {
   std::optional<ServeMode> mode = serve_mode_from_name(serve);
   if (!mode) t.fail("serve", "'" + serve + "' is not throw_in or pass_to_attacker");
   c.table73_serve = *mode;
+  c.table73_combined_table = t.string("combined_table");
+  c.table73_single_table = t.string("single_table");
   c.goals = t.integer("goals", 1, 1000);
   c.max_sim_seconds = t.positive("max_sim_seconds");
   c.factor = t.number("factor", 1.0, 1e3);

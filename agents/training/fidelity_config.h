@@ -38,6 +38,10 @@ struct FidelityConfig {
 
   // ---- Table 7.3
   std::string table73_opponent = "clear";
+  // the ADP tables that play it, learning on (the thesis's had learned in
+  // the earlier experiments); a path under the data directory, or empty: a
+  // table learning from scratch
+  std::string table73_combined_table, table73_single_table;
   ServeMode table73_serve = ServeMode::PassToAttacker;
   int goals = 10;                // games are played until the robot scores this many
   double max_sim_seconds = 10800;  // ...or this much play has passed (s)

@@ -59,7 +59,12 @@ TEST(FidelityCli, AShortRunPrintsJsonWithEveryRowJudged) {
   EXPECT_EQ(j["action_games"].size(), 8u);
   EXPECT_EQ(j["table_7_3"].size(), 4u);
   EXPECT_GE(j["ball_height"]["sim_seconds"].get<double>(), 6.0 - 1e-9);
-  EXPECT_EQ(j["table_7_3"][2]["source"], "an ADP table learning from scratch while it plays");
+  // Table 7.3's tables: the fidelity config's pretrained ones unless told
+  const std::string combined = j["table_7_3"][2]["source"], single = j["table_7_3"][3]["source"];
+  EXPECT_NE(combined.find("assets/tables/blocked_combined_30h.table (learning on while it plays)"), std::string::npos)
+      << combined;
+  EXPECT_NE(single.find("assets/tables/blocked_single_30h.table (learning on while it plays)"), std::string::npos)
+      << single;
   EXPECT_GT(read_plot_png(png).width, 0);
 }
 

@@ -31,7 +31,8 @@ TEST(Evaluate, TotalsDoNotDependOnThreads) {
   EXPECT_EQ(one.to_json(), two.to_json());
   EXPECT_EQ(one.games, 4);
   EXPECT_GT(one.decisions, 0);
-  EXPECT_LE(one.sim_seconds, 4 * 30.0 + 1e-9);
+  // a goal perceived before the time is up is still confirmed by the referee
+  EXPECT_LE(one.sim_seconds, 4 * (30.0 + env_config().goal_confirm_seconds) + 1e-9);
 }
 
 TEST(Evaluate, ASharedAgentLearnsFromEveryGame) {

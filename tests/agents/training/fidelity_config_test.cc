@@ -29,9 +29,17 @@ TEST(FidelityConfig, TheProjectTargetsLoad) {
   EXPECT_EQ(c.height_opponent, "blocked");
   EXPECT_EQ(c.table73_opponent, "clear");
   EXPECT_EQ(c.table73_serve, ServeMode::PassToAttacker);
-  EXPECT_EQ(c.goals, 10);
+  EXPECT_EQ(c.goals, 40);  // the thesis played to 10; 40 give its figures per 10 with half the spread
   EXPECT_DOUBLE_EQ(c.decision_tree.seconds, 172);
   EXPECT_DOUBLE_EQ(c.single_dribble.kicks, 11);
+}
+
+TEST(FidelityConfig, TableSevenThreeIsPlayedByTheCommittedPretrainedTables) {
+  const FidelityConfig c = FidelityConfig::load(test::config_path("fidelity.json"));
+  for (const std::string& t : {c.table73_combined_table, c.table73_single_table}) {
+    ASSERT_FALSE(t.empty());
+    EXPECT_TRUE(std::filesystem::is_regular_file(test::source_dir() / t)) << t;
+  }
 }
 
 TEST(FidelityConfig, AnUnknownKeyIsRejectedNamingFileAndKey) {
