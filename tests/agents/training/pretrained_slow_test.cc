@@ -6,10 +6,11 @@
 // --opponent blocked --sim-hours 30 --envs 8 --seed 1, on the refereed
 // MdpEnv; docs/learning.md).
 //
-// Measured at seed 4: pretrained 49:51 goals, 223 s and 64 kicks per 10
-// goals; untrained 46:52, 264 s and 163 kicks. The goal share is not a
-// margin either way (seeds 4-7: 48.4 % vs 47.0 %), so it is only asserted
-// not to fall behind by more than noise.
+// Measured at seed 4 with the table trained on the current actions:
+// pretrained 81:16 goals, 1463 s and 129 kicks per 10 goals; untrained
+// 70:19, 2351 s and 76 kicks. The time and the goal share hold; the kicks
+// do not, and that assertion fails until pretraining teaches fewer kicks.
+
 #include <thread>
 
 #include <gtest/gtest.h>
