@@ -75,32 +75,51 @@ std::unique_ptr<MdpEnv> make_env(const Variant& v) {
   return env;
 }
 
+// one env playing random legal actions (selector seed 1) from reset(1):
+// decide() plays the next decision, next() continues from its result (an
+// ended episode is reset with the next seed)
+class RandomPlay {
+ public:
+  explicit RandomPlay(MdpEnv& env) : env_(env) { std::tie(state_, info_) = env_.reset(1); }
+  MdpStepResult decide() { return env_.step(sel_.choose(MdpState{state_}, info_.action_mask).id); }
+  void next(MdpStepResult&& s) {
+    if (s.terminated || s.truncated) {
+      std::tie(state_, info_) = env_.reset(++episode_);
+    } else {
+      state_ = s.observation;
+      info_ = std::move(s.info);
+    }
+  }
+  const MdpInfo& info() const { return info_; }  // at the current decision
+
+ private:
+  MdpEnv& env_;
+  RandomSelector sel_{1};
+  int state_ = 0;
+  MdpInfo info_;
+  std::uint64_t episode_ = 1;
+};
+
 // one env, one thread, for `wall_budget` seconds of wall time
 Rate single(const Variant& v, double wall_budget) {
   std::unique_ptr<MdpEnv> e = make_env(v);
   MdpEnv& env = *e;
-  RandomSelector sel(1);
   Rate r;
   const std::clock_t c0 = std::clock();
   auto t0 = std::chrono::steady_clock::now();
-  auto [state, info] = env.reset(1);
+  RandomPlay play(env);
   double sim_before = 0;
-  std::uint64_t episode = 1;
   for (;;) {
-    MdpStepResult s = env.step(sel.choose(MdpState{state}, info.action_mask).id);
+    MdpStepResult s = play.decide();
     ++r.decisions;
-    if (s.terminated || s.truncated) {
-      r.sim_seconds += s.info.sim_seconds - sim_before;
-      std::tie(state, info) = env.reset(++episode);
-      sim_before = info.sim_seconds;
-    } else {
-      state = s.observation;
-      info = std::move(s.info);
-    }
+    const bool ended = s.terminated || s.truncated;
+    if (ended) r.sim_seconds += s.info.sim_seconds - sim_before;
+    play.next(std::move(s));
+    if (ended) sim_before = play.info().sim_seconds;
     r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (r.wall > wall_budget) {
       r.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-      r.sim_seconds += (s.terminated || s.truncated) ? 0 : info.sim_seconds - sim_before;
+      r.sim_seconds += ended ? 0 : play.info().sim_seconds - sim_before;
       return r;
     }
   }
@@ -163,7 +182,6 @@ struct Digest {
 void digest(const Variant& v, long decisions) {
   std::unique_ptr<MdpEnv> e = make_env(v);
   MdpEnv& env = *e;
-  RandomSelector sel(1);
   Digest dg;
   long cycles = 0;
   env.set_cycle_observer([&](const SimTable& sim) {
@@ -176,17 +194,11 @@ void digest(const Variant& v, long decisions) {
     dg.add(d->qacc_warmstart, sizeof(mjtNum) * static_cast<std::size_t>(m->nv));
     ++cycles;
   });
-  auto [state, info] = env.reset(1);
-  std::uint64_t episode = 1;
+  RandomPlay play(env);
   for (long k = 0; k < decisions; ++k) {
-    MdpStepResult s = env.step(sel.choose(MdpState{state}, info.action_mask).id);
+    MdpStepResult s = play.decide();
     dg.add(&s.info.sim_seconds, sizeof s.info.sim_seconds);
-    if (s.terminated || s.truncated) {
-      std::tie(state, info) = env.reset(++episode);
-    } else {
-      state = s.observation;
-      info = std::move(s.info);
-    }
+    play.next(std::move(s));
   }
   std::printf("digest after %ld decisions (%ld cycles, %ld mj_steps): %016llx\n", decisions, cycles,
               static_cast<long>(env.sim().step_counts().steps), static_cast<unsigned long long>(dg.h));
@@ -232,19 +244,9 @@ void stages(const Variant& v, double wall_budget) {
   solver_load = SolverLoad{};
   std::unique_ptr<MdpEnv> e = make_env(v);
   MdpEnv& env = *e;
-  RandomSelector sel(1);
   auto t0 = std::chrono::steady_clock::now();
-  auto [state, info] = env.reset(1);
-  std::uint64_t episode = 1;
-  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < wall_budget) {
-    MdpStepResult s = env.step(sel.choose(MdpState{state}, info.action_mask).id);
-    if (s.terminated || s.truncated) {
-      std::tie(state, info) = env.reset(++episode);
-    } else {
-      state = s.observation;
-      info = std::move(s.info);
-    }
-  }
+  RandomPlay play(env);
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < wall_budget) play.next(play.decide());
   const double wall = 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   mjcb_time = nullptr;
   mjcb_control = nullptr;

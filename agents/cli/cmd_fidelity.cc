@@ -50,14 +50,14 @@ int cmd_fidelity(int argc, char** argv) {
   CliArgs args("fidelity",
                "Measure how closely the simulated table plays like the real one: the action games of\n"
                "thesis 6.2.2 on each rod (7.1), the ball's height in full play (random actions vs Blocked),\n"
-               "and Table 7.3 in its setting (pass to the attacker, Clear opponent, until 10 goals). Each\n"
+               "and Table 7.3 in its setting (pass to the attacker, Clear opponent, figures per 10 goals). Each\n"
                "figure is printed beside its target (configs/fidelity.json) and the thesis's, met or missed.",
                {{"rod", "ROD", "action games on one rod: goalkeeper|defender|midfield|attacker", ""},
                 {"all", "", "action games on all four rods (the default)", ""},
                 {"trials", "N", "trials per action game and rod", "60"},
                 {"seed", "S", "random seed (same seed, same report)", "1"},
                 {"minutes", "M", "ball height: simulated minutes of full play", "60"},
-                {"goals", "G", "Table 7.3: play until the robot scores G (default: the config's, 10)", ""},
+                {"goals", "G", "Table 7.3: play until the robot scores G, figures per 10 goals (default: the config's)", ""},
                 {"combined-table", "T", "Table 7.3's Combined-Dribble table, learning on; 'scratch': one learning from scratch (default: the fidelity config's)", ""},
                 {"single-table", "T", "Table 7.3's Single-Dribble table, likewise (default: the fidelity config's)", ""},
                 {"threads", "K", "threads (results do not depend on them)", "2"},

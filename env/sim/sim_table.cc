@@ -334,12 +334,8 @@ void SimTable::mj_step_live() {
   m_->ngeom = 0, m_->nsite = 0;
   mj_kinematics(m_, d_);
   m_->ngeom = ngeom, m_->nsite = nsite;
-  for (int g : live_geoms_)
-    mj_local2Global(d_, d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, m_->geom_pos + 3 * g, m_->geom_quat + 4 * g,
-                    m_->geom_bodyid[g], m_->geom_sameframe[g]);
-  for (int i : goal_site_)  // check_goal reads them
-    mj_local2Global(d_, d_->site_xpos + 3 * i, d_->site_xmat + 9 * i, m_->site_pos + 3 * i, m_->site_quat + 4 * i,
-                    m_->site_bodyid[i], m_->site_sameframe[i]);
+  for (int g : live_geoms_) pose_geom(g);
+  for (int i : goal_site_) pose_site(i);  // check_goal reads them
   poses_complete_ = false;
   mj_comPos(m_, d_);
   mj_tendon(m_, d_);
@@ -372,14 +368,21 @@ void SimTable::mj_step_live() {
   }
 }
 
+// a geom's or site's world pose from its body's, as mj_kinematics computes it
+void SimTable::pose_geom(int g) {
+  mj_local2Global(d_, d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, m_->geom_pos + 3 * g, m_->geom_quat + 4 * g,
+                  m_->geom_bodyid[g], m_->geom_sameframe[g]);
+}
+
+void SimTable::pose_site(int i) {
+  mj_local2Global(d_, d_->site_xpos + 3 * i, d_->site_xmat + 9 * i, m_->site_pos + 3 * i, m_->site_quat + 4 * i,
+                  m_->site_bodyid[i], m_->site_sameframe[i]);
+}
+
 void SimTable::complete_poses() {
   if (poses_complete_) return;
-  for (int g = 0; g < m_->ngeom; ++g)
-    mj_local2Global(d_, d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, m_->geom_pos + 3 * g, m_->geom_quat + 4 * g,
-                    m_->geom_bodyid[g], m_->geom_sameframe[g]);
-  for (int i = 0; i < m_->nsite; ++i)
-    mj_local2Global(d_, d_->site_xpos + 3 * i, d_->site_xmat + 9 * i, m_->site_pos + 3 * i, m_->site_quat + 4 * i,
-                    m_->site_bodyid[i], m_->site_sameframe[i]);
+  for (int g = 0; g < m_->ngeom; ++g) pose_geom(g);
+  for (int i = 0; i < m_->nsite; ++i) pose_site(i);
   mj_camlight(m_, d_);
   poses_complete_ = true;
 }

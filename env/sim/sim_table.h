@@ -136,6 +136,9 @@ class SimTable final : public Body {
   void mj_step_live();
   // the poses mj_step_live skipped: every geom and site, cameras and lights
   void complete_poses();
+  // one geom's or site's world pose from its body's (mj_kinematics's)
+  void pose_geom(int geom);
+  void pose_site(int site);
   // the ball's contact pairs MuJoCo tests: the table's own (field, walls,
   // goals) and those of the rods in `rods` (bit k: axis k's rod)
   void use_pairs(std::uint32_t rods);
