@@ -91,18 +91,21 @@ std::vector<FidelityRow> action_game_rows(const GameResult& r, const FidelityCon
   const double tol = tolerance(c, r.options.rod);
   switch (r.options.kind) {
     case GameKind::LockFast: {
-      // Fig. 7.1, by speed class: every lock below slow_below, rare above fast_above
+      // Fig. 7.1, by speed class: every lock below slow_below, rare above
+      // fast_above; the other rods' bounds are wider by as much as their
+      // tolerance is wider than the defender's
+      const double slack = tol - c.defender_tolerance;
       for (std::size_t i = 0; i < r.speed_classes.size(); ++i) {
         const SpeedClassCount& s = r.speed_classes[i];
         std::string what = "class" + std::to_string(i);
         FidelityRow row;
         if (s.hi <= c.lockfast_slow_below + kEps) {
           row = game_row(r, "slow", "lockfast " + s.label);
-          row.target = Target::at_least(c.lockfast_slow_min);
+          row.target = Target::at_least(c.lockfast_slow_min - slack);
           row.thesis = c.lockfast_slow_thesis;
         } else if (s.lo >= c.lockfast_fast_above - kEps) {
           row = game_row(r, "fast", "lockfast " + s.label);
-          row.target = Target::at_most(c.lockfast_fast_max);
+          row.target = Target::at_most(c.lockfast_fast_max + slack);
           row.thesis_text = "rare";
         } else {
           row = game_row(r, what, "lockfast " + s.label);

@@ -124,7 +124,11 @@ void play_lockfast(GameTable& g, const GameConfig& c, GameResult& r, std::mt1993
   const RodRole rod = r.options.rod;
   g.reset(rng(), rod);
   std::array<double, 2> reach = reach_of(g.table(), rod, c.y_margin);
-  double v = uniform(rng, c.lockfast_speeds[0], c.lockfast_speeds[1]);
+  // Fig. 7.1 is a rate per speed class: the trials take the classes in turn
+  // (each class equally often), the release speed uniform within the class
+  // and lockfast_speeds; the ball is counted in the class it arrives in
+  const SpeedClassCount& k = r.speed_classes[r.trials % r.speed_classes.size()];
+  double v = uniform(rng, std::max(k.lo, c.lockfast_speeds[0]), std::min(k.hi, c.lockfast_speeds[1]));
   g.pass(v, uniform(rng, reach[0], reach[1]), c.pass_min_distance, c.release_offset);
   double arrival = -1;
   bool ok = lock_fast(g, c, rod, &arrival);
@@ -390,6 +394,9 @@ GameConfig GameConfig::load(const std::filesystem::path& file) {
     std::array<double, 3> b = n.numbers<3>("speed_classes", 0.01, 10.0);
     if (!(b[0] < b[1] && b[1] < b[2])) n.fail("speed_classes", "bounds must increase");
     c.speed_classes.assign(b.begin(), b.end());
+    // every class gets its share of LockFast's trials: each must overlap the release speeds
+    if (!(c.lockfast_speeds[0] < b[0] && b[2] < c.lockfast_speeds[1]))
+      n.fail("speed_classes", "every class must overlap lockfast_speeds");
   }
   c.start_speeds = n.numbers<2>("start_speeds", 0.01, 10.0);
   if (c.start_speeds[0] >= c.start_speeds[1]) n.fail("start_speeds", "needs lo < hi");

@@ -59,6 +59,8 @@ class BallFilter {
   std::optional<double> time_to_x(double c) const;
 
   int frames_missed() const { return missed_; }  // consecutive frames without a ball
+  // the camera's last ball position (fused or not: a surprise is not fused)
+  std::optional<Vec2> last_measurement() const { return last_measurement_; }
   double unseen_for() const { return time_ - last_seen_; }  // s since the last frame with a ball
   // the last update (re-)initialised the estimate from a measurement: the
   // first one, the first after a loss, a jump or repeated surprises

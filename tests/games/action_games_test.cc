@@ -52,8 +52,9 @@ TEST(ActionGames, LockFastCatchesSlowPassesAndRarelyFastOnes) {
   ASSERT_EQ(r.speed_classes.size(), 4u);
   const SpeedClassCount& slow = r.speed_classes.front();
   const SpeedClassCount& fast = r.speed_classes.back();
-  ASSERT_GE(slow.trials, 5);
-  ASSERT_GE(fast.trials, 5);
+  // the trials take the speed classes in turn (15 each, give or take the
+  // balls that slow down into the next class before they arrive)
+  for (const SpeedClassCount& k : r.speed_classes) EXPECT_GE(k.trials, 10) << k.label;
   // Fig. 7.1: every lock below 0.5 m/s, rarely one above 1.3 m/s
   EXPECT_GE(static_cast<double>(slow.successes) / slow.trials, 0.85);
   EXPECT_LE(static_cast<double>(fast.successes) / fast.trials, 0.4);

@@ -165,6 +165,21 @@ TEST_F(WorldModelTest, ABallBouncingOffAPostIsNoGoal) {
   }
 }
 
+TEST_F(WorldModelTest, ABallStruckBackJustBeforeTheLineIsNoGoal) {
+  // 2.4 m/s into the middle of the opponent's mouth, struck back by the
+  // goalkeeper's toe 18 mm before the line (a traced full-play case): the
+  // frame of the hit lies 43 mm short of the filter's prediction, a surprise
+  // it does not fuse, so its estimate runs on past the line while the camera
+  // still sees the ball on the field
+  const double x_last = 0.5 * table_.field.length - 0.023;
+  for (int k = 8; k >= 0; --k) see({x_last - 0.048 * k, 0.0}, 0.0);
+  const double x_turn = x_last + 0.005;
+  for (int k = 0; k <= 15; ++k) {
+    see({x_turn - 0.009 * k, 0.01 * k}, 0.0);
+    EXPECT_FALSE(world_.situation().goal_for.has_value()) << k << " frames after the goalkeeper's hit";
+  }
+}
+
 TEST_F(WorldModelTest, TheActingFigureIsKeptWhileItCanStillReachTheBall) {
   // the defender's two figures both reach the middle of the table
   const RodRole m = RodRole::Defender;

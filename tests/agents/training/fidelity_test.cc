@@ -53,6 +53,22 @@ TEST(Fidelity, LockFastIsJudgedBySpeedClass) {
   EXPECT_EQ(rows[2].verdict, Verdict::NoTarget);
 }
 
+TEST(Fidelity, LockFastOnTheOtherRodsIsJudgedFivePointsWider) {
+  // their tolerance (15 points) is five wider than the defender's (10)
+  GameResult r = game(GameKind::LockFast, RodRole::Midfield, 40, 0);
+  r.speed_classes = {{"< 0.5 m/s", 0, 0.5, 20, 18},  // 90 %: met (the defender needs 95 %)
+                     {"0.5-0.9 m/s", 0.5, 0.9, 5, 1},
+                     {"0.9-1.3 m/s", 0.9, 1.3, 0, 0},
+                     {"> 1.3 m/s", 1.3, 1e9, 20, 5}};  // 25 %: met (the defender's bound is 20 %)
+  std::vector<FidelityRow> rows = action_game_rows(r, targets());
+  EXPECT_EQ(row(rows, "midfield.lockfast.slow").verdict, Verdict::Met);
+  EXPECT_EQ(row(rows, "midfield.lockfast.fast").verdict, Verdict::Met);
+  r.speed_classes[0].successes = 17, r.speed_classes[3].successes = 6;  // 85 %, 30 %
+  rows = action_game_rows(r, targets());
+  EXPECT_EQ(row(rows, "midfield.lockfast.slow").verdict, Verdict::Missed);
+  EXPECT_EQ(row(rows, "midfield.lockfast.fast").verdict, Verdict::Missed);
+}
+
 TEST(Fidelity, TouchAndLockSlowAreJudgedAgainstTable71) {
   GameResult r = game(GameKind::Touch, RodRole::Defender, 40, 0);
   r.touch_success = 38, r.touch_failure = 2;        // 95 % against 96 %
