@@ -184,15 +184,15 @@ void WorldModel::classify() {
     situation_ = s;
     return;
   }
-  // goals: the ball behind a goal line, inside the mouth; seen there (where
-  // the camera saw it: a ball struck back before the line is a surprise the
-  // filter does not fuse, and its estimate runs on past the line), or lost
-  // from view long enough that it is not a bounce off a post
-  const double line = 0.5 * table_.field.length + config_.goal_margin;
+  // goals: the whole ball behind a goal line, inside the mouth; seen there
+  // (where the camera saw it: a ball struck back before the line is a
+  // surprise the filter does not fuse, and its estimate runs on past the
+  // line), or lost from view long enough that it is not a bounce off a post
+  const double line = 0.5 * table_.field.length + table_.ball.radius;
   const bool seen = filter_.frames_missed() == 0 && filter_.last_measurement();
   if (seen || filter_.unseen_for() >= config_.goal_unseen) {
     const Vec2 b = seen ? *filter_.last_measurement() : ball_;
-    if (std::abs(b.y) <= 0.5 * table_.field.goal_width && std::abs(b.x) >= line) {
+    if (std::abs(b.y) <= 0.5 * table_.field.goal_width && std::abs(b.x) >= line + (seen ? config_.goal_margin : 0.0)) {
       s.goal_for = b.x > 0 ? Team::Robot : Team::Opponent;
       situation_ = s;
       return;

@@ -37,11 +37,12 @@ struct WorldModelConfig {
   // a rod controls a ball only if one of its figures can get within this
   // (m) of the ball's y (the goalkeeper cannot reach a ball by the wall)
   double reach_margin = 0.02;
-  // a ball centre this far (m) behind a goal line, inside the mouth, is a goal:
-  // seen there, or predicted there after the camera has lost it for at least
-  // goal_unseen (s). The camera sees the field only, so a ball entering a goal
-  // vanishes; one that hits a post stays in view and is no goal, although its
-  // prediction over the latency runs through the post.
+  // a goal, as the referee has it: the whole ball behind a goal line, inside
+  // the mouth. Seen there (where the camera saw it, goal_margin (m) further
+  // for its noise), or estimated there after the camera has lost it for at
+  // least goal_unseen (s). The camera sees the ball while part of it is over
+  // the field, so a ball entering a goal vanishes; one that hits a post or
+  // rests half in the mouth stays in view and is no goal.
   double goal_margin = 0.01;
   double goal_unseen = 0.05;
 

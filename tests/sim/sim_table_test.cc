@@ -155,6 +155,25 @@ TEST(SimTable, CameraFramesArriveWithTheConfiguredLatency) {
   }
 }
 
+TEST(SimTable, TheCameraSeesABallWhilePartOfItIsOverTheField) {
+  SimConfig c = quiet_sim_config();
+  c.camera.latency_cycles = 0;
+  const double line = 0.5 * c.table.field.length, r = c.table.ball.radius;
+  SimTable sim(c);
+  sim.reset(1);
+  // at rest half in the opponent's goal mouth: seen
+  sim.place_ball({line + 0.6 * r, 0.0, r});
+  sim.write(RodCommands{});
+  EXPECT_TRUE(sim.read().ball.has_value());
+  EXPECT_EQ(sim.goal(), GoalEvent::None);
+  // wholly behind the line: in the goal, out of the camera's view
+  sim.reset(1);
+  sim.place_ball({line + 1.2 * r, 0.0, r});
+  sim.write(RodCommands{});
+  EXPECT_FALSE(sim.read().ball.has_value());
+  EXPECT_EQ(sim.goal(), GoalEvent::RobotScored);
+}
+
 TEST(SimTable, DroppedFramesOccurAtTheConfiguredRate) {
   SimConfig c = quiet_sim_config();
   c.camera.drop_probability = 0.1;

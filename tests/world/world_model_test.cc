@@ -121,7 +121,7 @@ TEST_F(WorldModelTest, AFastBallBelongsToNobody) {
 }
 
 TEST_F(WorldModelTest, ABallBehindTheOpponentsGoalLineIsAGoalForTheRobot) {
-  for (int k = 0; k < 10; ++k) see({0.5 * table_.field.length + 0.03, 0.0}, 0.0);
+  for (int k = 0; k < 10; ++k) see({0.5 * table_.field.length + table_.ball.radius + 0.02, 0.0}, 0.0);
   ASSERT_TRUE(world_.situation().goal_for.has_value());
   EXPECT_EQ(*world_.situation().goal_for, Team::Robot);
 }
@@ -177,6 +177,14 @@ TEST_F(WorldModelTest, ABallStruckBackJustBeforeTheLineIsNoGoal) {
   for (int k = 0; k <= 15; ++k) {
     see({x_turn - 0.009 * k, 0.01 * k}, 0.0);
     EXPECT_FALSE(world_.situation().goal_for.has_value()) << k << " frames after the goalkeeper's hit";
+  }
+}
+
+TEST_F(WorldModelTest, ABallRestingHalfInTheMouthIsNoGoal) {
+  // its centre 12 mm behind the opponent's goal line: seen, not wholly in
+  for (int k = 0; k < 50; ++k) {
+    see({0.5 * table_.field.length + 0.012, 0.02});
+    EXPECT_FALSE(world_.situation().goal_for.has_value()) << "frame " << k;
   }
 }
 
