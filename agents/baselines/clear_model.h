@@ -1,16 +1,26 @@
 // ClearModelSelector: StarKick's hand-configured play of the thesis's
-// Clear and Centered models (§6.3.2, §6.3.4; Table 7.3's "Clear model").
-// There the MDP records were given by hand so that policy iteration
-// reproduced an intended kick pattern: KickImmediately always DoNothing
-// (its kicks were given bad results), the ball dribbled to the middle of
-// the rod, and kicked forward from there. As a Selector:
-//   KickImmediately → DoNothing
+// Clear model (§6.3.2, §6.3.4; Table 7.3's "Clear model"): "whenever a rod
+// gets the ball, it tries to pass the ball to the middle, and shoot the
+// ball with the action KickFastForward ... When the ball is still or moving
+// with low speed in these [kick] regions, the rod performs the
+// KickFastForward". The kick regions are the rods' Middle regions, in
+// front of the goal. As a Selector:
+//   KickImmediately → KickFastForward when the slowly rolling ball is in
+//                     the rod's Middle region, else DoNothing (the ball is
+//                     stopped and passed to the middle)
 //   Dribble         → the dribble whose target is the rod's Middle region
 //                     (Still before LowSpeed; a TargetList containing it),
-//                     first by action id
+//                     first by action id. When the last such dribble from
+//                     this rod and region came to no outcome (the Player
+//                     gave it up: no transition since, e.g. a figure that
+//                     cannot get beside the ball at its travel limit), the
+//                     rod shoots from where the ball is: the dribble to the
+//                     ball's own region (Still before LowSpeed)
 //   DribbleKick     → KickFastForward
-// It does not learn.
+// It does not learn; it remembers only its last dribble to the middle.
 #pragma once
+
+#include <optional>
 
 #include "kicker/env/mdp/mdp_model.h"
 #include "kicker/env/mdp/selector.h"
@@ -21,9 +31,13 @@ class ClearModelSelector final : public Selector {
  public:
   explicit ClearModelSelector(const MdpModel& model) : model_(&model) {}
   MdpAction choose(MdpState state, const ActionMask& mask) override;
+  void observe(const Transition&) override { tried_middle_.reset(); }
 
  private:
   const MdpModel* model_;
+  // the rod and region of the last dribble to the middle, while no
+  // transition has been seen since it was chosen
+  std::optional<RodRegion> tried_middle_;
 };
 
 }  // namespace kicker
