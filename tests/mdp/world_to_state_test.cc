@@ -50,7 +50,7 @@ TEST_P(WorldToState, ABallPlacedAsTheStateDescribesIsClassifiedAsThatState) {
   RodStates rods{};
   for (RodState& r : rods) r.angle = 1.2;  // figures raised out of the way
   if (info.set == StateSet::Goal) {
-    p = {(info.kind == StateKind::OpponentGoal ? 1 : -1) * (0.5 * t.field.length + 0.03), 0.0};
+    p = {(info.kind == StateKind::OpponentGoal ? 1 : -1) * (0.5 * t.field.length + t.ball.radius + 0.03), 0.0};
   } else if (info.set == StateSet::OpponentStart) {
     p = {rod_x(t, Team::Opponent, *info.rod), 0.05};
   } else {
