@@ -31,11 +31,15 @@ void TrapezoidProfile::step(double target, double vmax, double amax, double dt) 
 }
 
 double servo_control(const TrapezoidProfile& ref, double kp, double kv, double q, double qd,
-                     double force_limit) {
+                     double force_limit, double speed_limit) {
   double ctrl = ref.position + (kv / kp) * ref.velocity;
   // force = kp (ctrl − q) − kv qd; keep it within ±force_limit
   double bias = kp * q + kv * qd;
-  return std::clamp(ctrl, (bias - force_limit) / kp, (bias + force_limit) / kp);
+  double lo = (bias - force_limit) / kp, hi = (bias + force_limit) / kp;
+  // at top speed the force may only brake (ctrl = bias / kp is no force)
+  if (qd >= speed_limit) hi = bias / kp;
+  if (qd <= -speed_limit) lo = bias / kp;
+  return std::clamp(ctrl, lo, hi);
 }
 
 }  // namespace kicker

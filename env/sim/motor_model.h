@@ -17,8 +17,11 @@ struct TrapezoidProfile {
 
 // the actuator control that makes a PD servo (force = kp·ctrl − kp·q − kv·qd)
 // follow the profile with velocity feed-forward, clipped so that
-// |force| ≤ force_limit at the current joint state (q, qd)
+// |force| ≤ force_limit at the current joint state (q, qd), and so that it
+// only brakes an axis already at speed_limit (the motor's top speed, a
+// drive's "max motor speed"): a reference left far from a torque-limited
+// rod is caught up with at that speed, not at whatever full torque reaches
 double servo_control(const TrapezoidProfile& ref, double kp, double kv, double q, double qd,
-                     double force_limit);
+                     double force_limit, double speed_limit);
 
 }  // namespace kicker

@@ -305,10 +305,10 @@ void SimTable::step(double dt) {
     // trajectory that depended on the step size; see StepSchedule)
     d_->ctrl[a.slide_act] = servo_control(midpoint(slide0, ax.slide), slide_kp_[k], slide_kv_[k],
                                           d_->qpos[a.slide_qpos], d_->qvel[a.slide_dof],
-                                          std::min(c.force_limit, rt.slide_force_max));
+                                          std::min(c.force_limit, rt.slide_force_max), rt.slide_speed);
     d_->ctrl[a.hinge_act] = servo_control(midpoint(hinge0, ax.hinge), hinge_kp_[k], hinge_kv_[k],
                                           d_->qpos[a.hinge_qpos], d_->qvel[a.hinge_dof],
-                                          std::min(c.torque_limit, rt.torque_max));
+                                          std::min(c.torque_limit, rt.torque_max), t.rotary.speed);
   }
   if (use_mj_step_) {
     mj_step(m_, d_);

@@ -52,12 +52,24 @@ TEST(TrapezoidProfile, NeverOvershootsWhenTheTargetReverses) {
 TEST(ServoControl, ClipsTheServoForceToTheLimit) {
   TrapezoidProfile ref{1.0, 0.0};
   const double kp = 100, kv = 5, q = 0, qd = 0.2, limit = 3;
-  double ctrl = servo_control(ref, kp, kv, q, qd, limit);
+  double ctrl = servo_control(ref, kp, kv, q, qd, limit, 1e9);
   double force = kp * (ctrl - q) - kv * qd;
   EXPECT_NEAR(force, limit, 1e-12);
   TrapezoidProfile near{0.01, 0.0};
-  ctrl = servo_control(near, kp, kv, q, 0.0, limit);
+  ctrl = servo_control(near, kp, kv, q, 0.0, limit, 1e9);
   EXPECT_NEAR(kp * (ctrl - q), kp * 0.01, 1e-12) << "unclipped below the limit";
+}
+
+TEST(ServoControl, AtTheMotorsTopSpeedTheServoOnlyBrakes) {
+  TrapezoidProfile far{10.0, 0.0};  // a reference far ahead
+  const double kp = 100, kv = 5, q = 0, limit = 3, top = 2;
+  auto force = [&](const TrapezoidProfile& r, double qd) {
+    return kp * (servo_control(r, kp, kv, q, qd, limit, top) - q) - kv * qd;
+  };
+  EXPECT_NEAR(force(far, 1.9), limit, 1e-12) << "below top speed: full force";
+  EXPECT_NEAR(force(far, 2.0), 0.0, 1e-12) << "at top speed: no more push";
+  EXPECT_NEAR(force({-10.0, 0.0}, 2.5), -limit, 1e-12) << "braking stays allowed";
+  EXPECT_NEAR(force({-10.0, 0.0}, -2.0), 0.0, 1e-12) << "the same backwards";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -232,6 +233,32 @@ TEST(Physics, DriveForceNeverExceedsTheCommandedTorqueLimit) {
   }
   // with so little torque the rod turns slowly: well short of its target
   EXPECT_LT(sim.rods(Team::Robot)[att].angle, 3.0);
+}
+
+// The drive never turns the rod faster than the motor's top speed (the
+// rotary speed limit): not even when a torque-limited action before left
+// its reference far from the rod, and full torque is then given back.
+TEST(Physics, ARodNeverTurnsFasterThanItsMotorsTopSpeed) {
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  const int att = static_cast<int>(RodRole::Attacker);
+  RodCommands cmd = figures_up();
+  cmd[att] = RodCommand{};
+  cmd[att].angle = 3 * 2 * std::numbers::pi;  // three turns on, with too little torque to follow
+  cmd[att].torque_limit = 0.02;
+  for (int k = 0; k < 25; ++k) sim.write(cmd);
+  ASSERT_LT(sim.rods(Team::Robot)[att].angle, std::numbers::pi) << "the rod followed";
+  cmd[att].torque_limit = std::numeric_limits<double>::infinity();
+  double fastest = 0;
+  for (int k = 0; k < 100; ++k) {
+    sim.write(cmd);
+    fastest = std::max(fastest, std::abs(sim.data()->qvel[sim.model()->jnt_dofadr[mj_name2id(
+                                            sim.model(), mjOBJ_JOINT, "robot_attacker_hinge")]]));
+  }
+  // (the drive sees the speed at the start of a step: one step at full
+  // torque adds a few rad/s; without the limit it reached 270 rad/s)
+  EXPECT_LE(fastest, 1.1 * t.rotary.speed);
+  EXPECT_NEAR(sim.rods(Team::Robot)[att].angle, cmd[att].angle, 0.05) << "the rod arrives all the same";
 }
 
 TEST(Physics, FiguresCollideWithTheBallOnly) {
