@@ -421,15 +421,16 @@ void SimTable::capture_frame() {
   f.time = d_->time;
   const mjtNum* p = d_->qpos + ball_qpos_;
   // the camera sees the playing field only, and a ball while part of it is
-  // over the field (wholly behind a goal line, it is in the goal); a frame
-  // may be dropped
+  // over the field (wholly behind a goal line, it is in the goal); a ball
+  // that has scored has dropped into the goal and is not seen again, even
+  // when the simulated one bounces back out; a frame may be dropped
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> n(0.0, config_.camera.noise_sigma);
   bool dropped = u(s_.rng) < config_.camera.drop_probability;
   double nx = n(s_.rng), ny = n(s_.rng);
   bool on_field = std::abs(p[0]) < t.field.length / 2 + t.ball.radius && std::abs(p[1]) <= t.field.width / 2 &&
                   p[2] > -t.ball.radius;
-  if (!dropped && on_field) f.ball = Vec2{p[0] + nx, p[1] + ny};
+  if (!dropped && on_field && s_.goal == GoalEvent::None) f.ball = Vec2{p[0] + nx, p[1] + ny};
   s_.frames.push_back(f);
   while (static_cast<int>(s_.frames.size()) > config_.camera.latency_cycles + 1) s_.frames.pop_front();
 }

@@ -15,7 +15,10 @@
 namespace kicker {
 namespace {
 
+using test::clear_the_field;
+using test::figures_up;
 using test::quiet_sim_config;
+using test::rolling_spin;
 
 RodCommands wiggle(int k, const TableConfig& t) {
   RodCommands c{};
@@ -172,6 +175,29 @@ TEST(SimTable, TheCameraSeesABallWhilePartOfItIsOverTheField) {
   sim.write(RodCommands{});
   EXPECT_FALSE(sim.read().ball.has_value());
   EXPECT_EQ(sim.goal(), GoalEvent::RobotScored);
+}
+
+TEST(SimTable, ABallThatHasScoredIsNotSeenAgainEvenWhenItBouncesBackOut) {
+  SimConfig c = quiet_sim_config();
+  c.camera.latency_cycles = 0;
+  SimTable sim(c);
+  sim.reset(1);
+  clear_the_field(sim);
+  // 3.9 m/s into the middle of the opponent's goal: it hits the back wall
+  // and comes back over the field (a traced full-play shot)
+  const double r = c.table.ball.radius;
+  sim.place_ball({0.5, 0.01, r}, {3.9, 0.3, 0}, rolling_spin(3.9, 0.3, r));
+  bool scored = false, back_out = false;
+  for (int k = 0; k < 25; ++k) {
+    sim.write(figures_up());
+    if (sim.goal() == GoalEvent::RobotScored) scored = true;
+    if (scored) {
+      back_out = back_out || sim.ball().position.x < 0.5 * c.table.field.length;
+      EXPECT_FALSE(sim.read().ball.has_value()) << "cycle " << k;
+    }
+  }
+  ASSERT_TRUE(scored);
+  EXPECT_TRUE(back_out) << "the simulated ball stayed in the goal: the case is not exercised";
 }
 
 TEST(SimTable, DroppedFramesOccurAtTheConfiguredRate) {
