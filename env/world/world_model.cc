@@ -189,9 +189,9 @@ void WorldModel::classify() {
   // surprise the filter does not fuse, and its estimate runs on past the
   // line), or lost from view long enough that it is not a bounce off a post
   const double line = 0.5 * table_.field.length + table_.ball.radius;
-  const bool seen = filter_.frames_missed() == 0 && filter_.last_measurement();
+  const std::optional<Vec2> seen = filter_.frames_missed() == 0 ? filter_.last_measurement() : std::nullopt;
   if (seen || filter_.unseen_for() >= config_.goal_unseen) {
-    const Vec2 b = seen ? *filter_.last_measurement() : ball_;
+    const Vec2 b = seen ? *seen : ball_;
     if (std::abs(b.y) <= 0.5 * table_.field.goal_width && std::abs(b.x) >= line + (seen ? config_.goal_margin : 0.0)) {
       s.goal_for = b.x > 0 ? Team::Robot : Team::Opponent;
       situation_ = s;

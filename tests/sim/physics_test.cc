@@ -249,11 +249,11 @@ TEST(Physics, ARodNeverTurnsFasterThanItsMotorsTopSpeed) {
   for (int k = 0; k < 25; ++k) sim.write(cmd);
   ASSERT_LT(sim.rods(Team::Robot)[att].angle, std::numbers::pi) << "the rod followed";
   cmd[att].torque_limit = std::numeric_limits<double>::infinity();
+  const int dof = sim.model()->jnt_dofadr[mj_name2id(sim.model(), mjOBJ_JOINT, "robot_attacker_hinge")];
   double fastest = 0;
   for (int k = 0; k < 100; ++k) {
     sim.write(cmd);
-    fastest = std::max(fastest, std::abs(sim.data()->qvel[sim.model()->jnt_dofadr[mj_name2id(
-                                            sim.model(), mjOBJ_JOINT, "robot_attacker_hinge")]]));
+    fastest = std::max(fastest, std::abs(sim.data()->qvel[dof]));
   }
   // (the drive sees the speed at the start of a step: one step at full
   // torque adds a few rad/s; without the limit it reached 270 rad/s)
