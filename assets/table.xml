@@ -20,6 +20,12 @@
     <light name="below" pos="0 0 -1" dir="0 0 1" directional="true" diffuse="0.5 0.5 0.5"/>
     <geom name="surface" class="world" type="plane" pos="0 0 0" size="0.72 0.36 0.005" rgba="0.25 0.55 0.3 0.35"/>
     <site name="centre_line" type="box" pos="0 0 0.0005" size="0.002 0.34 0.0005" rgba="1 1 1 0.6"/>
+    <geom name="ramp_robot_right" class="world" type="box" group="3" pos="-0.547289 -0.287289 0.000878261" size="0.169706 0.0950342 0.005" xyaxes="-0.707107 0.707107 0 -0.705757 -0.705757 0.0617538" rgba="0.25 0.55 0.3 0.35"/>
+    <geom name="ramp_robot_left" class="world" type="box" group="3" pos="-0.547289 0.287289 0.000878261" size="0.169706 0.0950342 0.005" xyaxes="0.707107 0.707107 0 -0.705757 0.705757 0.0617538" rgba="0.25 0.55 0.3 0.35"/>
+    <geom name="ramp_opponent_right" class="world" type="box" group="3" pos="0.547289 -0.287289 0.000878261" size="0.169706 0.0950342 0.005" xyaxes="-0.707107 -0.707107 0 0.705757 -0.705757 0.0617538" rgba="0.25 0.55 0.3 0.35"/>
+    <geom name="ramp_opponent_left" class="world" type="box" group="3" pos="0.547289 0.287289 0.000878261" size="0.169706 0.0950342 0.005" xyaxes="0.707107 -0.707107 0 0.705757 0.705757 0.0617538" rgba="0.25 0.55 0.3 0.35"/>
+    <geom name="strip_right" class="world" type="box" group="3" pos="0 -0.338096 -0.00226438" size="0.6 0.0226614 0.005" xyaxes="-1 0 0 0 -0.992877 0.119145" rgba="0.25 0.55 0.3 0.35"/>
+    <geom name="strip_left" class="world" type="box" group="3" pos="0 0.338096 -0.00226438" size="0.6 0.0226614 0.005" xyaxes="1 0 0 0 0.992877 0.119145" rgba="0.25 0.55 0.3 0.35"/>
     <geom name="wall_right" class="world" type="plane" pos="0 -0.34 0.05" zaxis="0 1 0" size="0.7 0.05 0.01"/>
     <site name="wall_right_visual" type="box" pos="0 -0.35 0.05" size="0.62 0.01 0.05" rgba="0.45 0.3 0.18 1"/>
     <geom name="wall_left" class="world" type="plane" pos="0 0.34 0.05" zaxis="0 -1 0" size="0.7 0.05 0.01"/>
@@ -52,6 +58,8 @@
       <site name="robot_goalkeeper_handle" type="cylinder" pos="0 -0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
       <geom name="robot_goalkeeper_figure0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_goalkeeper_figure0_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_goalkeeper_figure0_side0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 -0.0045 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_goalkeeper_figure0_side1" class="figure" type="capsule" fromto="0 0.0045 -0.0665 0 0.0045 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_goalkeeper_figure0_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
     </body>
     <body name="robot_defender" pos="-0.375 0 0.084">
@@ -62,9 +70,13 @@
       <site name="robot_defender_handle" type="cylinder" pos="0 -0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
       <geom name="robot_defender_figure0" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1155 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_defender_figure0_leg" class="figure" type="capsule" fromto="0 -0.12 -0.012 0 -0.12 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_defender_figure0_side0" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1245 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_defender_figure0_side1" class="figure" type="capsule" fromto="0 -0.1155 -0.0665 0 -0.1155 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_defender_figure0_head" type="sphere" pos="0 -0.12 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_defender_figure1" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1245 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_defender_figure1_leg" class="figure" type="capsule" fromto="0 0.12 -0.012 0 0.12 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_defender_figure1_side0" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1155 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_defender_figure1_side1" class="figure" type="capsule" fromto="0 0.1245 -0.0665 0 0.1245 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_defender_figure1_head" type="sphere" pos="0 0.12 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
     </body>
     <body name="robot_midfield" pos="-0.075 0 0.084">
@@ -75,18 +87,28 @@
       <site name="robot_midfield_handle" type="cylinder" pos="0 -0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
       <geom name="robot_midfield_figure0" class="figure" type="capsule" fromto="0 -0.2445 -0.0665 0 -0.2355 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure0_leg" class="figure" type="capsule" fromto="0 -0.24 -0.012 0 -0.24 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure0_side0" class="figure" type="capsule" fromto="0 -0.2445 -0.0665 0 -0.2445 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure0_side1" class="figure" type="capsule" fromto="0 -0.2355 -0.0665 0 -0.2355 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure0_head" type="sphere" pos="0 -0.24 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure1" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1155 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure1_leg" class="figure" type="capsule" fromto="0 -0.12 -0.012 0 -0.12 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure1_side0" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1245 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure1_side1" class="figure" type="capsule" fromto="0 -0.1155 -0.0665 0 -0.1155 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure1_head" type="sphere" pos="0 -0.12 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure2" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure2_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure2_side0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 -0.0045 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure2_side1" class="figure" type="capsule" fromto="0 0.0045 -0.0665 0 0.0045 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure2_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure3" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1245 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure3_leg" class="figure" type="capsule" fromto="0 0.12 -0.012 0 0.12 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure3_side0" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1155 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure3_side1" class="figure" type="capsule" fromto="0 0.1245 -0.0665 0 0.1245 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure3_head" type="sphere" pos="0 0.12 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure4" class="figure" type="capsule" fromto="0 0.2355 -0.0665 0 0.2445 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_midfield_figure4_leg" class="figure" type="capsule" fromto="0 0.24 -0.012 0 0.24 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure4_side0" class="figure" type="capsule" fromto="0 0.2355 -0.0665 0 0.2355 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_midfield_figure4_side1" class="figure" type="capsule" fromto="0 0.2445 -0.0665 0 0.2445 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_midfield_figure4_head" type="sphere" pos="0 0.24 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
     </body>
     <body name="robot_attacker" pos="0.225 0 0.084">
@@ -97,12 +119,18 @@
       <site name="robot_attacker_handle" type="cylinder" pos="0 -0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
       <geom name="robot_attacker_figure0" class="figure" type="capsule" fromto="0 -0.2095 -0.0665 0 -0.2005 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_attacker_figure0_leg" class="figure" type="capsule" fromto="0 -0.205 -0.012 0 -0.205 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure0_side0" class="figure" type="capsule" fromto="0 -0.2095 -0.0665 0 -0.2095 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure0_side1" class="figure" type="capsule" fromto="0 -0.2005 -0.0665 0 -0.2005 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_attacker_figure0_head" type="sphere" pos="0 -0.205 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_attacker_figure1" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_attacker_figure1_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure1_side0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 -0.0045 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure1_side1" class="figure" type="capsule" fromto="0 0.0045 -0.0665 0 0.0045 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_attacker_figure1_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_attacker_figure2" class="figure" type="capsule" fromto="0 0.2005 -0.0665 0 0.2095 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <geom name="robot_attacker_figure2_leg" class="figure" type="capsule" fromto="0 0.205 -0.012 0 0.205 -0.0665" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure2_side0" class="figure" type="capsule" fromto="0 0.2005 -0.0665 0 0.2005 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
+      <geom name="robot_attacker_figure2_side1" class="figure" type="capsule" fromto="0 0.2095 -0.0665 0 0.2095 -0.0555" size="0.0055" rgba="0.15 0.35 0.9 1"/>
       <site name="robot_attacker_figure2_head" type="sphere" pos="0 0.205 0.022" size="0.012" rgba="0.15 0.35 0.9 1"/>
     </body>
     <body name="opponent_goalkeeper" pos="0.525 0 0.084">
@@ -113,6 +141,8 @@
       <site name="opponent_goalkeeper_handle" type="cylinder" pos="0 0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
       <geom name="opponent_goalkeeper_figure0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_goalkeeper_figure0_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_goalkeeper_figure0_side0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 -0.0045 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_goalkeeper_figure0_side1" class="figure" type="capsule" fromto="0 0.0045 -0.0665 0 0.0045 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_goalkeeper_figure0_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
     <body name="opponent_defender" pos="0.375 0 0.084">
@@ -123,9 +153,13 @@
       <site name="opponent_defender_handle" type="cylinder" pos="0 0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
       <geom name="opponent_defender_figure0" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1245 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_defender_figure0_leg" class="figure" type="capsule" fromto="0 0.12 -0.012 0 0.12 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_defender_figure0_side0" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1155 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_defender_figure0_side1" class="figure" type="capsule" fromto="0 0.1245 -0.0665 0 0.1245 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_defender_figure0_head" type="sphere" pos="0 0.12 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_defender_figure1" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1155 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_defender_figure1_leg" class="figure" type="capsule" fromto="0 -0.12 -0.012 0 -0.12 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_defender_figure1_side0" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1245 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_defender_figure1_side1" class="figure" type="capsule" fromto="0 -0.1155 -0.0665 0 -0.1155 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_defender_figure1_head" type="sphere" pos="0 -0.12 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
     <body name="opponent_midfield" pos="0.075 0 0.084">
@@ -136,18 +170,28 @@
       <site name="opponent_midfield_handle" type="cylinder" pos="0 0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
       <geom name="opponent_midfield_figure0" class="figure" type="capsule" fromto="0 0.2355 -0.0665 0 0.2445 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure0_leg" class="figure" type="capsule" fromto="0 0.24 -0.012 0 0.24 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure0_side0" class="figure" type="capsule" fromto="0 0.2355 -0.0665 0 0.2355 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure0_side1" class="figure" type="capsule" fromto="0 0.2445 -0.0665 0 0.2445 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure0_head" type="sphere" pos="0 0.24 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure1" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1245 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure1_leg" class="figure" type="capsule" fromto="0 0.12 -0.012 0 0.12 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure1_side0" class="figure" type="capsule" fromto="0 0.1155 -0.0665 0 0.1155 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure1_side1" class="figure" type="capsule" fromto="0 0.1245 -0.0665 0 0.1245 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure1_head" type="sphere" pos="0 0.12 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure2" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure2_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure2_side0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 -0.0045 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure2_side1" class="figure" type="capsule" fromto="0 0.0045 -0.0665 0 0.0045 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure2_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure3" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1155 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure3_leg" class="figure" type="capsule" fromto="0 -0.12 -0.012 0 -0.12 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure3_side0" class="figure" type="capsule" fromto="0 -0.1245 -0.0665 0 -0.1245 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure3_side1" class="figure" type="capsule" fromto="0 -0.1155 -0.0665 0 -0.1155 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure3_head" type="sphere" pos="0 -0.12 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure4" class="figure" type="capsule" fromto="0 -0.2445 -0.0665 0 -0.2355 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_midfield_figure4_leg" class="figure" type="capsule" fromto="0 -0.24 -0.012 0 -0.24 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure4_side0" class="figure" type="capsule" fromto="0 -0.2445 -0.0665 0 -0.2445 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_midfield_figure4_side1" class="figure" type="capsule" fromto="0 -0.2355 -0.0665 0 -0.2355 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_midfield_figure4_head" type="sphere" pos="0 -0.24 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
     <body name="opponent_attacker" pos="-0.225 0 0.084">
@@ -158,17 +202,29 @@
       <site name="opponent_attacker_handle" type="cylinder" pos="0 0.5 0" zaxis="0 1 0" size="0.0176 0.05" rgba="0.1 0.1 0.1 1"/>
       <geom name="opponent_attacker_figure0" class="figure" type="capsule" fromto="0 0.2005 -0.0665 0 0.2095 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_attacker_figure0_leg" class="figure" type="capsule" fromto="0 0.205 -0.012 0 0.205 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure0_side0" class="figure" type="capsule" fromto="0 0.2005 -0.0665 0 0.2005 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure0_side1" class="figure" type="capsule" fromto="0 0.2095 -0.0665 0 0.2095 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_attacker_figure0_head" type="sphere" pos="0 0.205 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_attacker_figure1" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 0.0045 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_attacker_figure1_leg" class="figure" type="capsule" fromto="0 0 -0.012 0 0 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure1_side0" class="figure" type="capsule" fromto="0 -0.0045 -0.0665 0 -0.0045 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure1_side1" class="figure" type="capsule" fromto="0 0.0045 -0.0665 0 0.0045 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_attacker_figure1_head" type="sphere" pos="0 0 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_attacker_figure2" class="figure" type="capsule" fromto="0 -0.2095 -0.0665 0 -0.2005 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <geom name="opponent_attacker_figure2_leg" class="figure" type="capsule" fromto="0 -0.205 -0.012 0 -0.205 -0.0665" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure2_side0" class="figure" type="capsule" fromto="0 -0.2095 -0.0665 0 -0.2095 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
+      <geom name="opponent_attacker_figure2_side1" class="figure" type="capsule" fromto="0 -0.2005 -0.0665 0 -0.2005 -0.0555" size="0.0055" rgba="0.85 0.15 0.12 1"/>
       <site name="opponent_attacker_figure2_head" type="sphere" pos="0 -0.205 0.022" size="0.012" rgba="0.85 0.15 0.12 1"/>
     </body>
   </worldbody>
   <contact>
     <pair geom1="surface" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
+    <pair geom1="ramp_robot_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
+    <pair geom1="ramp_robot_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
+    <pair geom1="ramp_opponent_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
+    <pair geom1="ramp_opponent_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
+    <pair geom1="strip_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
+    <pair geom1="strip_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
     <pair geom1="wall_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
     <pair geom1="wall_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
     <pair geom1="end_robot_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
@@ -185,48 +241,92 @@
     <pair geom1="goal_opponent_back" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
     <pair geom1="robot_goalkeeper_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_goalkeeper_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_goalkeeper_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_goalkeeper_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_defender_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_defender_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_defender_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_defender_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_defender_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_defender_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_defender_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_defender_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure3" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure3_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure3_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure3_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure4" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_midfield_figure4_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure4_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_midfield_figure4_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_attacker_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_attacker_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_attacker_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_attacker_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_attacker_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="robot_attacker_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="robot_attacker_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_goalkeeper_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_goalkeeper_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_goalkeeper_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_goalkeeper_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_defender_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_defender_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_defender_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_defender_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_defender_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_defender_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_defender_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_defender_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure3" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure3_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure3_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure3_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure4" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_midfield_figure4_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure4_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_midfield_figure4_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_attacker_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_attacker_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_attacker_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_attacker_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_attacker_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
     <pair geom1="opponent_attacker_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="opponent_attacker_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
   </contact>
   <actuator>
     <general name="robot_goalkeeper_slide" joint="robot_goalkeeper_slide" gainprm="36517.5" biastype="affine" biasprm="0 -36517.5 -464.956" forcerange="-40 40"/>

@@ -111,7 +111,7 @@ void serve_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& si
     const double wall = 0.5 * t.field.width - t.ball.radius;
     y = std::clamp(y, -wall, wall);
     double x = rod_x(t, Team::Robot, rod) + (2 * u(rng) - 1) * (t.bands.lock_outer - 0.005);
-    sim.place_ball({x, y, t.ball.radius});
+    sim.place_ball({x, y, t.rest_height(x, y)});
     return;
   }
   const double r = t.ball.radius;

@@ -66,6 +66,10 @@ ServoGains gains(double inertia, double bandwidth_hz, double zeta) {
   return {inertia * w * w, 2 * zeta * inertia * w};
 }
 
+struct P3 {
+  double x, y, z;
+};
+
 void box(std::ostringstream& o, const std::string& name, double cx, double cy, double cz,
          double hx, double hy, double hz, const char* cls) {
   o << "    <geom name=\"" << name << "\" class=\"" << cls << "\" type=\"box\" pos=\""
@@ -159,6 +163,41 @@ std::string table_mjcf(const TableConfig& t) {
   o << "    <site name=\"centre_line\" type=\"box\" pos=\"0 0 0.0005\" size=\""
     << nums(0.002, W / 2, 0.0005) << "\" rgba=\"1 1 1 0.6\"/>\n";
 
+  // the raised border (TableConfig::raised): each slope is the top face of
+  // a thin box tilted about its foot line, the rest of the box under the
+  // field or behind a wall; ball-field contact, as the field's. Collision
+  // only (group 3, not drawn): the camera below sees the ball through them
+  // as through the field.
+  auto slope = [&](const std::string& n, P3 foot_mid, P3 along, P3 uphill, double half_along,
+                   double run, double rise) {
+    const double len = std::hypot(run, rise), c = run / len, sn = rise / len;
+    const P3 v{uphill.x * c, uphill.y * c, sn};        // up the slope
+    const P3 w{-uphill.x * sn, -uphill.y * sn, c};     // the face's normal
+    const double hv = 0.5 * (run + wt) / c, hw = 0.005;  // past the corner, into the wall
+    const P3 p{foot_mid.x + v.x * hv - w.x * hw, foot_mid.y + v.y * hv - w.y * hw, v.z * hv - w.z * hw};
+    o << "    <geom name=\"" << n << "\" class=\"world\" type=\"box\" group=\"3\" pos=\"" << nums(p.x, p.y, p.z)
+      << "\" size=\"" << nums(half_along, hv, hw) << "\" xyaxes=\"" << nums(along.x, along.y, along.z, v.x, v.y, v.z)
+      << "\" rgba=\"" << nums(t.surface.rgba) << "\"/>\n";
+    partners.emplace_back(n, t.contacts.ball_field);
+  };
+  const double seg = (W - gw) / 2;  // an end wall beside the mouth
+  const double rs = std::numbers::sqrt2 / 2;
+  for (int e : {-1, 1})
+    for (int s : {-1, 1}) {
+      // foot from (e L/2, s gw/2) to (e (L/2 − seg), s W/2); uphill towards the corner;
+      // along chosen so that along × uphill points up
+      const P3 uphill{e * rs, s * rs, 0};
+      const P3 along{e * s * e * rs, -e * s * s * rs, 0};
+      const P3 mid{e * (L / 2 - seg / 2), s * (gw / 2 + seg / 2), 0};
+      slope(std::string("ramp_") + (e < 0 ? "robot" : "opponent") + (s > 0 ? "_left" : "_right"), mid, along,
+            uphill, seg * rs, seg * rs, t.field.corner_ramp_height);
+    }
+  for (int s : {-1, 1}) {
+    const double sw = t.field.side_strip_width;
+    slope(std::string("strip_") + (s > 0 ? "left" : "right"), {0.0, s * (W / 2 - sw), 0}, {s * 1.0, 0, 0},
+          {0, s * 1.0, 0}, L / 2, sw, t.field.side_strip_height);
+  }
+
   // side walls and the goals' back walls are planes (cheap to collide, and
   // the ball can never get behind them); the rest are boxes with small
   // bounding spheres, so their pair tests stop there away from the goals
@@ -174,7 +213,6 @@ std::string table_mjcf(const TableConfig& t) {
   for (int e : {-1, 1}) {
     std::string end = e < 0 ? "robot" : "opponent";
     double ex = e * (L / 2 + wt / 2);
-    double seg = (W - gw) / 2;
     for (int s : {-1, 1}) {
       std::string n = "end_" + end + (s > 0 ? "_left" : "_right");
       box(o, n, ex, s * (gw / 2 + seg / 2), wh / 2, wt / 2, seg / 2, wh / 2, "world");
@@ -256,6 +294,19 @@ std::string table_mjcf(const TableConfig& t) {
           << nums(0.0, fy, lg.top_z, 0.0, fy, lg.foot_z) << "\" size=\"" << num(fr) << "\" rgba=\"" << colour
           << "\"/>\n";
         partners.emplace_back(fn + "_leg", figure);
+        // the foot's front and back are flat above its centre, as a real
+        // foot's are above the rounded toe: an upright capsule at each end
+        // of the foot, from its centre up one foot thickness. Without them
+        // a ball a few mm off the field meets the foot capsule's curve below
+        // the ball's centre and is thrown upwards
+        for (int side = 0; side < 2; ++side) {
+          const double sy = fy + (side == 0 ? -lg.foot_half : lg.foot_half);
+          const std::string sn = fn + "_side" + std::to_string(side);
+          o << "      <geom name=\"" << sn << "\" class=\"figure\" type=\"capsule\" fromto=\""
+            << nums(0.0, sy, lg.foot_z, 0.0, sy, lg.foot_z + t.figure.thickness) << "\" size=\"" << num(fr)
+            << "\" rgba=\"" << colour << "\"/>\n";
+          partners.emplace_back(sn, figure);
+        }
         o << "      <site name=\"" << fn << "_head\" type=\"sphere\" pos=\"" << nums(0.0, fy, 0.022)
           << "\" size=\"0.012\" rgba=\"" << colour << "\"/>\n";
       }

@@ -1,7 +1,9 @@
 #include "kicker/env/world/table_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "kicker/env/world/json_config.h"
@@ -39,6 +41,19 @@ std::optional<TableConfig::Schedule> TableConfig::schedule_from_name(const std::
   return std::nullopt;
 }
 
+double TableConfig::raised(double x, double y) const {
+  const double L = field.length, W = field.width, g = field.goal_width;
+  // a corner ramp: height grows with the distance from its foot, the line
+  // from (±L/2, ±g/2) at 45° to the side wall, and is corner_ramp_height in
+  // the corner, (W − g) / (2√2) from the foot
+  const double foot = (std::abs(x) - L / 2 + std::abs(y) - g / 2) / std::numbers::sqrt2;
+  const double corner = (W - g) / (2 * std::numbers::sqrt2);
+  const double ramp = std::max(0.0, foot) * field.corner_ramp_height / corner;
+  const double strip =
+      std::max(0.0, std::abs(y) - (W / 2 - field.side_strip_width)) * field.side_strip_height / field.side_strip_width;
+  return std::max(ramp, strip);
+}
+
 TableConfig TableConfig::load(const std::filesystem::path& file) {
   JsonConfig doc = JsonConfig::load(file);
   JsonConfig::Node root = doc.root();
@@ -52,6 +67,9 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   t.field.goal_height = f.number("goal_height", 0.01, 0.5);
   t.field.wall_height = f.number("wall_height", 0.01, 0.5);
   t.field.wall_thickness = f.number("wall_thickness", 0.001, 0.2);
+  t.field.corner_ramp_height = f.number("corner_ramp_height", 0.0, 0.05);
+  t.field.side_strip_width = f.number("side_strip_width", 0.001, t.field.width / 4);
+  t.field.side_strip_height = f.number("side_strip_height", 0.0, t.field.side_strip_width);
 
   JsonConfig::Node s = root.at("surface");
   t.surface.thickness = s.number("thickness", 0.001, 0.1);

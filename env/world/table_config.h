@@ -34,6 +34,13 @@ struct TableConfig {
     double length, width;          // playing field (m)
     double goal_width, goal_depth, goal_height;
     double wall_height, wall_thickness;
+    // the raised border of a German "Soccer" table (SPEC §1), so that no
+    // ball rests dead in a corner or against a side wall: in each corner a
+    // ramp whose foot runs at 45° from beside the goal mouth to the side
+    // wall, rising to corner_ramp_height in the corner; along each side wall
+    // a strip side_strip_width wide rising to side_strip_height at the wall
+    double corner_ramp_height;
+    double side_strip_width, side_strip_height;
   } field{};
   // one of the ball's contact pairs (MJCF <pair>: nothing is mixed)
   struct Contact {
@@ -108,6 +115,11 @@ struct TableConfig {
   // the foot capsule's radius, and its centre's distance from the rod axis (m)
   double foot_radius() const { return 0.5 * figure.thickness; }
   double foot_centre() const { return leg_length() - foot_radius(); }
+  // the field's surface at (x, y) above the flat field: 0 but on a corner
+  // ramp or a side strip (m)
+  double raised(double x, double y) const;
+  // a ball at rest at (x, y): its centre's height (m)
+  double rest_height(double x, double y) const { return ball.radius + raised(x, y); }
 
   // loads and validates; throws ConfigError naming the file and key
   static TableConfig load(const std::filesystem::path& file);

@@ -54,7 +54,7 @@ TEST(MjcfWriter, EachContactPairCarriesTheParametersOfItsKind) {
     const int a = m->pair_geom1[p], b = m->pair_geom2[p];
     const int other = std::string(mj_id2name(m, mjOBJ_GEOM, a)) == "ball" ? b : a;
     const std::string name = mj_id2name(m, mjOBJ_GEOM, other);
-    if (name == "surface") {
+    if (name == "surface" || name.starts_with("ramp_") || name.starts_with("strip_")) {
       expect_pair(m, p, t.contacts.ball_field, name);
       ++field;
     } else if (name.find("_figure") != std::string::npos) {
@@ -65,8 +65,8 @@ TEST(MjcfWriter, EachContactPairCarriesTheParametersOfItsKind) {
       ++walls;
     }
   }
-  EXPECT_EQ(field, 1);
-  EXPECT_EQ(figures, 2 * 22) << "a foot and a leg for each of the 22 figures";
+  EXPECT_EQ(field, 1 + 4 + 2) << "the field, a ramp in each corner, a strip along each side wall";
+  EXPECT_EQ(figures, 4 * 22) << "a foot, a leg and the foot's two flat ends for each of the 22 figures";
   EXPECT_GT(walls, 0);
   mj_deleteModel(m);
 }

@@ -199,6 +199,52 @@ TEST(Physics, ABallBesideTheGoalMouthIsNoGoal) {
   EXPECT_FALSE(sim.ball_out_of_play());
 }
 
+// SPEC §1: a German "Soccer" table's raised corners and side strips, so that
+// no ball rests dead in a corner or against a wall
+TEST(Physics, TheRaisedBorderIsWhereTheTableConfigPutsIt) {
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  clear_the_field(sim);
+  const double L = t.field.length, W = t.field.width;
+  // open field, the foot of a ramp, up a ramp, near a corner, on a strip
+  for (auto [x, y] : {std::pair{0.1, 0.05}, {0.45, 0.25}, {-0.55, -0.25}, {0.57, -0.31}, {-0.57, 0.31},
+                      {0.0, 0.3215}, {0.3, -0.32}}) {
+    sim.place_ball({x, y, t.rest_height(x, y)});
+    sim.write(figures_up());
+    EXPECT_NEAR(sim.ball().position.z, t.rest_height(x, y), 3e-4) << "at " << x << ", " << y;
+  }
+  EXPECT_EQ(t.raised(0.0, 0.0), 0.0);
+  EXPECT_GT(t.raised(L / 2 - 0.02, W / 2 - 0.02), 0.8 * t.field.corner_ramp_height);
+}
+
+TEST(Physics, ABallLeftInACornerRollsOutOfIt) {
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  clear_the_field(sim);
+  const double L = t.field.length, W = t.field.width, r = t.ball.radius;
+  for (auto [ex, sy] : {std::pair{1.0, 1.0}, {1.0, -1.0}, {-1.0, 1.0}, {-1.0, -1.0}}) {
+    const double x = ex * (L / 2 - r - 0.001), y = sy * (W / 2 - r - 0.001);
+    sim.place_ball({x, y, t.rest_height(x, y)});
+    for (int i = 0; i < 150; ++i) sim.write(figures_up());
+    const Vec3 p = sim.ball().position;
+    EXPECT_LT(t.raised(p.x, p.y), 0.1 * t.field.corner_ramp_height) << "still in the corner " << x << ", " << y;
+    EXPECT_LT(std::abs(p.y), std::abs(y) - 0.05) << "did not roll towards the middle from " << x << ", " << y;
+  }
+}
+
+TEST(Physics, ABallRestingAgainstASideWallRollsOffIt) {
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  clear_the_field(sim);
+  const double W = t.field.width, r = t.ball.radius;
+  for (double s : {1.0, -1.0}) {
+    const double y = s * (W / 2 - r - 0.0005);
+    sim.place_ball({0.0, y, t.rest_height(0.0, y)});
+    for (int i = 0; i < 100; ++i) sim.write(figures_up());
+    EXPECT_LT(std::abs(sim.ball().position.y), std::abs(y) - 0.01) << "side " << s;
+  }
+}
+
 TEST(Physics, SlideNeverLeavesItsTravel) {
   // joint limits are soft constraints: allow half a millimetre
   SimTable sim(quiet_sim_config());
@@ -279,7 +325,7 @@ TEST(Physics, FiguresCollideWithTheBallOnly) {
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     if (name && std::string(name).find("_figure") != std::string::npos) ++figures;
   }
-  EXPECT_EQ(figures, 2 * 2 * (1 + 2 + 5 + 3)) << "a foot and a leg per figure";
+  EXPECT_EQ(figures, 2 * 4 * (1 + 2 + 5 + 3)) << "a foot, a leg and the foot's two flat ends per figure";
 }
 
 }  // namespace
