@@ -218,115 +218,115 @@
     </body>
   </worldbody>
   <contact>
-    <pair geom1="surface" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
-    <pair geom1="ramp_robot_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
-    <pair geom1="ramp_robot_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
-    <pair geom1="ramp_opponent_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
-    <pair geom1="ramp_opponent_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
-    <pair geom1="strip_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
-    <pair geom1="strip_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1"/>
-    <pair geom1="wall_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="wall_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="end_robot_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="end_robot_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="crossbar_robot" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="goal_robot_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="goal_robot_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="goal_robot_back" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="end_opponent_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="end_opponent_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="crossbar_opponent" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="goal_opponent_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="goal_opponent_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="goal_opponent_back" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2"/>
-    <pair geom1="robot_goalkeeper_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_goalkeeper_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_goalkeeper_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_goalkeeper_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_defender_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_defender_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_defender_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_defender_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_defender_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_defender_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_defender_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_defender_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure3" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure3_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure3_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure3_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure4" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure4_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure4_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_midfield_figure4_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="robot_attacker_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_goalkeeper_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_goalkeeper_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_goalkeeper_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_goalkeeper_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_defender_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_defender_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_defender_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_defender_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_defender_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_defender_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_defender_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_defender_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure3" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure3_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure3_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure3_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure4" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure4_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure4_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_midfield_figure4_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
-    <pair geom1="opponent_attacker_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1"/>
+    <pair geom1="surface" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="ramp_robot_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="ramp_robot_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="ramp_opponent_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="ramp_opponent_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="strip_right" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="strip_left" geom2="ball" condim="6" friction="0.2 0.2 0.005 0.0003 0.0003" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="wall_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="wall_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="end_robot_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="end_robot_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="crossbar_robot" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="goal_robot_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="goal_robot_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="goal_robot_back" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="end_opponent_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="end_opponent_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="crossbar_opponent" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="goal_opponent_right" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="goal_opponent_left" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="goal_opponent_back" geom2="ball" condim="3" friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.01 0.2" solimp="0.9 0.95 0.001"/>
+    <pair geom1="robot_goalkeeper_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_goalkeeper_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_goalkeeper_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_goalkeeper_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_defender_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_defender_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_defender_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_defender_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_defender_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_defender_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_defender_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_defender_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure3" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure3_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure3_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure3_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure4" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure4_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure4_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_midfield_figure4_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="robot_attacker_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_goalkeeper_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_goalkeeper_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_goalkeeper_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_goalkeeper_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_defender_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_defender_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_defender_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_defender_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_defender_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_defender_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_defender_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_defender_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure3" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure3_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure3_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure3_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure4" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure4_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure4_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_midfield_figure4_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure0_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure0_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure0_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure1_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure1_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure1_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure2" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure2_leg" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure2_side0" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+    <pair geom1="opponent_attacker_figure2_side1" geom2="ball" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>
   </contact>
   <actuator>
     <general name="robot_goalkeeper_slide" joint="robot_goalkeeper_slide" gainprm="36517.5" biastype="affine" biasprm="0 -36517.5 -464.956" forcerange="-40 40"/>

@@ -40,7 +40,7 @@ std::string nums(const std::array<double, N>& a) {
 void contact_pair(std::ostringstream& o, const std::string& geom, const TableConfig::Contact& c) {
   o << "    <pair geom1=\"" << geom << "\" geom2=\"ball\" condim=\"" << c.condim << "\" friction=\""
     << nums(c.friction[0], c.friction[0], c.friction[1], c.friction[2], c.friction[2]) << "\" solref=\""
-    << nums(c.solref) << "\"/>\n";
+    << nums(c.solref) << "\" solimp=\"" << nums(c.solimp) << "\"/>\n";
 }
 
 // a figure: a leg capsule from top_offset below the axis to the foot's

@@ -20,6 +20,9 @@ TableConfig::Contact read_contact(const JsonConfig::Node& n) {
     n.fail("condim", "must be 1, 3, 4 or 6 (MuJoCo's contact dimensions)");
   c.friction = n.numbers<3>("friction", 0.0, 10.0);
   c.solref = n.numbers<2>("solref", 1e-5, 10.0);
+  c.solimp = n.numbers<3>("solimp", 0.0, 1.0);
+  if (!(c.solimp[0] <= c.solimp[1] && c.solimp[1] < 1.0 && c.solimp[2] > 0.0))
+    n.fail("solimp", "must be dmin <= dmax < 1 and a width > 0 (MuJoCo's impedance)");
   return c;
 }
 }  // namespace

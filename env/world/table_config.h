@@ -47,6 +47,7 @@ struct TableConfig {
     int condim;                      // 3: sliding; 6: with torsional and rolling
     std::array<double, 3> friction;  // sliding, torsional, rolling
     std::array<double, 2> solref;    // timeconst, dampratio
+    std::array<double, 3> solimp;    // impedance dmin, dmax, width (m)
   };
   struct Surface {
     double thickness;

@@ -42,6 +42,7 @@ void expect_pair(const mjModel* m, int p, const TableConfig::Contact& c, const s
   EXPECT_DOUBLE_EQ(f[4], c.friction[2]) << name;
   EXPECT_DOUBLE_EQ(m->pair_solref[mjNREF * p], c.solref[0]) << name;
   EXPECT_DOUBLE_EQ(m->pair_solref[mjNREF * p + 1], c.solref[1]) << name;
+  for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(m->pair_solimp[mjNIMP * p + i], c.solimp[i]) << name;
 }
 
 TEST(MjcfWriter, EachContactPairCarriesTheParametersOfItsKind) {

@@ -199,6 +199,32 @@ TEST(Physics, ABallBesideTheGoalMouthIsNoGoal) {
   EXPECT_FALSE(sim.ball_out_of_play());
 }
 
+// A hard plastic ball on a hard field barely gives: pressed with 100 N (a
+// figure at full torque) it sinks under a millimetre, and stores too little
+// to jump when the press lets go (MuJoCo's default impedance: 2.8 mm, and a
+// spring that throws the ball up)
+TEST(Physics, ABallPressedHardIntoTheFieldSinksUnderAMillimetreAndDoesNotJumpWhenReleased) {
+  SimTable sim(quiet_sim_config());
+  const TableConfig& t = sim.table();
+  clear_the_field(sim);
+  const double r = t.ball.radius;
+  sim.place_ball({0.1, 0.05, r});
+  mjData* d = sim.data();
+  const int body = mj_name2id(sim.model(), mjOBJ_BODY, "ball");
+  d->xfrc_applied[6 * body + 2] = -100.0;
+  for (int i = 0; i < 10; ++i) sim.write(figures_up());
+  const double sunk = r - sim.ball().position.z;
+  EXPECT_GT(sunk, 0.0);
+  EXPECT_LT(sunk, 0.001);
+  sim.data()->xfrc_applied[6 * body + 2] = 0.0;
+  double highest = 0;
+  for (int i = 0; i < 10; ++i) {
+    sim.write(figures_up());
+    highest = std::max(highest, sim.ball().position.z);
+  }
+  EXPECT_LT(highest, r + 0.0005);
+}
+
 // SPEC §1: a German "Soccer" table's raised corners and side strips, so that
 // no ball rests dead in a corner or against a wall
 TEST(Physics, TheRaisedBorderIsWhereTheTableConfigPutsIt) {
