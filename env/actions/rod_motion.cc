@@ -93,11 +93,22 @@ bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole
         over = f;
         risky_ = true;
       }
-    if (risky_) {
+    // a raised figure whose way to the target passes the ball (the
+    // goalkeeper's one figure going round it to push it back) moves there
+    // first and turns at the target, beside the ball
+    const double by = world.ball().y;
+    const double from_y = world.figure_y(rod, figure);
+    const double to_y = figure_y_at(world, rod, figure, slide_to(world, rod, figure, y));
+    const bool crosses = world.ball_known() && std::abs(dx) <= rod_reach(world.table()) &&
+                         (from_y - by) * (to_y - by) < 0;
+    if (sweeps && !risky_ && !starts_low && crosses) {
+      risky_ = true;
+      aside_slide_ = slide_to(world, rod, figure, y);
+      phase_ = Phase::Aside;
+    } else if (risky_) {
       // aside on the side the figure is already on, if the travel allows it;
       // another figure goes aside on the side it ends on, so that moving
       // the turned rod back to the target does not sweep it through the ball
-      double by = world.ball().y;
       double side = world.figure_y(rod, over) >= by ? 1.0 : -1.0;
       if (over != figure) {
         const double end = figure_y_at(world, rod, over, slide_to(world, rod, figure, y));

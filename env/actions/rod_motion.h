@@ -40,7 +40,8 @@ bool figure_over_ball(const WorldModel& world, RodRole rod, int figure, double c
 // (+1/−1) forces the side of the ball the figure waits on; 0 = its own side.
 // Any figure of the rod standing over the ball makes the turn risky: a
 // neighbour of the acting figure is moved aside instead, to the side of the
-// ball it ends on at the target.
+// ball it ends on at the target. A raised figure whose way to the target
+// passes the ball moves there first and turns at the target.
 class SafeTurn {
  public:
   void reset() { phase_ = Phase::Start; }

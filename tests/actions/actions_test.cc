@@ -109,6 +109,33 @@ TEST_F(ActionsTest, SafeTurnMovesANeighbourStandingOverTheBallAsideTowardsTheSid
   EXPECT_GT(end, by);
 }
 
+TEST_F(ActionsTest, SafeTurnMovesARaisedFigureRoundTheBallBeforeTurning) {
+  // the goalkeeper's one figure, raised, on the ball's left; Touch wants it
+  // on the ball's right with its leg down beside the ball. Turning on the
+  // way would sweep the lowered leg through the ball (it struck the ball
+  // off at 0.6 m/s so).
+  const RodRole g = RodRole::Goalkeeper;
+  RodStates rods{};
+  rods[0].angle = actions_.angles.raised;
+  const double by = 0.053;
+  const double bx = rod_x(table_, Team::Robot, g) - 0.015;
+  for (int k = 0; k < 5; ++k) see({bx, by}, rods);
+  SafeTurn turn;
+  RodCommand c;
+  const double target_y = by + 0.0375;
+  EXPECT_FALSE(turn.tick(world_, actions_, g, 0, target_y, -0.19, c));
+  EXPECT_DOUBLE_EQ(c.angle, rods[0].angle) << "no turning on the way past the ball";
+  EXPECT_NEAR(figure_y(table_, g, 0, c.slide), target_y, 1e-9) << "straight to the target";
+  // there, it turns in place
+  rods[0].slide = c.slide;
+  for (int k = 0; k < 2; ++k) {
+    see({bx, by}, rods);
+    turn.tick(world_, actions_, g, 0, target_y, -0.19, c);
+  }
+  EXPECT_DOUBLE_EQ(c.angle, -0.19);
+  EXPECT_DOUBLE_EQ(c.slide, rods[0].slide);
+}
+
 TEST_F(ActionsTest, NoActionCommandsBeyondTravelOrDriveLimits) {
   std::vector<std::unique_ptr<AtomicAction>> all;
   for (int r = 0; r < kRodsPerTeam; ++r) {
