@@ -173,7 +173,8 @@ std::string table_mjcf(const TableConfig& t) {
     const double len = std::hypot(run, rise), c = run / len, sn = rise / len;
     const P3 v{uphill.x * c, uphill.y * c, sn};        // up the slope
     const P3 w{-uphill.x * sn, -uphill.y * sn, c};     // the face's normal
-    const double hv = 0.5 * (run + wt) / c, hw = 0.005;  // past the corner, into the wall
+    const double hv = 0.5 * (run + wt) / c;  // past the corner, into the wall
+    const double hw = 0.5 * t.surface.thickness;
     const P3 p{foot_mid.x + v.x * hv - w.x * hw, foot_mid.y + v.y * hv - w.y * hw, v.z * hv - w.z * hw};
     o << "    <geom name=\"" << n << "\" class=\"world\" type=\"box\" group=\"3\" pos=\"" << nums(p.x, p.y, p.z)
       << "\" size=\"" << nums(half_along, hv, hw) << "\" xyaxes=\"" << nums(along.x, along.y, along.z, v.x, v.y, v.z)
@@ -187,7 +188,7 @@ std::string table_mjcf(const TableConfig& t) {
       // foot from (e L/2, s gw/2) to (e (L/2 − seg), s W/2); uphill towards the corner;
       // along chosen so that along × uphill points up
       const P3 uphill{e * rs, s * rs, 0};
-      const P3 along{e * s * e * rs, -e * s * s * rs, 0};
+      const P3 along{s * rs, -e * rs, 0};
       const P3 mid{e * (L / 2 - seg / 2), s * (gw / 2 + seg / 2), 0};
       slope(std::string("ramp_") + (e < 0 ? "robot" : "opponent") + (s > 0 ? "_left" : "_right"), mid, along,
             uphill, seg * rs, seg * rs, t.field.corner_ramp_height);
