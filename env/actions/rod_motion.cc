@@ -97,13 +97,14 @@ bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole
     // goalkeeper's one figure going round it to push it back) moves there
     // first and turns at the target, beside the ball
     const double by = world.ball().y;
+    const double target_slide = slide_to(world, rod, figure, y);
     const double from_y = world.figure_y(rod, figure);
-    const double to_y = figure_y_at(world, rod, figure, slide_to(world, rod, figure, y));
+    const double to_y = figure_y_at(world, rod, figure, target_slide);
     const bool crosses = world.ball_known() && std::abs(dx) <= rod_reach(world.table()) &&
                          (from_y - by) * (to_y - by) < 0;
     if (sweeps && !risky_ && !starts_low && crosses) {
       risky_ = true;
-      aside_slide_ = slide_to(world, rod, figure, y);
+      aside_slide_ = target_slide;
       phase_ = Phase::Aside;
     } else if (risky_) {
       // aside on the side the figure is already on, if the travel allows it;
@@ -111,7 +112,7 @@ bool SafeTurn::tick(const WorldModel& world, const ActionConfig& config, RodRole
       // the turned rod back to the target does not sweep it through the ball
       double side = world.figure_y(rod, over) >= by ? 1.0 : -1.0;
       if (over != figure) {
-        const double end = figure_y_at(world, rod, over, slide_to(world, rod, figure, y));
+        const double end = figure_y_at(world, rod, over, target_slide);
         side = end >= by ? 1.0 : -1.0;
       } else if (aside_side != 0) {
         side = aside_side > 0 ? 1.0 : -1.0;

@@ -232,7 +232,7 @@ std::string table_mjcf(const TableConfig& t) {
       << nums(gw / 2 + wt, gh / 2, 0.01) << "\"/>\n";
     partners.emplace_back("goal_" + end + "_back", wall);
     // the goal volume: the whole ball behind the goal line
-    double vx0 = L / 2 + r, vx1 = L / 2 + gd;
+    double vx0 = t.goal_line(), vx1 = L / 2 + gd;
     o << "    <site name=\"goal_" << end << "\" type=\"box\" pos=\"" << nums(e * (vx0 + vx1) / 2, 0.0, gh / 2)
       << "\" size=\"" << nums((vx1 - vx0) / 2, gw / 2, gh / 2) << "\" rgba=\""
       << (e < 0 ? "0.2 0.3 1 0.15" : "1 0.25 0.2 0.15") << "\"/>\n";

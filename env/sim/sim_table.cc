@@ -428,7 +428,7 @@ void SimTable::capture_frame() {
   std::normal_distribution<double> n(0.0, config_.camera.noise_sigma);
   bool dropped = u(s_.rng) < config_.camera.drop_probability;
   double nx = n(s_.rng), ny = n(s_.rng);
-  bool on_field = std::abs(p[0]) < t.field.length / 2 + t.ball.radius && std::abs(p[1]) <= t.field.width / 2 &&
+  bool on_field = std::abs(p[0]) < t.goal_line() && std::abs(p[1]) <= t.field.width / 2 &&
                   p[2] > -t.ball.radius;
   if (!dropped && on_field && s_.goal == GoalEvent::None) f.ball = Vec2{p[0] + nx, p[1] + ny};
   s_.frames.push_back(f);

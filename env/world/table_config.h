@@ -119,6 +119,10 @@ struct TableConfig {
   // the field's surface at (x, y) above the flat field: 0 but on a corner
   // ramp or a side strip (m)
   double raised(double x, double y) const;
+  // |x| of a ball centre wholly behind a goal line (the line at L/2, plus
+  // the ball's radius): a goal once inside the mouth, out of the camera's
+  // field of view (m)
+  double goal_line() const { return 0.5 * field.length + ball.radius; }
   // a ball at rest at (x, y): its centre's height (m)
   double rest_height(double x, double y) const { return ball.radius + raised(x, y); }
 

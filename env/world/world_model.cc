@@ -188,7 +188,7 @@ void WorldModel::classify() {
   // (where the camera saw it: a ball struck back before the line is a
   // surprise the filter does not fuse, and its estimate runs on past the
   // line), or lost from view long enough that it is not a bounce off a post
-  const double line = 0.5 * table_.field.length + table_.ball.radius;
+  const double line = table_.goal_line();
   const std::optional<Vec2> seen = filter_.frames_missed() == 0 ? filter_.last_measurement() : std::nullopt;
   if (seen || filter_.unseen_for() >= config_.goal_unseen) {
     const Vec2 b = seen ? *seen : ball_;
