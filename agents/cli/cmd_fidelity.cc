@@ -54,7 +54,7 @@ int cmd_fidelity(int argc, char** argv) {
                "figure is printed beside its target (configs/fidelity.json) and the thesis's, met or missed.",
                {{"rod", "ROD", "action games on one rod: goalkeeper|defender|midfield|attacker", ""},
                 {"all", "", "action games on all four rods (the default)", ""},
-                {"trials", "N", "trials per action game and rod", "60"},
+                {"trials", "N", "trials per action game and rod (LockFast: per speed class)", "60"},
                 {"seed", "S", "random seed (same seed, same report)", "1"},
                 {"minutes", "M", "ball height: simulated minutes of full play", "60"},
                 {"goals", "G", "Table 7.3: play until the robot scores G, figures per 10 goals (default: the config's)", ""},

@@ -272,6 +272,11 @@ std::vector<FidelityRow> table73_rows(const Table73Run& run, const FidelityConfi
 
 // ---- running ---------------------------------------------------------------------
 
+int action_game_trials(const GameConfig& games, GameKind kind, int trials) {
+  if (kind != GameKind::LockFast) return trials;
+  return trials * static_cast<int>(games.speed_classes.size() + 1);
+}
+
 namespace {
 
 // serializes progress calls from the pool's threads
@@ -298,7 +303,9 @@ std::vector<GameResult> play_action_games(const FidelityInputs& in, const Fideli
                                           const FidelityProgress& progress) {
   const int n = static_cast<int>(o.rods.size()) * kGameKinds;
   std::vector<GameResult> results(static_cast<std::size_t>(n));
-  SharedProgress bar(progress, FidelityPart::ActionGames, static_cast<double>(n) * o.trials);
+  double total = 0;
+  for (int j = 0; j < n; ++j) total += action_game_trials(in.games, static_cast<GameKind>(j % kGameKinds), o.trials);
+  SharedProgress bar(progress, FidelityPart::ActionGames, total);
   ThreadPool pool(std::max(1, std::min(o.threads, n)));
   pool.run(n, [&](int j) {
     const RodRole rod = o.rods[static_cast<std::size_t>(j / kGameKinds)];
@@ -307,7 +314,7 @@ std::vector<GameResult> play_action_games(const FidelityInputs& in, const Fideli
     GameOptions go;
     go.kind = kind;
     go.rod = rod;
-    go.trials = o.trials;
+    go.trials = action_game_trials(in.games, kind, o.trials);
     // the game's own seed: the same whichever rods are played
     go.seed = derive_seed(o.seed, static_cast<std::uint64_t>(rod) * kGameKinds + static_cast<std::uint64_t>(kind));
     go.speed_classes = true;

@@ -36,7 +36,7 @@ namespace kicker {
 
 struct FidelityOptions {
   std::vector<RodRole> rods{RodRole::Goalkeeper, RodRole::Defender, RodRole::Midfield, RodRole::Attacker};
-  int trials = 60;       // per action game and rod
+  int trials = 60;       // per action game and rod; LockFast plays this many in each speed class
   std::uint64_t seed = 1;
   double minutes = 60;   // ball height: simulated minutes of play (an hour: the rarest target is per hour)
   int goals = 0;         // Table 7.3: goals to play for (0: the config's)
@@ -90,6 +90,11 @@ FidelityReport run_fidelity(const FidelityInputs& inputs, const FidelityOptions&
 std::vector<FidelityRow> action_game_rows(const GameResult& result, const FidelityConfig& c);
 std::vector<FidelityRow> ball_height_rows(const BallHeightStats& stats, const FidelityConfig& c);
 std::vector<FidelityRow> table73_rows(const Table73Run& run, const FidelityConfig& c);
+
+// the trials a game plays for `trials` per game: LockFast plays that many in
+// each of its speed classes, since Fig. 7.1 is one rate per class, and a rate
+// of 15 balls moves 7 points with one ball
+int action_game_trials(const GameConfig& games, GameKind kind, int trials);
 
 // ConfigError naming fidelity.json's key unless slow_below and fast_above
 // are bounds of games.json's speed classes

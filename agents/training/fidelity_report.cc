@@ -28,7 +28,7 @@ std::string heading(const FidelityReport& rep, const std::string& part) {
   const FidelityConfig& c = rep.config;
   std::ostringstream h;
   if (part == fidelity_part_name(FidelityPart::ActionGames)) {
-    h << "Action games (thesis 6.2.2, 7.1; " << rep.options.trials << " trials per game on the "
+    h << "Action games (thesis 6.2.2, 7.1; " << rep.options.trials << " trials per game, LockFast's in each speed class, on the "
       << rods_text(rep.options.rods) << "; within-targets: the defender +-" << fmt("%.0f", 100 * c.defender_tolerance)
       << " points of the thesis, other rods +-" << fmt("%.0f", 100 * c.other_rods_tolerance) << ")";
   } else if (part == fidelity_part_name(FidelityPart::BallHeight)) {

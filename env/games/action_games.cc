@@ -195,9 +195,13 @@ void play_pass(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
   };
   const int total = cycles_of(g, c.observe_seconds);
   bool done = false;
+  LockSlow relock(rod, g.actions());
   for (int k = 0; k < total; ++k) {
     if (!done) {
       done = g.cycle(&pass) != ActionStatus::Running;
+    } else if (c.after_pass == GameConfig::AfterPass::LockSlow) {
+      // the ball is locked again (a failed LockSlow starts over by itself)
+      g.cycle(&relock);
     } else {
       // the figure turned parallel to the surface: the ball rolls undisturbed
       RodCommand& cmd = g.commands()[static_cast<int>(rod)];
@@ -443,6 +447,12 @@ GameConfig GameConfig::load(const std::filesystem::path& file) {
   c.trial_seconds = n.positive("trial_seconds");
   c.lock_cycles = n.integer("lock_cycles", 1, 1000);
   c.observe_seconds = n.positive("observe_seconds");
+  if (n.has("after_pass")) {
+    const std::string a = n.string("after_pass");
+    if (a == "lockslow") c.after_pass = GameConfig::AfterPass::LockSlow;
+    else if (a == "roll") c.after_pass = GameConfig::AfterPass::Roll;
+    else n.fail("after_pass", "must be \"lockslow\" or \"roll\", not \"" + a + "\"");
+  }
   c.stay_short = n.integer("stay_short", 1, 1000);
   c.stay_long = n.integer("stay_long", c.stay_short + 1, 1000);
   c.touch_seconds = n.positive("touch_seconds");

@@ -56,6 +56,9 @@ struct GameConfig {
   double trial_seconds = 3.0;      // a LockFast trial ends after this (s)
   int lock_cycles = 5;             // locked and truly still this long → a lock
   double observe_seconds = 3.0;    // pass games: cycles counted after the pass starts (s)
+  // pass games: after the pass the rod locks the ball again with LockSlow
+  // (thesis 6.2.2), or turns its figures up and lets the ball roll
+  enum class AfterPass { LockSlow, Roll } after_pass = AfterPass::Roll;
   int stay_short = 4, stay_long = 10;  // stay bins: 1..short, short+1..long−1, ≥ long cycles
   double touch_seconds = 8.0;      // a Touch game ends after this (s)
   double touch_band_margin = 0.005;// the still ball is set inside the control range by this (m)

@@ -148,6 +148,33 @@ TEST(ActionGames, PassShortBackRollsTheBallToTheOtherLockBand) {
   EXPECT_GT(r.successes, 0);
 }
 
+// what the rod does after the pass, while the stays are counted: the
+// figures turned up (the ball rolls), or the thesis's LockSlow that locks
+// the ball again; anything else is named
+TEST(ActionGames, AfterThePassTheRodLetsTheBallRollOrLocksItAgain) {
+  test::ScratchDir dir;
+  nlohmann::json j = test::read_json(config_path("games.json"));
+  const double up = ActionConfig::load(config_path("actions.json")).angles.up;
+  auto last_angle = [&](const char* after) {
+    j["after_pass"] = after;
+    test::write_json(dir / "games.json", j);
+    GameTable table(table_config());
+    GameOptions o;
+    o.kind = GameKind::PassShortBack;
+    o.trials = 2;
+    o.seed = 3;
+    play_game(table, GameConfig::load(dir / "games.json"), o);
+    return std::abs(table.world().rod(o.rod).angle);
+  };
+  EXPECT_NEAR(last_angle("roll"), up, 0.05);
+  EXPECT_LT(last_angle("lockslow"), up - 0.2) << "LockSlow holds its figure raised or pressed, not up";
+  j["after_pass"] = "hold";
+  test::write_json(dir / "games.json", j);
+  const std::string msg = test::config_error_of([&] { GameConfig::load(dir / "games.json"); });
+  EXPECT_CONTAINS(msg, test::key_of("after_pass"));
+  EXPECT_CONTAINS(msg, "hold");
+}
+
 TEST(ActionGames, PassLongBackSometimesBringsTheBallFromTheWallToTheCentre) {
   GameResult r = play(GameKind::PassLongBack, 10, 3);
   ASSERT_GE(r.trials, 8);

@@ -157,5 +157,13 @@ TEST(Fidelity, LockFastBoundsMustBeSpeedClassBoundsOfTheGames) {
   EXPECT_CONTAINS(msg, test::key_of("action_games.lockfast.slow_below"));
 }
 
+TEST(Fidelity, LockFastPlaysTheTrialsOfAGameInEachSpeedClass) {
+  GameConfig games = GameConfig::load(test::config_path("games.json"));
+  ASSERT_EQ(games.speed_classes.size(), 3u);  // four classes: below, between, above the bounds
+  EXPECT_EQ(action_game_trials(games, GameKind::LockFast, 60), 240);
+  EXPECT_EQ(action_game_trials(games, GameKind::PassShortBack, 60), 60);
+  EXPECT_EQ(action_game_trials(games, GameKind::Touch, 1), 1);
+}
+
 }  // namespace
 }  // namespace kicker
