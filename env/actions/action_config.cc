@@ -56,6 +56,8 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.lock.slow_lead = l.number("slow_lead", 0.0, 1.0);
   c.lock.slow_y_tolerance = l.positive("slow_y_tolerance");
   c.lock.lift_speed = l.positive("lift_speed");
+  c.lock.turn_speed = l.positive("turn_speed");
+  c.lock.turn_accel = l.positive("turn_accel");
   JsonConfig::Node k = n.at("kick");
   c.kick.wind_angle = k.number("wind_angle", 0.0, 3.2);
   c.kick.follow_angle = k.number("follow_angle", 0.0, 3.2);

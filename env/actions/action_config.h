@@ -42,10 +42,15 @@ struct ActionParams {
     double press_angle = 0.3; // target angle of the press, below the contact angle (rad)
     double press_speed = 30;  // rotary speed of the press (rad/s)
     double torque = 0.1;      // torque limit while pressing (N m)
-    double lead_time = 0.02;  // start the press this long before the ball reaches `point` (s)
+    double lead_time = 0.02;  // LockFast's turn reaches the hover this long before the ball reaches `point` (s)
     double slow_lead = 0.15;  // LockSlow: aim the figure at the ball's y this far ahead (s)
     double slow_y_tolerance = 0.006; // LockSlow presses once the figure is this near that y (m)
     double lift_speed = 5;    // passes lift the pressing figure off the ball this slowly (rad/s)
+    // LockFast turns down at most this fast (thesis §3.1: slow enough that
+    // the turn takes longer than a cycle, so that the command goes out at the
+    // first chance and the turn is timed to the ball's arrival)
+    double turn_speed = 100;  // rad/s
+    double turn_accel = 1450; // rad/s²
   } lock;
   // kicks: wind up behind the ball, swing through it
   struct Kick {

@@ -16,7 +16,7 @@ bool locked_here(const WorldModel& world, RodRole rod) {
 }  // namespace
 
 RodCommand press_command(const WorldModel& world, const ActionConfig& config, RodRole rod,
-                         int figure, double side, double y) {
+                         int figure, double side, double y, double turn_speed, double turn_accel) {
   RodCommand c;
   c.slide = slide_to(world, rod, figure, y);
   const double a = world.rod(rod).angle;
@@ -27,6 +27,8 @@ RodCommand press_command(const WorldModel& world, const ActionConfig& config, Ro
     // descend at full speed, but stop just above the ball: a foot that
     // arrives fast strikes the ball instead of pinning it
     c.angle = angle_nearest(a, side * (contact + config.lock.hover));
+    c.angle_speed = turn_speed;
+    c.angle_accel = turn_accel;
   } else {
     c.angle = angle_nearest(a, side * config.lock.press_angle);
     c.angle_speed = config.lock.press_speed;
@@ -35,7 +37,10 @@ RodCommand press_command(const WorldModel& world, const ActionConfig& config, Ro
   return c;
 }
 
-void LockFast::reset() { phase_ = Phase::Approach; }
+void LockFast::reset() {
+  phase_ = Phase::Approach;
+  last_time_ = -1;
+}
 
 ActionStatus LockFast::tick(const WorldModel& world, RodCommands& commands) {
   RodCommand& c = commands[static_cast<int>(rod())];
@@ -59,15 +64,29 @@ ActionStatus LockFast::tick(const WorldModel& world, RodCommands& commands) {
   double y = world.ball().y;
   if (t && *t < config_.block.horizon) y = world.ball_in(*t).y;
 
+  // the time to the next tick: a turn that would be late if it waited for
+  // it starts now (thesis §3.1), timed to the ball's arrival
+  const double period = last_time_ >= 0 ? world.time() - last_time_ : 0.0;
+  last_time_ = world.time();
   if (phase_ == Phase::Approach) {
     c = RodCommand{};
     c.slide = slide_to(world, rod(), f, y);
     c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.lock.ready_angle);
     const bool in_band = side_ * dx > 0 && std::abs(dx) <= world.table().bands.lock_outer;
-    if ((t && *t <= k.lead_time) || (in_band && !(t && *t > k.lead_time))) phase_ = Phase::Press;
+    // the turn from where the leg is to the hover over the lock point
+    const double hover = contact_angle(world.table(), k.point) + k.hover;
+    const double turn = std::max(0.0, side_ * std::remainder(world.rod(rod()).angle, 2 * M_PI) - hover);
+    const double shortest = profile_time(turn, k.turn_speed, k.turn_accel);
+    if (t && *t - k.lead_time <= shortest + period) {
+      phase_ = Phase::Press;
+      turn_speed_ = profile_speed_for(turn, *t - k.lead_time, k.turn_speed, k.turn_accel);
+    } else if (in_band && !t) {
+      phase_ = Phase::Press;
+      turn_speed_ = k.turn_speed;
+    }
   }
   if (phase_ == Phase::Press) {
-    c = press_command(world, config_, rod(), f, side_, world.ball().y);
+    c = press_command(world, config_, rod(), f, side_, world.ball().y, turn_speed_, k.turn_accel);
     if (locked_here(world, rod())) return ActionStatus::Done;
     // the ball got away: try again from the start when it comes back
     if (std::abs(dx) > world.table().bands.lock_outer + config_.lock.point) {

@@ -13,9 +13,11 @@ namespace kicker {
 
 // the press of both locks: the acting figure over the ball's y, turned
 // down towards `side` (+1: ball ahead, −1: behind); at full torque while
-// the leg is still well above the ball, then with the lock torque
+// the leg is still well above the ball (turning at most `turn_speed` and
+// `turn_accel`), then with the lock torque
 RodCommand press_command(const WorldModel& world, const ActionConfig& config, RodRole rod,
-                         int figure, double side, double y);
+                         int figure, double side, double y, double turn_speed = RodCommand::kMax,
+                         double turn_accel = RodCommand::kMax);
 
 class LockFast final : public AtomicAction {
  public:
@@ -29,6 +31,8 @@ class LockFast final : public AtomicAction {
   const ActionConfig config_;  // the rod's parameters (ActionConfig::for_rod)
   Phase phase_ = Phase::Approach;
   double side_ = 1;
+  double turn_speed_ = 0;       // the turn's top speed, timed to the ball's arrival (rad/s)
+  double last_time_ = -1;       // the world's time at the previous tick (s)
 };
 
 class LockSlow final : public AtomicAction {

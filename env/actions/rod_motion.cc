@@ -45,6 +45,21 @@ bool sweeps_low(double a, double b, double low_zone) {
   return crosses || std::abs(std::remainder(b, kTwoPi)) < low_zone;
 }
 
+double profile_time(double distance, double speed, double accel) {
+  distance = std::abs(distance);
+  if (distance * accel >= speed * speed) return distance / speed + speed / accel;
+  return 2 * std::sqrt(distance / accel);
+}
+
+double profile_speed_for(double distance, double duration, double speed, double accel) {
+  distance = std::abs(distance);
+  if (duration <= profile_time(distance, speed, accel)) return speed;
+  // distance / v + v / accel = duration, the root with v² ≤ accel · distance
+  const double b = accel * duration;
+  const double disc = b * b - 4 * accel * distance;
+  return std::min(speed, (b - std::sqrt(std::max(0.0, disc))) / 2);
+}
+
 double contact_angle(const TableConfig& t, double dx) {
   // in the plane of the swing the figure is a capsule: the segment from the
   // axis to the foot centre, thickened by the foot's radius. Coming down

@@ -27,6 +27,13 @@ double angle_nearest(double from, double target);
 // the rod: the turn passes the vertical, or ends low (|b mod 2π| < low_zone)
 bool sweeps_low(double a, double b, double low_zone);
 
+// a turn (or move) of `distance` from rest to rest under a trapezoid
+// profile of top speed `speed` and acceleration `accel`: its duration, and
+// the top speed that makes it last `duration` (at most `speed`; `speed`
+// itself when even that is too slow)
+double profile_time(double distance, double speed, double accel);
+double profile_speed_for(double distance, double duration, double speed, double accel);
+
 // the angle (towards the ball's side, ≥ 0) at which a descending leg
 // first touches a ball at |dx| from the axis
 double contact_angle(const TableConfig& table, double dx);

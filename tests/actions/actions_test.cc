@@ -51,6 +51,19 @@ TEST(RodMotion, ContactAngleGrowsWithTheBallsDistanceFromTheAxis) {
   EXPECT_LT(a45, 1.1);  // below LockFast's ready angle: the ball passes under
 }
 
+TEST(RodMotion, AProfileTimedToLastLongerRunsSlowerAndTakesThatLong) {
+  const double d = 0.25, v = 100, a = 1450;
+  const double shortest = profile_time(d, v, a);
+  EXPECT_NEAR(shortest, 2 * std::sqrt(d / a), 1e-12) << "a short turn never reaches the top speed";
+  EXPECT_NEAR(profile_time(1.0, 2.0, 10.0), 1.0 / 2.0 + 2.0 / 10.0, 1e-12) << "a long one cruises";
+  for (double want : {shortest * 1.5, shortest * 3, 0.2}) {
+    const double slower = profile_speed_for(d, want, v, a);
+    EXPECT_LT(slower, v);
+    EXPECT_NEAR(profile_time(d, slower, a), want, 1e-9);
+  }
+  EXPECT_EQ(profile_speed_for(d, shortest / 2, v, a), v) << "too late already: as fast as allowed";
+}
+
 class ActionsTest : public ::testing::Test {
  protected:
   ActionsTest()
@@ -232,6 +245,43 @@ TEST_F(ActionsTest, AKickFromAPinLiftsOffTheBallWithLittleMoreThanTheFiguresWeig
 // distance from the axis (thesis 3.3): the least near the axis, where a
 // strong press kicks the ball away, more farther out, where a weak one lets
 // it slip; on every rod with its own parameters
+// thesis 3.1: a turn longer than a cycle goes out at the first chance, one
+// cycle before it would be late, timed to reach the hover over the lock
+// point `lead_time` before the ball does
+TEST_F(ActionsTest, LockFastStartsItsTurnACycleBeforeItWouldBeLateAndTimesItToTheBall) {
+  const RodRole r = RodRole::Defender;
+  const ActionConfig::Lock& k = actions_.for_rod(r).lock;
+  const double rod = rod_x(table_, Team::Robot, r), y = figure_y(table_, r, 0, 0.0);
+  const double v = 0.5;  // m/s towards the rod
+  RodStates rods{};
+  rods[static_cast<int>(r)].angle = k.ready_angle;
+  const double turn = k.ready_angle - (contact_angle(table_, k.point) + k.hover);
+  const double shortest = profile_time(turn, k.turn_speed, k.turn_accel);
+  LockFast lock(r, actions_);
+  // the ball rolls in from 0.3 m; the turn begins on the first cycle at which
+  // waiting one more would make it late
+  for (int n = 0; n < 100; ++n) {
+    const double x = 0.3 - v * 0.02 * n;
+    see({rod + x, y}, rods);
+    RodCommands cmds{};
+    ASSERT_EQ(lock.tick(world_, cmds), ActionStatus::Running);
+    const RodCommand& c = cmds[static_cast<int>(r)];
+    const std::optional<double> t = world_.time_to_x(rod + k.point);
+    if (!t) continue;  // no speed yet
+    const double due = *t - k.lead_time;
+    if (c.angle_speed == RodCommand::kMax) {
+      EXPECT_GT(due, shortest + 0.02) << "waited although the next cycle is too late";
+      continue;
+    }
+    EXPECT_LE(due, shortest + 0.02 + 1e-9);
+    EXPECT_LT(std::abs(c.angle), k.ready_angle) << "turning down";
+    EXPECT_NEAR(profile_time(turn, c.angle_speed, c.angle_accel), std::max(due, shortest), 2e-3)
+        << "the turn ends when the ball is due";
+    return;
+  }
+  FAIL() << "LockFast never turned down";
+}
+
 TEST_F(ActionsTest, PassLongBackPressesAFartherBallHarder) {
   for (RodRole r : {RodRole::Goalkeeper, RodRole::Defender, RodRole::Midfield, RodRole::Attacker}) {
     const ActionConfig mine = actions_.for_rod(r);
