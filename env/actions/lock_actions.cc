@@ -24,8 +24,9 @@ RodCommand press_command(const WorldModel& world, const ActionConfig& config, Ro
   const double contact = contact_angle(world.table(), std::min(std::abs(world.dx(rod)), config.lock.point));
   const double above = side * std::remainder(a, 2 * M_PI) - contact;
   if (above >= config.lock.contact_margin) {
-    // descend at full speed, but stop just above the ball: a foot that
-    // arrives fast strikes the ball instead of pinning it
+    // descend (at full torque, as fast as the turn was timed), but stop
+    // just above the ball: a foot that arrives fast strikes the ball
+    // instead of pinning it
     c.angle = angle_nearest(a, side * (contact + config.lock.hover));
     c.angle_speed = turn_speed;
     c.angle_accel = turn_accel;
