@@ -2,7 +2,9 @@
 // LockFast for a ball rolling towards the rod, LockSlow for a slow ball in
 // the control range rolling roughly along the rod. Both pre-turn the figure
 // to the raised angle so that the press itself is short, then press the
-// ball onto the surface with a low torque limit.
+// ball onto the surface with a low torque limit. LockFast times its turn
+// down to the ball's arrival: it goes out on the last cycle before waiting
+// would make it late, slowed so that it ends when the ball comes (§3.1).
 #pragma once
 
 #include "kicker/env/actions/action_config.h"
