@@ -195,13 +195,14 @@ void play_pass(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
   };
   const int total = cycles_of(g, c.observe_seconds);
   bool done = false;
-  LockSlow relock(rod, g.actions());
+  std::optional<LockSlow> relock;
+  if (c.after_pass == GameConfig::AfterPass::LockSlow) relock.emplace(rod, g.actions());
   for (int k = 0; k < total; ++k) {
     if (!done) {
       done = g.cycle(&pass) != ActionStatus::Running;
-    } else if (c.after_pass == GameConfig::AfterPass::LockSlow) {
+    } else if (relock) {
       // the ball is locked again (a failed LockSlow starts over by itself)
-      g.cycle(&relock);
+      g.cycle(&*relock);
     } else {
       // the figure turned parallel to the surface: the ball rolls undisturbed
       RodCommand& cmd = g.commands()[static_cast<int>(rod)];

@@ -241,10 +241,6 @@ TEST_F(ActionsTest, AKickFromAPinLiftsOffTheBallWithLittleMoreThanTheFiguresWeig
   }
 }
 
-// PassLongBack presses with one of three torques by the locked ball's
-// distance from the axis (thesis 3.3): the least near the axis, where a
-// strong press kicks the ball away, more farther out, where a weak one lets
-// it slip; on every rod with its own parameters
 // thesis 3.1: a turn longer than a cycle goes out at the first chance, one
 // cycle before it would be late, timed to reach the hover over the lock
 // point `lead_time` before the ball does
@@ -282,6 +278,10 @@ TEST_F(ActionsTest, LockFastStartsItsTurnACycleBeforeItWouldBeLateAndTimesItToTh
   FAIL() << "LockFast never turned down";
 }
 
+// PassLongBack presses with one of three torques by the locked ball's
+// distance from the axis (thesis 3.3): the least near the axis, where a
+// strong press kicks the ball away, more farther out, where a weak one lets
+// it slip; on every rod with its own parameters
 TEST_F(ActionsTest, PassLongBackPressesAFartherBallHarder) {
   for (RodRole r : {RodRole::Goalkeeper, RodRole::Defender, RodRole::Midfield, RodRole::Attacker}) {
     const ActionConfig mine = actions_.for_rod(r);
