@@ -54,7 +54,7 @@ int cmd_fidelity(int argc, char** argv) {
                "figure is printed beside its target (configs/fidelity.json) and the thesis's, met or missed.",
                {{"rod", "ROD", "action games on one rod: goalkeeper|defender|midfield|attacker", ""},
                 {"all", "", "action games on all four rods (the default)", ""},
-                {"trials", "N", "trials per action game and rod (LockFast: per speed class)", "60"},
+                {"trials", "N", "trials per action game and rod (LockFast: per speed class) (default: the fidelity config's)", ""},
                 {"seed", "S", "random seed (same seed, same report)", "1"},
                 {"minutes", "M", "ball height: simulated minutes of full play", "60"},
                 {"goals", "G", "Table 7.3: play until the robot scores G, figures per 10 goals (default: the config's)", ""},
@@ -76,9 +76,11 @@ int cmd_fidelity(int argc, char** argv) {
   const std::string rod = args.optional_str("rod");
   if (!rod.empty() && args.flag("all")) throw UsageError("kicker fidelity: give --rod R or --all, not both");
   if (!rod.empty()) o.rods = {rod_from(rod)};
-  const std::int64_t trials = args.integer("trials");
-  if (trials < 1 || trials > 1000000) throw UsageError("kicker fidelity: --trials must be in [1, 1000000]");
-  o.trials = static_cast<int>(trials);
+  if (const std::string n = args.optional_str("trials"); !n.empty()) {
+    const std::int64_t trials = args.integer("trials");
+    if (trials < 1 || trials > 1000000) throw UsageError("kicker fidelity: --trials must be in [1, 1000000]");
+    o.trials = static_cast<int>(trials);
+  }
   o.seed = args.seed("seed");
   o.minutes = args.number("minutes");
   if (!(o.minutes > 0) || o.minutes > 1e5) throw UsageError("kicker fidelity: --minutes must be in (0, 100000]");

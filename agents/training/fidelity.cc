@@ -415,6 +415,7 @@ FidelityReport run_fidelity(const FidelityInputs& in, const FidelityOptions& o, 
   check_speed_classes(in.targets, in.games);
   FidelityReport rep;
   rep.options = o;
+  if (rep.options.trials <= 0) rep.options.trials = in.targets.trials;
   rep.config = in.targets;
   rep.goals = o.goals > 0 ? o.goals : in.targets.goals;
   // the tables first: a bad file fails before anything is played
@@ -422,7 +423,7 @@ FidelityReport run_fidelity(const FidelityInputs& in, const FidelityOptions& o, 
   if (!o.combined_table.empty()) combined = load_table(o.combined_table, DribbleForm::Combined);
   if (!o.single_table.empty()) single = load_table(o.single_table, DribbleForm::Single);
 
-  rep.games = play_action_games(in, o, progress);
+  rep.games = play_action_games(in, rep.options, progress);
   for (const GameResult& r : rep.games)
     for (FidelityRow& row : action_game_rows(r, in.targets)) rep.rows.push_back(std::move(row));
 

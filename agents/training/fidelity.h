@@ -36,7 +36,7 @@ namespace kicker {
 
 struct FidelityOptions {
   std::vector<RodRole> rods{RodRole::Goalkeeper, RodRole::Defender, RodRole::Midfield, RodRole::Attacker};
-  int trials = 60;       // per action game and rod; LockFast plays this many in each speed class
+  int trials = 0;        // per action game and rod, LockFast's in each speed class (0: the config's)
   std::uint64_t seed = 1;
   double minutes = 60;   // ball height: simulated minutes of play (an hour: the rarest target is per hour)
   int goals = 0;         // Table 7.3: goals to play for (0: the config's)

@@ -51,6 +51,7 @@ FidelityConfig FidelityConfig::load(const std::filesystem::path& file) {
   c.touch_thesis = counts(g, "touch_thesis");
   c.lockslow_thesis = counts(g, "lockslow_thesis");
   c.aimed_kick_min = g.number("aimed_kick_min", 0.0, 1.0);
+  c.trials = g.integer("trials", 1, 1000000);
 
   JsonConfig::Node h = root.at("ball_height");
   c.height_opponent = opponent(h);

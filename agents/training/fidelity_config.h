@@ -27,6 +27,7 @@ struct FidelityConfig {
   double passparallel_thesis = 0.90, passshortback_thesis = 0.60, passlongback_thesis = 0.40;
   std::array<int, 2> touch_thesis{76, 3}, lockslow_thesis{29, 11};  // Table 7.1: success, failure
   double aimed_kick_min = 0.60;  // KickLeft / KickRight towards the intended side
+  int trials = 240;  // per game and rod (LockFast: per speed class)
 
   // ---- the ball's height in full play
   std::string height_opponent = "blocked";

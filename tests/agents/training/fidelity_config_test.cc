@@ -2,6 +2,8 @@
 // is a ConfigError naming the file and the key.
 #include "kicker/agents/training/fidelity_config.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "../../world/world_test_util.h"
@@ -33,6 +35,16 @@ TEST(FidelityConfig, TheProjectTargetsLoad) {
   EXPECT_EQ(c.goals, 40);  // the thesis played to 10; 40 give its figures per 10 with half the spread
   EXPECT_DOUBLE_EQ(c.decision_tree.seconds, 172);
   EXPECT_DOUBLE_EQ(c.single_dribble.kicks, 11);
+}
+
+TEST(FidelityConfig, EachActionGamePlaysEnoughTrialsThatItsIntervalLiesWithinTheTolerance) {
+  const FidelityConfig c = FidelityConfig::load(test::config_path("fidelity.json"));
+  // a rate's 95 % interval at the worst case p = 0.5: 1.96 * sqrt(p (1 - p) / n)
+  const double half_width = 1.96 * std::sqrt(0.25 / c.trials);
+  EXPECT_LT(half_width, c.defender_tolerance);
+  nlohmann::json j = project_config();
+  j["action_games"]["trials"] = 0;
+  EXPECT_CONTAINS(error_of(j), test::key_of("action_games.trials"));
 }
 
 TEST(FidelityConfig, TableSevenThreeIsPlayedByTheCommittedPretrainedTables) {
