@@ -46,6 +46,8 @@ ActionConfig ActionConfig::read(const JsonConfig::Node& n) {
   c.block.soft_torque = b.positive("soft_torque");
   JsonConfig::Node l = n.at("lock");
   c.lock.point = l.number("point", 0.0, 0.1);
+  c.lock.slow_point = l.number("slow_point", 0.0, 0.1);
+  c.lock.slow_below = l.positive("slow_below");
   c.lock.ready_angle = l.number("ready_angle", 0.0, 1.6);
   c.lock.contact_margin = l.number("contact_margin", 0.0, 1.0);
   c.lock.hover = l.number("hover", 0.0, c.lock.contact_margin);

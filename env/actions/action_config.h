@@ -36,6 +36,8 @@ struct ActionParams {
   // LockFast and LockSlow: pre-turn, then press the ball onto the surface
   struct Lock {
     double point = 0.0325;    // |dx| where the press should meet the ball (m)
+    double slow_point = 0.0325; // LockFast: ... a ball rolling in slower than slow_below (m)
+    double slow_below = 0.9;  // m/s
     double ready_angle = 1.1; // LockFast's pre-turn: just high enough for the ball to pass under (rad)
     double contact_margin = 0.1; // full-torque descent until this far above the contact angle (rad)
     double hover = 0.05;      // ... aiming to stop this far above it (rad)

@@ -16,12 +16,12 @@ bool locked_here(const WorldModel& world, RodRole rod) {
 }  // namespace
 
 RodCommand press_command(const WorldModel& world, const ActionConfig& config, RodRole rod,
-                         int figure, double side, double y, double turn_speed, double turn_accel) {
+                         int figure, double side, double y, double point, double turn_speed, double turn_accel) {
   RodCommand c;
   c.slide = slide_to(world, rod, figure, y);
   const double a = world.rod(rod).angle;
   // a ball still coming (beyond the lock point) is met at the lock point
-  const double contact = contact_angle(world.table(), std::min(std::abs(world.dx(rod)), config.lock.point));
+  const double contact = contact_angle(world.table(), std::min(std::abs(world.dx(rod)), point));
   const double above = side * std::remainder(a, 2 * M_PI) - contact;
   if (above >= config.lock.contact_margin) {
     // descend (at full torque, as fast as the turn was timed), but stop
@@ -57,10 +57,14 @@ ActionStatus LockFast::tick(const WorldModel& world, RodCommands& commands) {
 
   // the side the ball comes from: it rolls towards the rod from there
   if (phase_ == Phase::Approach) {
-    if (std::abs(dx) > config_.lock.point && dx * vx < 0) side_ = dx > 0 ? 1.0 : -1.0;
+    // a slow ball is met nearer the axis: the foot meets a resting ball's
+    // top about 50 mm out, and a ball pinned beyond that is pressed on its
+    // near side, where no pass can bring it back (docs/fidelity.md)
+    point_ = std::abs(vx) < k.slow_below ? k.slow_point : k.point;
+    if (std::abs(dx) > point_ && dx * vx < 0) side_ = dx > 0 ? 1.0 : -1.0;
     else if (band == Band::PositiveLock || band == Band::NegativeLock) side_ = dx > 0 ? 1.0 : -1.0;
   }
-  const double lock_x = world.rod_x(rod()) + side_ * k.point;
+  const double lock_x = world.rod_x(rod()) + side_ * point_;
   std::optional<double> t = world.time_to_x(lock_x);
   double y = world.ball().y;
   if (t && *t < config_.block.horizon) y = world.ball_in(*t).y;
@@ -75,7 +79,7 @@ ActionStatus LockFast::tick(const WorldModel& world, RodCommands& commands) {
     c.angle = angle_nearest(world.rod(rod()).angle, side_ * config_.lock.ready_angle);
     const bool in_band = side_ * dx > 0 && std::abs(dx) <= world.table().bands.lock_outer;
     // the turn from where the leg is to the hover over the lock point
-    const double hover = contact_angle(world.table(), k.point) + k.hover;
+    const double hover = contact_angle(world.table(), point_) + k.hover;
     const double turn = std::max(0.0, side_ * std::remainder(world.rod(rod()).angle, 2 * M_PI) - hover);
     const double shortest = profile_time(turn, k.turn_speed, k.turn_accel);
     if (t && *t - k.lead_time <= shortest + period) {
@@ -87,10 +91,10 @@ ActionStatus LockFast::tick(const WorldModel& world, RodCommands& commands) {
     }
   }
   if (phase_ == Phase::Press) {
-    c = press_command(world, config_, rod(), f, side_, world.ball().y, turn_speed_, k.turn_accel);
+    c = press_command(world, config_, rod(), f, side_, world.ball().y, point_, turn_speed_, k.turn_accel);
     if (locked_here(world, rod())) return ActionStatus::Done;
     // the ball got away: try again from the start when it comes back
-    if (std::abs(dx) > world.table().bands.lock_outer + config_.lock.point) {
+    if (std::abs(dx) > world.table().bands.lock_outer + point_) {
       phase_ = Phase::Approach;
       return dx * vx > 0 ? ActionStatus::Failed : ActionStatus::Running;
     }
@@ -137,7 +141,7 @@ ActionStatus LockSlow::tick(const WorldModel& world, RodCommands& commands) {
     if (lock_band && over) phase_ = Phase::Press;
   }
   if (phase_ == Phase::Press) {
-    c = press_command(world, config_, rod(), f, side_, world.ball().y);
+    c = press_command(world, config_, rod(), f, side_, world.ball().y, config_.lock.point);
     if (locked_here(world, rod())) return ActionStatus::Done;
     if (band == Band::None) {
       reset();

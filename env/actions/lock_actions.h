@@ -14,11 +14,12 @@
 namespace kicker {
 
 // the press of both locks: the acting figure over the ball's y, turned
-// down towards `side` (+1: ball ahead, −1: behind); at full torque while
+// down towards `side` (+1: ball ahead, −1: behind), a ball still beyond
+// `point` (|dx|, m) met there; at full torque while
 // the leg is still well above the ball (turning at most `turn_speed` and
 // `turn_accel`), then with the lock torque
 RodCommand press_command(const WorldModel& world, const ActionConfig& config, RodRole rod,
-                         int figure, double side, double y, double turn_speed = RodCommand::kMax,
+                         int figure, double side, double y, double point, double turn_speed = RodCommand::kMax,
                          double turn_accel = RodCommand::kMax);
 
 class LockFast final : public AtomicAction {
@@ -34,6 +35,7 @@ class LockFast final : public AtomicAction {
   Phase phase_ = Phase::Approach;
   double side_ = 1;
   double turn_speed_ = 0;       // the turn's top speed, timed to the ball's arrival (rad/s)
+  double point_ = 0;            // the lock point for this ball: lock.point, or slow_point for a slow ball (m)
   double last_time_ = -1;       // the world's time at the previous tick (s)
 };
 

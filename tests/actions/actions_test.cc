@@ -243,39 +243,44 @@ TEST_F(ActionsTest, AKickFromAPinLiftsOffTheBallWithLittleMoreThanTheFiguresWeig
 
 // thesis 3.1: a turn longer than a cycle goes out at the first chance, one
 // cycle before it would be late, timed to reach the hover over the lock
-// point `lead_time` before the ball does
+// point `lead_time` before the ball does; a slow ball's lock point lies
+// nearer the axis (slow_point), where a pinned ball can be passed back
 TEST_F(ActionsTest, LockFastStartsItsTurnACycleBeforeItWouldBeLateAndTimesItToTheBall) {
   const RodRole r = RodRole::Defender;
   const ActionConfig::Lock& k = actions_.for_rod(r).lock;
+  ASSERT_LT(k.slow_point, k.point);
   const double rod = rod_x(table_, Team::Robot, r), y = figure_y(table_, r, 0, 0.0);
-  const double v = 0.5;  // m/s towards the rod
-  RodStates rods{};
-  rods[static_cast<int>(r)].angle = k.ready_angle;
-  const double turn = k.ready_angle - (contact_angle(table_, k.point) + k.hover);
-  const double shortest = profile_time(turn, k.turn_speed, k.turn_accel);
-  LockFast lock(r, actions_);
-  // the ball rolls in from 0.3 m; the turn begins on the first cycle at which
-  // waiting one more would make it late
-  for (int n = 0; n < 100; ++n) {
-    const double x = 0.3 - v * 0.02 * n;
-    see({rod + x, y}, rods);
-    RodCommands cmds{};
-    ASSERT_EQ(lock.tick(world_, cmds), ActionStatus::Running);
-    const RodCommand& c = cmds[static_cast<int>(r)];
-    const std::optional<double> t = world_.time_to_x(rod + k.point);
-    if (!t) continue;  // no speed yet
-    const double due = *t - k.lead_time;
-    if (c.angle_speed == RodCommand::kMax) {
-      EXPECT_GT(due, shortest + 0.02) << "waited although the next cycle is too late";
-      continue;
+  for (const double v : {0.5, 1.5}) {  // m/s towards the rod: below and above slow_below
+    const double point = v < k.slow_below ? k.slow_point : k.point;
+    RodStates rods{};
+    rods[static_cast<int>(r)].angle = k.ready_angle;
+    const double turn = k.ready_angle - (contact_angle(table_, point) + k.hover);
+    const double shortest = profile_time(turn, k.turn_speed, k.turn_accel);
+    LockFast lock(r, actions_);
+    // the ball rolls in from 0.6 m; the turn begins on the first cycle at
+    // which waiting one more would make it late
+    bool turned = false;
+    for (int n = 0; n < 100 && !turned; ++n) {
+      const double x = 0.6 - v * 0.02 * n;
+      see({rod + x, y}, rods);
+      RodCommands cmds{};
+      ASSERT_EQ(lock.tick(world_, cmds), ActionStatus::Running) << v;
+      const RodCommand& c = cmds[static_cast<int>(r)];
+      const std::optional<double> t = world_.time_to_x(rod + point);
+      if (!t) continue;  // no speed yet
+      const double due = *t - k.lead_time;
+      if (c.angle_speed == RodCommand::kMax) {
+        EXPECT_GT(due, shortest + 0.02) << v << " m/s: waited although the next cycle is too late";
+        continue;
+      }
+      EXPECT_LE(due, shortest + 0.02 + 1e-9) << v;
+      EXPECT_LT(std::abs(c.angle), k.ready_angle) << v << " m/s: turning down";
+      EXPECT_NEAR(profile_time(turn, c.angle_speed, c.angle_accel), std::max(due, shortest), 2e-3)
+          << v << " m/s: the turn ends when the ball is due at its lock point";
+      turned = true;
     }
-    EXPECT_LE(due, shortest + 0.02 + 1e-9);
-    EXPECT_LT(std::abs(c.angle), k.ready_angle) << "turning down";
-    EXPECT_NEAR(profile_time(turn, c.angle_speed, c.angle_accel), std::max(due, shortest), 2e-3)
-        << "the turn ends when the ball is due";
-    return;
+    EXPECT_TRUE(turned) << v << " m/s: LockFast never turned down";
   }
-  FAIL() << "LockFast never turned down";
 }
 
 // PassLongBack presses with one of three torques by the locked ball's
