@@ -4,7 +4,9 @@
 // to the raised angle so that the press itself is short, then press the
 // ball onto the surface with a low torque limit. LockFast times its turn
 // down to the ball's arrival: it goes out on the last cycle before waiting
-// would make it late, slowed so that it ends when the ball comes (§3.1).
+// would make it late, slowed so that it ends when the ball comes (§3.1),
+// and meets a ball slower than lock.slow_below at lock.slow_point, nearer
+// the axis than lock.point, where a pinned ball can still be passed back.
 #pragma once
 
 #include "kicker/env/actions/action_config.h"
