@@ -4,6 +4,16 @@
 
 namespace kicker {
 
+void ClearModelSelector::observe(const Transition& t) {
+  // the dribble to the middle failed (a Loose; the ball perhaps still
+  // here, by a figure's travel limit): the memory kept, so that the next
+  // decision here shoots
+  const StateInfo& next = state_info(t.next);
+  const bool arrived = tried_middle_ && next.rod == tried_middle_->rod && next.region == Region::Middle;
+  if (tried_middle_ && t.module == Module::Dribble && !t.credited && !arrived) return;
+  tried_middle_.reset();
+}
+
 MdpAction ClearModelSelector::choose(MdpState state, const ActionMask& mask) {
   std::optional<Module> m = module_of(state);
   const StateInfo& at = state_info(state);

@@ -11,8 +11,8 @@
 //   Dribble         → the dribble whose target is the rod's Middle region
 //                     (Still before LowSpeed; a TargetList containing it),
 //                     first by action id. When the last such dribble from
-//                     this rod and region came to no outcome (the Player
-//                     gave it up: no transition since, e.g. a figure that
+//                     this rod and region failed (the Player gave it up,
+//                     or it timed out into a Loose: e.g. a figure that
 //                     cannot get beside the ball at its travel limit), the
 //                     rod shoots from where the ball is: the dribble to the
 //                     ball's own region (Still before LowSpeed)
@@ -31,12 +31,12 @@ class ClearModelSelector final : public Selector {
  public:
   explicit ClearModelSelector(const MdpModel& model) : model_(&model) {}
   MdpAction choose(MdpState state, const ActionMask& mask) override;
-  void observe(const Transition&) override { tried_middle_.reset(); }
+  void observe(const Transition& t) override;
 
  private:
   const MdpModel* model_;
   // the rod and region of the last dribble to the middle, while no
-  // transition has been seen since it was chosen
+  // transition but its failure has been seen since it was chosen
   std::optional<RodRegion> tried_middle_;
 };
 

@@ -116,8 +116,8 @@ int cmd_eval(int argc, char** argv) {
               static_cast<long long>(s.goals_for), static_cast<long long>(s.goals_against), s.goals_for_per_hour(),
               s.goals_against_per_hour(), static_cast<long long>(s.truncated), static_cast<long long>(s.goals_overruled));
   if (s.goals_for > 0)
-    std::printf("  to score 10 (Table 7.3): %.0f s of play, %.0f kicks\n", s.seconds_to_score_10(),
-                s.kicks_to_score_10());
+    std::printf("  to score 10 (Table 7.3): %.0f s of live play, %.0f kicks (dead balls waited %.0f s in all)\n",
+                s.seconds_to_score_10(), s.kicks_to_score_10(), s.dead_seconds);
   else
     std::printf("  to score 10 (Table 7.3): no goal scored\n");
   std::printf("  %lld decisions, %lld kicks, %lld transitions\n", static_cast<long long>(s.decisions),

@@ -265,7 +265,7 @@ std::vector<FidelityRow> table73_rows(const Table73Run& run, const FidelityConfi
     r.thesis = thesis;
     return r.judged();
   };
-  rows.push_back(row("seconds", "seconds to score 10", Unit::Seconds, s.seconds_to_score_10(), run.thesis.seconds));
+  rows.push_back(row("seconds", "live seconds to score 10", Unit::Seconds, s.seconds_to_score_10(), run.thesis.seconds));
   rows.push_back(row("kicks", "kicks to score 10", Unit::Count, s.kicks_to_score_10(), run.thesis.kicks));
   return rows;
 }

@@ -38,7 +38,7 @@ std::string heading(const FidelityReport& rep, const std::string& part) {
   } else {
     h << "Table 7.3 (ball passed from the opponent attacker to the robot's attacker, " << c.table73_opponent
       << " opponent, games until the robot scores " << rep.goals << "; within a factor "
-      << fmt("%g", c.factor) << " of the thesis)";
+      << fmt("%g", c.factor) << " of the thesis; live play: a dead ball's wait to be served again left out)";
   }
   return h.str();
 }
@@ -59,7 +59,8 @@ std::string fidelity_text(const FidelityReport& rep) {
         for (const Table73Run& run : rep.table73)
           out << "  " << pad(run.name + ":", 18) << run.source << "; games " << run.stats.games << ", goals "
               << run.stats.goals_for << ":" << run.stats.goals_against << ", " << fmt("%.0f", run.stats.sim_seconds)
-              << " s of play, kicks " << run.stats.kicks << "\n";
+              << " s of play (" << fmt("%.0f", run.stats.dead_seconds)
+              << " s of them dead balls waiting to be served again), kicks " << run.stats.kicks << "\n";
       out << "  " << pad("", 18) << pad("", 30) << pad("measured", 26) << pad("target", 20) << pad("thesis", 9)
           << "met?\n";
     }

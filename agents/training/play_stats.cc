@@ -22,6 +22,7 @@ void PlayStats::add_episode(const MdpInfo& info, bool truncated_episode) {
   goals_overruled += info.goals_overruled;
   truncated += truncated_episode;
   sim_seconds += info.sim_seconds;
+  dead_seconds += info.dead_seconds;
   kicks += info.kicks;
 }
 
@@ -34,6 +35,7 @@ void PlayStats::merge(const PlayStats& o) {
   decisions += o.decisions;
   kicks += o.kicks;
   sim_seconds += o.sim_seconds;
+  dead_seconds += o.dead_seconds;
   credited += o.credited;
   for (int m = 0; m < kNumModules; ++m) transitions[m] += o.transitions[m];
   for (int s = 0; s < kNumMdpStates; ++s) visits[s] += o.visits[s];
@@ -46,7 +48,7 @@ std::int64_t PlayStats::total_transitions() const {
 }
 
 double PlayStats::seconds_to_score_10() const {
-  return goals_for > 0 ? sim_seconds * 10.0 / static_cast<double>(goals_for) : 0;
+  return goals_for > 0 ? live_seconds() * 10.0 / static_cast<double>(goals_for) : 0;
 }
 double PlayStats::kicks_to_score_10() const {
   return goals_for > 0 ? static_cast<double>(kicks) * 10.0 / static_cast<double>(goals_for) : 0;
@@ -61,6 +63,7 @@ nlohmann::json PlayStats::to_json() const {
                       {"decisions", decisions},
                       {"kicks", kicks},
                       {"sim_seconds", sim_seconds},
+                      {"dead_seconds", dead_seconds},
                       {"sim_hours", hours()},
                       {"goals_for_per_hour", goals_for_per_hour()},
                       {"goals_against_per_hour", goals_against_per_hour()},
@@ -77,12 +80,14 @@ nlohmann::json PlayStats::to_json() const {
 std::map<std::string, std::string> PlayStats::to_info(const std::string& prefix) const {
   char sec[40];
   std::snprintf(sec, sizeof sec, "%.17g", sim_seconds);
+  char dead[40];
+  std::snprintf(dead, sizeof dead, "%.17g", dead_seconds);
   std::map<std::string, std::string> m = {
       {prefix + "games", std::to_string(games)},         {prefix + "goals_for", std::to_string(goals_for)},
       {prefix + "goals_against", std::to_string(goals_against)}, {prefix + "truncated", std::to_string(truncated)},
       {prefix + "decisions", std::to_string(decisions)}, {prefix + "kicks", std::to_string(kicks)},
       {prefix + "sim_seconds", sec},                     {prefix + "credited", std::to_string(credited)},
-      {prefix + "goals_overruled", std::to_string(goals_overruled)}};
+      {prefix + "goals_overruled", std::to_string(goals_overruled)}, {prefix + "dead_seconds", dead}};
   for (int i = 0; i < kNumModules; ++i)
     m[prefix + "transitions." + module_name(static_cast<Module>(i))] = std::to_string(transitions[i]);
   return m;
@@ -105,6 +110,8 @@ PlayStats PlayStats::from_info(const std::map<std::string, std::string>& info, c
   s.credited = std::stoll(get("credited"));
   // tables written before the referee confirmed goals have no count
   if (auto it = info.find(prefix + "goals_overruled"); it != info.end()) s.goals_overruled = std::stoll(it->second);
+  // nor a dead balls' time before it was counted
+  if (auto it = info.find(prefix + "dead_seconds"); it != info.end()) s.dead_seconds = std::stod(it->second);
   for (int i = 0; i < kNumModules; ++i)
     s.transitions[i] = std::stoll(get(std::string("transitions.") + module_name(static_cast<Module>(i))));
   return s;

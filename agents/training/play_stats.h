@@ -21,6 +21,7 @@ struct PlayStats {
   std::int64_t goals_overruled = 0;  // perceived goals the simulation did not confirm (MdpEnv)
   std::int64_t decisions = 0, kicks = 0;
   double sim_seconds = 0;
+  double dead_seconds = 0;  // of sim_seconds: dead balls waiting for their serve (MdpEnv)
   std::array<std::int64_t, kNumModules> transitions{};  // by module, credited ones included
   std::int64_t credited = 0;
   std::array<std::int64_t, kNumMdpStates> visits{};     // states entered
@@ -35,7 +36,11 @@ struct PlayStats {
   double hours() const { return sim_seconds / 3600.0; }
   double goals_for_per_hour() const { return hours() > 0 ? static_cast<double>(goals_for) / hours() : 0; }
   double goals_against_per_hour() const { return hours() > 0 ? static_cast<double>(goals_against) / hours() : 0; }
-  // Table 7.3: simulated seconds and kicks per 10 goals scored (0 if none)
+  // Table 7.3: seconds of live play and kicks per 10 goals scored (0 if
+  // none). A dead ball's wait for its serve is left out: on the real table
+  // a person passes a ball nobody can play at once, while MdpEnv waits
+  // stall_seconds to be sure it is dead
+  double live_seconds() const { return sim_seconds - dead_seconds; }
   double seconds_to_score_10() const;
   double kicks_to_score_10() const;
 

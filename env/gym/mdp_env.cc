@@ -156,6 +156,7 @@ bool MdpEnv::goal_confirmed() {
 std::pair<int, MdpInfo> MdpEnv::reset(std::uint64_t seed) {
   rng_.seed(seed);
   overruled_ = 0;
+  dead_seconds_ = 0;
   sim_.reset(rng_());
   opponent_->reset(rng_());
   player_->reset();
@@ -221,6 +222,7 @@ void MdpEnv::play(MdpStepResult& r) {
         std::fprintf(stderr, "[mdp_env %.2f] serve again: ball %s at (%.3f, %.3f, %.3f)\n", sim_.time(),
                      sim_.ball_out_of_play() ? "out of play" : "at rest, not the robot's", b.position.x,
                      b.position.y, b.position.z);
+      if (!sim_.ball_out_of_play()) dead_seconds_ += sim_.time() - last_progress_;
       player_->abandon();
       serve();
     }
@@ -248,6 +250,7 @@ void MdpEnv::play(MdpStepResult& r) {
   r.info.sim_seconds = sim_.time();
   r.info.kicks = player_->kicks();
   r.info.goals_overruled = overruled_;
+  r.info.dead_seconds = dead_seconds_;
 }
 
 }  // namespace kicker

@@ -17,7 +17,8 @@
 // −1 OwnGoal, step_reward for every other), credited transitions excluded.
 // Terminated on a goal state only; truncated on the time limit. A ball at
 // rest for stall_seconds that the robot does not control (nobody plays it:
-// the Clear opponent, a dead spot) is served again; the module running then
+// the Clear opponent, a dead spot) is served again (info.dead_seconds counts
+// that wait: it is not play); the module running then
 // is dropped without a transition. A goal the Player perceives ends the
 // episode only if the simulation confirms it (the ball in that goal within
 // goal_confirm_seconds): a lifted ball flying over the end wall vanishes
@@ -95,6 +96,9 @@ struct MdpInfo {
   int kicks = 0;                        // since reset
   int goals_for = 0, goals_against = 0; // since reset (0 or 1: a goal ends the episode)
   int goals_overruled = 0;              // since reset: perceived goals the simulation did not confirm
+  // since reset: the time dead balls (at rest, not the robot's) lay before
+  // they were served again, stall_seconds each (s; counted in sim_seconds)
+  double dead_seconds = 0;
 };
 
 struct MdpStepResult {
@@ -158,6 +162,7 @@ class MdpEnv {
   std::mt19937_64 rng_;
   double last_progress_ = 0;
   int overruled_ = 0;  // goals overruled since reset
+  double dead_seconds_ = 0;  // since reset: dead balls' wait for their serve (s)
   std::function<void(const SimTable&)> on_cycle_;
   bool trace_ = false;  // KICKER_PLAYER_TRACE: serves to stderr
 };

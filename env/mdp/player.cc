@@ -1,5 +1,6 @@
 #include "kicker/env/mdp/player.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -419,6 +420,31 @@ void Player::finish_dribble(MdpState next) {
   start_from(next);
 }
 
+void Player::fail_dribble(std::optional<MdpState> at) {
+  // a dribble still at its rod after dribble_timeout (its passes cannot
+  // take the ball to the target: a figure at its travel limit) has failed,
+  // so that a table learns it: Single and TargetList stopped in the state
+  // the ball is in; Combined, whose only failures are the Looses, lost it
+  // on the side the ball lies (so do the others when the ball is not still
+  // in one of the rod's DribbleStartStates, `at`). Play goes on as after an
+  // abandoned module
+  const RodRole rod = cur_.rod;
+  std::optional<MdpState> next;
+  if (at) next = model_.dribble_end(cur_.start, cur_.action, DribbleOutcome::Stopped, *at);
+  if (!next)
+    next = loose_state(rod, world_.ball().x < world_.rod_x(rod) ? DribbleOutcome::NegativeLoose
+                                                                : DribbleOutcome::PositiveLoose);
+  if (trace_)
+    std::fprintf(stderr, "[player %.2f] dribble failed from %s after %.2f s, ball in %s\n", world_.time(),
+                 std::string(state_name(cur_.start)).c_str(), world_.time() - cur_.t0,
+                 at ? std::string(state_name(*at)).c_str() : "no DribbleStart state");
+  emit(Module::Dribble, cur_.start, cur_.action, *next);
+  for (MdpState s : dr_.intermediates)
+    if (s != cur_.start && model_.mask(s).test(cur_.action) && model_.possible(s, cur_.action, *next))
+      emit(Module::Dribble, s, cur_.action, *next, true);
+  free_play();
+}
+
 void Player::tick_dribble(std::optional<MdpState> end) {
   const RodRole rod = cur_.rod;
   RodActions& ra = *rods_[index_of(rod)];
@@ -454,7 +480,15 @@ void Player::tick_dribble(std::optional<MdpState> end) {
     }
   }
   if (elapsed > config_.dribble_timeout) {
-    abandon();  // no transition
+    // the ball still in this rod's bands: the dribble failed; elsewhere
+    // (nobody's) it is dropped without a transition
+    if (world_.ball_known() && world_.band(rod) != Band::None) {
+      std::optional<MdpState> at = end ? end : classify(world_.situation(), StateSet::DribbleStart);
+      if (at && !(state_info(*at).rod == rod && state_info(*at).set == StateSet::DribbleStart)) at.reset();
+      fail_dribble(at);
+    } else {
+      abandon();
+    }
     return;
   }
   switch (dr_.phase) {
@@ -465,7 +499,8 @@ void Player::tick_dribble(std::optional<MdpState> end) {
         run(rod, &ra.lock_slow);
         break;
       }
-      if (*at != cur_.start) dr_.intermediates.push_back(*at);
+      if (*at != cur_.start && std::find(dr_.intermediates.begin(), dr_.intermediates.end(), *at) == dr_.intermediates.end())
+        dr_.intermediates.push_back(*at);
       // a still ball in a lock band is locked first
       const StateKind kind = state_info(*at).kind;
       if (kind == StateKind::NegativeLockStill || kind == StateKind::PositiveLockStill) {
@@ -479,6 +514,10 @@ void Player::tick_dribble(std::optional<MdpState> end) {
       }
       dr_.phase = DribblePhase::Pass;
       dr_.sub_t0 = world_.time();
+      if (trace_)
+        std::fprintf(stderr, "[player %.2f] dribble %s from %s: %s\n", world_.time(),
+                     std::string(model_.action_name(cur_.action)).c_str(), std::string(state_name(*at)).c_str(),
+                     basic_action_name(*dr_.sub));
       run(rod, pass_action(rod, *dr_.sub));
       break;
     }

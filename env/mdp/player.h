@@ -115,6 +115,7 @@ class Player {
   void end_module(MdpState next);
   void tick_dribble(std::optional<MdpState> end);
   void finish_dribble(MdpState next);
+  void fail_dribble(std::optional<MdpState> at);
   std::optional<BasicAction> plan_pass(MdpState at) const;
   bool still_target() const;  // the dribble's target is a Still state
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -168,6 +169,78 @@ TEST(MdpEnv, ABallFlyingOverTheEndWallIsNoGoalAndPlayGoesOn) {
   EXPECT_LE(into_goal, res.info.goals_for);
 }
 
+TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetFailsIntoALooseAtItsTimeout) {
+  // a still ball by the midfield's right wall, beyond its outer figure's
+  // reach: no figure gets to its right side, so no Touch moves it left, and
+  // a dribble to the middle never arrives. At dribble_timeout, the ball
+  // still at the rod, it has failed into a Loose (the Combined form's only
+  // failure), a transition a table learns from
+  MdpEnv env(config());
+  const TableConfig& t = env.sim().table();
+  const RodTypeConfig& rod = t.rod_type(RodRole::Midfield);
+  const double y = -2 * rod.spacing - rod.travel - 0.007;
+  auto [state, info] = env.reset(3);
+  env.sim().place_ball({rod_x(t, Team::Robot, RodRole::Midfield) + 0.01, y, t.ball.radius}, {0.0, 0.0, 0.0});
+  const std::optional<MdpState> start = state_from_name("MidfieldRight1KickableStill");
+  ASSERT_TRUE(start.has_value());
+  // the teleported ball looks rolling for a moment: nothing done until it lies still
+  std::optional<int> nothing;
+  for (int a = 0; a < env.model().num_actions(); ++a)
+    if (env.model().action_name(MdpAction{a}) == "DoNothing") nothing = a;
+  ASSERT_TRUE(nothing.has_value());
+  MdpStepResult r;
+  r.info = info;
+  for (int k = 0; k < 4 && (k == 0 || r.observation != start->id); ++k)
+    r = env.step(r.info.action_mask.test(MdpAction{*nothing}) ? *nothing : first_allowed(env, r.info));
+  ASSERT_EQ(r.observation, start->id) << state_name(MdpState{r.observation});
+  std::optional<int> to_middle;
+  for (int a = 0; a < env.model().num_actions(); ++a)
+    if (env.model().action_name(MdpAction{a}) == "Dribble(StillMidfieldMiddle)") to_middle = a;
+  ASSERT_TRUE(to_middle.has_value());
+  ASSERT_TRUE(r.info.action_mask.test(MdpAction{*to_middle}));
+  const double t0 = r.info.sim_seconds;
+  r = env.step(*to_middle);
+  // the failure is a transition, so that a table learns it
+  std::optional<Transition> dribble;
+  for (const Transition& tr : r.info.transitions)
+    if (tr.module == Module::Dribble && !tr.credited) dribble = tr;
+  ASSERT_TRUE(dribble.has_value());
+  EXPECT_EQ(dribble->state, *start);
+  EXPECT_TRUE(dribble->next == loose_state(RodRole::Midfield, DribbleOutcome::NegativeLoose) ||
+              dribble->next == loose_state(RodRole::Midfield, DribbleOutcome::PositiveLoose))
+      << state_name(dribble->next);
+  // it ended by its timeout; the step then played on to the next decision
+  EXPECT_GE(r.info.sim_seconds - t0, env.config().player.dribble_timeout);
+  // every still state on the way credited once
+  std::set<int> credited;
+  for (const Transition& tr : r.info.transitions)
+    if (tr.module == Module::Dribble && tr.credited) {
+      EXPECT_TRUE(credited.insert(tr.state.id).second) << state_name(tr.state);
+    }
+}
+
+TEST(MdpEnv, ADeadBallIsServedAgainAndItsWaitIsCountedAsDeadTime) {
+  // at rest between the robot attacker's reach and the opponent defender's,
+  // with the Clear opponent's rods still: nobody can play it. Served again
+  // as in Table 7.3, passed to the robot's attacker
+  MdpEnvConfig c = config();
+  c.serve.mode = ServeMode::PassToAttacker;
+  MdpEnv env(c);
+  const TableConfig& t = env.sim().table();
+  const double x = 0.5 * (rod_x(t, Team::Robot, RodRole::Attacker) + rod_x(t, Team::Opponent, RodRole::Defender));
+  ASSERT_GT(x - rod_x(t, Team::Robot, RodRole::Attacker), rod_reach(t));
+  ASSERT_GT(rod_x(t, Team::Opponent, RodRole::Defender) - x, rod_reach(t));
+  auto [state, info] = env.reset(3);
+  EXPECT_EQ(info.dead_seconds, 0.0);
+  const double before = info.sim_seconds;
+  env.sim().place_ball({x, 0.0, t.ball.radius}, {0.0, 0.0, 0.0});
+  const MdpStepResult res = env.step(first_allowed(env, info));
+  // one wait of stall_seconds (to the cycle), then the serve played on
+  const double stall = env.config().stall_seconds;
+  EXPECT_GE(res.info.dead_seconds, stall);
+  EXPECT_LE(res.info.dead_seconds, stall + 2 * env.sim().config().control_period);
+  EXPECT_GT(res.info.sim_seconds - before, res.info.dead_seconds);
+}
 TEST(MdpEnv, TransitionsObeyTheModulesAndRewardsAddUp) {
   MdpEnv env(config());
   const MdpModel& m = env.model();

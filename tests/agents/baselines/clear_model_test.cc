@@ -50,14 +50,27 @@ TEST(ClearModel, ShootsFromWhereTheBallIsWhenThePassToTheMiddleCameToNothing) {
   EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerLeft0)");
   // after that, the middle again
   EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerMiddle)");
-  // a dribble with an outcome: the next one from the same region tries the middle again
+  // the dribble timed out into a Loose with the ball still there: a failure too
   Transition t;
   t.module = Module::Dribble;
   t.state = at;
   t.next = S("OpponentDefender");
   clear.observe(t);
+  EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerLeft0)");
+  // play went on (another module's transition) before the ball came back:
+  // the next dribble from the same region tries the middle again
   EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerMiddle)");
+  Transition opponent;
+  opponent.module = Module::Opponent;
+  opponent.state = S("OpponentDefender");
+  opponent.next = at;
   clear.observe(t);
+  clear.observe(opponent);
+  EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerMiddle)");
+  // a dribble that reached the middle: likewise
+  Transition arrived = t;
+  arrived.next = S("StillAttackerMiddle");
+  clear.observe(arrived);
   // the same region in another kind of state counts as the same place
   const MdpState locked = S("AttackerLeft0PositiveLockStill");
   EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerMiddle)");

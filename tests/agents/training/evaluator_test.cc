@@ -57,14 +57,15 @@ TEST(Evaluate, ASharedAgentLearnsFromEveryGame) {
   EXPECT_EQ(counted, s.total_transitions());
 }
 
-TEST(PlayStats, TimeAndKicksToScore10) {
+TEST(PlayStats, TimeAndKicksToScore10CountLivePlayOnly) {
   PlayStats s;
   s.goals_for = 4;
   s.kicks = 30;
-  s.sim_seconds = 200;
+  s.sim_seconds = 240;
+  s.dead_seconds = 40;  // dead balls waiting for their serve: not play
   EXPECT_DOUBLE_EQ(s.seconds_to_score_10(), 500);
   EXPECT_DOUBLE_EQ(s.kicks_to_score_10(), 75);
-  EXPECT_DOUBLE_EQ(s.goals_for_per_hour(), 4 / (200 / 3600.0));
+  EXPECT_DOUBLE_EQ(s.goals_for_per_hour(), 4 / (240 / 3600.0));
   PlayStats none;
   EXPECT_EQ(none.seconds_to_score_10(), 0);
 }
@@ -72,6 +73,7 @@ TEST(PlayStats, TimeAndKicksToScore10) {
 TEST(PlayStats, InfoRoundTrip) {
   PlayStats s;
   s.games = 3, s.goals_for = 2, s.goals_against = 1, s.decisions = 40, s.kicks = 7, s.sim_seconds = 123.456789;
+  s.dead_seconds = 12.25;
   s.transitions = {1, 2, 3, 4};
   s.credited = 5;
   PlayStats back = PlayStats::from_info(s.to_info("x."), "x.");
