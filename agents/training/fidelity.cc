@@ -140,6 +140,9 @@ std::vector<FidelityRow> action_game_rows(const GameResult& r, const FidelityCon
         if (r.start_cell && r.start_cell->region != r.moved_start->played)
           row.ruled_out += std::string(", its locks landing in ") + region_name(r.start_cell->region) + " most often";
       }
+      if (auto it = c.ruled_out.find(game_name(r.options.kind) + std::string("/") + rod_role_name(r.options.rod));
+          it != c.ruled_out.end())
+        row.ruled_out = it->second;
       rows.push_back(row.judged());
       break;
     }

@@ -52,6 +52,21 @@ FidelityConfig FidelityConfig::load(const std::filesystem::path& file) {
   c.lockslow_thesis = counts(g, "lockslow_thesis");
   c.aimed_kick_min = g.number("aimed_kick_min", 0.0, 1.0);
   c.trials = g.integer("trials", 1, 1000000);
+  if (g.has("ruled_out")) {
+    JsonConfig::Node ro = g.at("ruled_out");
+    for (const char* game : {"passparallel", "passshortback", "passlongback"}) {
+      if (!ro.has(game)) continue;
+      JsonConfig::Node by_rod = ro.at(game);
+      if (by_rod.has("defender"))
+        by_rod.fail("defender", "the defender's figures are the thesis's: its targets cannot be ruled out");
+      for (const char* rod : {"goalkeeper", "midfield", "attacker"}) {
+        if (!by_rod.has(rod)) continue;
+        std::string reason = by_rod.string(rod);
+        if (reason.empty()) by_rod.fail(rod, "needs the reason (measured, in docs/fidelity.md)");
+        c.ruled_out[std::string(game) + "/" + rod] = reason;
+      }
+    }
+  }
 
   JsonConfig::Node h = root.at("ball_height");
   c.height_opponent = opponent(h);

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "kicker/env/gym/mdp_env.h"
@@ -28,6 +29,9 @@ struct FidelityConfig {
   std::array<int, 2> touch_thesis{76, 3}, lockslow_thesis{29, 11};  // Table 7.1: success, failure
   double aimed_kick_min = 0.60;  // KickLeft / KickRight towards the intended side
   int trials = 240;  // per game and rod (LockFast: per speed class)
+  // pass games whose thesis figure a rod's place on the table rules out,
+  // "game/rod" → the measured reason (never the defender, the thesis's rod)
+  std::map<std::string, std::string> ruled_out;
 
   // ---- the ball's height in full play
   std::string height_opponent = "blocked";

@@ -63,6 +63,19 @@ TEST(FidelityConfig, AnUnknownKeyIsRejectedNamingFileAndKey) {
   EXPECT_CONTAINS(msg, "ball_height.flights.max_per_minut");
 }
 
+TEST(FidelityConfig, ARulingOutOnTheDefenderOrWithoutAReasonIsRejectedByName) {
+  nlohmann::json j = project_config();
+  j["action_games"]["ruled_out"]["passlongback"]["defender"] = "a reason";
+  std::string msg = error_of(j);
+  EXPECT_CONTAINS(msg, test::key_of("action_games.ruled_out.passlongback.defender"));
+  EXPECT_CONTAINS(msg, "thesis's");
+  j = project_config();
+  j["action_games"]["ruled_out"]["passshortback"]["midfield"] = "";
+  msg = error_of(j);
+  EXPECT_CONTAINS(msg, test::key_of("action_games.ruled_out.passshortback.midfield"));
+  EXPECT_CONTAINS(msg, "reason");
+}
+
 TEST(FidelityConfig, AValueOutOfRangeIsRejectedNamingFileAndKey) {
   nlohmann::json j = project_config();
   j["action_games"]["tolerance"]["defender"] = 1.5;

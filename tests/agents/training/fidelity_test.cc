@@ -31,8 +31,8 @@ TEST(Fidelity, APassGameIsJudgedWithinTheDefendersToleranceOnTheDefender) {
   // PassShortBack, thesis 60 %: the defender within ±10 points, the others ±15
   const GameResult d = game(GameKind::PassShortBack, RodRole::Defender, 20, 15);  // 75 %
   EXPECT_EQ(row(action_game_rows(d, targets()), "defender.passshortback.success").verdict, Verdict::Missed);
-  const GameResult a = game(GameKind::PassShortBack, RodRole::Attacker, 20, 15);
-  const FidelityRow& r = row(action_game_rows(a, targets()), "attacker.passshortback.success");
+  const GameResult a = game(GameKind::PassShortBack, RodRole::Goalkeeper, 20, 15);
+  const FidelityRow& r = row(action_game_rows(a, targets()), "goalkeeper.passshortback.success");
   EXPECT_EQ(r.verdict, Verdict::Met);
   EXPECT_DOUBLE_EQ(*r.thesis, 0.60);
   EXPECT_EQ(r.detail, "(15/20)");
@@ -57,6 +57,22 @@ TEST(Fidelity, APassGameWhoseStartTheRodCannotReachIsRuledOutByGeometryNotJudged
   // reached starts are judged as usual
   const GameResult a = game(GameKind::PassLongBack, RodRole::Attacker, 60, 60);
   EXPECT_EQ(row(action_game_rows(a, targets()), "attacker.passlongback.success").verdict, Verdict::Missed);
+}
+
+TEST(Fidelity, APassGameTheTargetsRuleOutOnARodIsShownAsGeometryWithItsReason) {
+  // configs/fidelity.json: PassShortBack on the midfield and the attacker,
+  // with open field behind their back lock bands
+  const FidelityConfig c = targets();
+  for (RodRole rod : {RodRole::Midfield, RodRole::Attacker}) {
+    const GameResult g = game(GameKind::PassShortBack, rod, 240, 63);
+    const FidelityRow& r = row(action_game_rows(g, c), std::string(rod_role_name(rod)) + ".passshortback.success");
+    EXPECT_EQ(r.verdict, Verdict::RuledOut);
+    EXPECT_CONTAINS(r.ruled_out, "corner ramps");
+    EXPECT_DOUBLE_EQ(*r.measured, 63.0 / 240);  // still shown
+  }
+  // only where the targets say so: the same rate on the goalkeeper is missed
+  const GameResult gk = game(GameKind::PassShortBack, RodRole::Goalkeeper, 240, 63);
+  EXPECT_EQ(row(action_game_rows(gk, c), "goalkeeper.passshortback.success").verdict, Verdict::Missed);
 }
 
 TEST(Fidelity, LockFastIsJudgedBySpeedClass) {
