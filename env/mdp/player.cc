@@ -300,6 +300,8 @@ void Player::decide(MdpAction action) {
       dr_.sub_t0 = cur_.t0;
       dr_.reached.reset();
       dr_.intermediates.clear();
+      dr_.last_pass_y.reset();
+      dr_.retries = 0;
       break;
     default:
       mode_ = Mode::Free;
@@ -421,8 +423,9 @@ void Player::finish_dribble(MdpState next) {
 }
 
 void Player::fail_dribble(std::optional<MdpState> at) {
-  // a dribble still at its rod after dribble_timeout (its passes cannot
-  // take the ball to the target: a figure at its travel limit) has failed,
+  // a dribble whose passes no longer move the ball (dribble_retries), or
+  // still at its rod after dribble_timeout, cannot take it to the target (a
+  // figure at its travel limit) and has failed,
   // so that a table learns it: Single and TargetList stopped in the state
   // the ball is in; Combined, whose only failures are the Looses, lost it
   // on the side the ball lies (so do the others when the ball is not still
@@ -510,6 +513,16 @@ void Player::tick_dribble(std::optional<MdpState> end) {
       dr_.sub = plan_pass(*at);
       if (!dr_.sub) {
         abandon();
+        return;
+      }
+      // the previous pass left the ball where it was (a figure at its travel
+      // limit cannot get beside it): tried again, then given up
+      const double y = world_.ball().y;
+      const bool stuck = dr_.last_pass_y && std::abs(y - *dr_.last_pass_y) < action_config_.motion.aligned;
+      dr_.retries = stuck ? dr_.retries + 1 : 0;
+      dr_.last_pass_y = y;
+      if (dr_.retries > config_.dribble_retries) {
+        fail_dribble(*at);
         return;
       }
       dr_.phase = DribblePhase::Pass;

@@ -9,6 +9,8 @@ PlayerConfig PlayerConfig::read(const JsonConfig::Node& n) {
   c.dribble_timeout = n.positive("dribble_timeout");
   c.module_timeout = n.positive("module_timeout");
   c.pass_timeout = n.positive("pass_timeout");
+  // tables saved before the key existed retried until dribble_timeout
+  c.dribble_retries = n.has("dribble_retries") ? n.integer("dribble_retries", 0, 1000) : 1000;
   JsonConfig::Node t = n.at("transient");
   c.transient.soft_block_fast = t.boolean("soft_block_fast");
   c.transient.lock_fast_medium = t.boolean("lock_fast_medium");
@@ -31,6 +33,7 @@ nlohmann::json PlayerConfig::to_json() const {
           {"dribble_timeout", dribble_timeout},
           {"module_timeout", module_timeout},
           {"pass_timeout", pass_timeout},
+          {"dribble_retries", dribble_retries},
           {"transient",
            {{"soft_block_fast", transient.soft_block_fast},
             {"lock_fast_medium", transient.lock_fast_medium},

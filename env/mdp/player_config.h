@@ -18,6 +18,10 @@ struct PlayerConfig {
   double dribble_timeout = 6.0;  // a Dribble macro action is abandoned after this (s)
   double module_timeout = 8.0;   // Opponent and DoNothing modules are abandoned after this (s)
   double pass_timeout = 2.0;     // one pass inside a dribble (s)
+  // Combined: a pass that moved the ball along the rod by less than the
+  // actions' motion.aligned is tried again this many times in a row; once
+  // more and the dribble has failed (a figure at its travel limit)
+  int dribble_retries = 2;
   struct Transient {
     bool soft_block_fast = true;   // a fast ball: SoftBlock on every rod
     bool lock_fast_medium = true;  // a medium ball: LockFast on the rod it rolls to
