@@ -78,10 +78,12 @@ nlohmann::json PlayStats::to_json() const {
 }
 
 std::map<std::string, std::string> PlayStats::to_info(const std::string& prefix) const {
-  char sec[40];
-  std::snprintf(sec, sizeof sec, "%.17g", sim_seconds);
-  char dead[40];
-  std::snprintf(dead, sizeof dead, "%.17g", dead_seconds);
+  auto exact = [](double x) {  // round-trips bit for bit
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return std::string(buf);
+  };
+  const std::string sec = exact(sim_seconds), dead = exact(dead_seconds);
   std::map<std::string, std::string> m = {
       {prefix + "games", std::to_string(games)},         {prefix + "goals_for", std::to_string(goals_for)},
       {prefix + "goals_against", std::to_string(goals_against)}, {prefix + "truncated", std::to_string(truncated)},

@@ -217,12 +217,12 @@ void MdpEnv::play(MdpStepResult& r) {
     const bool at_rest = std::hypot(b.velocity.x, b.velocity.y) < sim_.table().speed_classes.still;
     const bool robots = player_->world().situation().controller == Controller::Robot;
     if (!at_rest || robots) last_progress_ = sim_.time();
-    if (sim_.ball_out_of_play() || sim_.time() - last_progress_ > config_.stall_seconds) {
+    const bool out = sim_.ball_out_of_play();
+    if (out || sim_.time() - last_progress_ > config_.stall_seconds) {
       if (trace_)
         std::fprintf(stderr, "[mdp_env %.2f] serve again: ball %s at (%.3f, %.3f, %.3f)\n", sim_.time(),
-                     sim_.ball_out_of_play() ? "out of play" : "at rest, not the robot's", b.position.x,
-                     b.position.y, b.position.z);
-      if (!sim_.ball_out_of_play()) dead_seconds_ += sim_.time() - last_progress_;
+                     out ? "out of play" : "at rest, not the robot's", b.position.x, b.position.y, b.position.z);
+      if (!out) dead_seconds_ += sim_.time() - last_progress_;
       player_->abandon();
       serve();
     }

@@ -401,12 +401,22 @@ std::optional<BasicAction> Player::plan_pass(MdpState at) const {
   return left ? BasicAction::PassShortBackLeft : BasicAction::PassShortBackRight;
 }
 
-void Player::finish_dribble(MdpState next) {
-  const bool single = dr_.pass.has_value();
+void Player::emit_dribble(MdpState next) {
   emit(Module::Dribble, cur_.start, cur_.action, next);
   // Combined: the intermediate still states start the same dribble too
   for (MdpState s : dr_.intermediates)
     if (s != cur_.start && model_.mask(s).test(cur_.action)) emit(Module::Dribble, s, cur_.action, next, true);
+}
+
+MdpState Player::loose_here() const {
+  const RodRole rod = cur_.rod;
+  return loose_state(rod, world_.ball().x < world_.rod_x(rod) ? DribbleOutcome::NegativeLoose
+                                                              : DribbleOutcome::PositiveLoose);
+}
+
+void Player::finish_dribble(MdpState next) {
+  const bool single = dr_.pass.has_value();
+  emit_dribble(next);
   // Single: every target reached after the pass is credited to (pass, target)
   if (single) {
     for (MdpAction a : model_.actions(cur_.start)) {
@@ -431,20 +441,14 @@ void Player::fail_dribble(std::optional<MdpState> at) {
   // on the side the ball lies (so do the others when the ball is not still
   // in one of the rod's DribbleStartStates, `at`). Play goes on as after an
   // abandoned module
-  const RodRole rod = cur_.rod;
   std::optional<MdpState> next;
   if (at) next = model_.dribble_end(cur_.start, cur_.action, DribbleOutcome::Stopped, *at);
-  if (!next)
-    next = loose_state(rod, world_.ball().x < world_.rod_x(rod) ? DribbleOutcome::NegativeLoose
-                                                                : DribbleOutcome::PositiveLoose);
+  if (!next) next = loose_here();
   if (trace_)
     std::fprintf(stderr, "[player %.2f] dribble failed from %s after %.2f s, ball in %s\n", world_.time(),
                  std::string(state_name(cur_.start)).c_str(), world_.time() - cur_.t0,
                  at ? std::string(state_name(*at)).c_str() : "no DribbleStart state");
-  emit(Module::Dribble, cur_.start, cur_.action, *next);
-  for (MdpState s : dr_.intermediates)
-    if (s != cur_.start && model_.mask(s).test(cur_.action) && model_.possible(s, cur_.action, *next))
-      emit(Module::Dribble, s, cur_.action, *next, true);
+  emit_dribble(*next);
   free_play();
 }
 
@@ -470,13 +474,8 @@ void Player::tick_dribble(std::optional<MdpState> end) {
     const StateInfo& e = state_info(*end);
     bool ours = e.team == Team::Robot && e.rod == rod;
     if (!ours) {
-      DribbleOutcome o = world_.ball().x < world_.rod_x(rod) ? DribbleOutcome::NegativeLoose
-                                                            : DribbleOutcome::PositiveLoose;
-      MdpState loose = loose_state(rod, o);
       // the looses stand for where the ball went; play goes on from there
-      emit(Module::Dribble, cur_.start, cur_.action, loose);
-      for (MdpState s : dr_.intermediates)
-        if (s != cur_.start && model_.mask(s).test(cur_.action)) emit(Module::Dribble, s, cur_.action, loose, true);
+      emit_dribble(loose_here());
       mode_ = Mode::Free;
       start_from(*end);
       return;

@@ -114,6 +114,8 @@ class Player {
   void emit(Module m, MdpState s, MdpAction a, MdpState next, bool credited = false);
   void end_module(MdpState next);
   void tick_dribble(std::optional<MdpState> end);
+  void emit_dribble(MdpState next);  // the dribble's transition, its intermediate states' credited
+  MdpState loose_here() const;       // the Loose on the side of the rod the ball lies
   void finish_dribble(MdpState next);
   void fail_dribble(std::optional<MdpState> at);
   std::optional<BasicAction> plan_pass(MdpState at) const;

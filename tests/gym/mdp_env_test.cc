@@ -184,22 +184,18 @@ TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetFailsIntoALooseAtItsTimeout
   const std::optional<MdpState> start = state_from_name("MidfieldRight1KickableStill");
   ASSERT_TRUE(start.has_value());
   // the teleported ball looks rolling for a moment: nothing done until it lies still
-  std::optional<int> nothing;
-  for (int a = 0; a < env.model().num_actions(); ++a)
-    if (env.model().action_name(MdpAction{a}) == "DoNothing") nothing = a;
+  const std::optional<MdpAction> nothing = env.model().action_from_name("DoNothing");
   ASSERT_TRUE(nothing.has_value());
   MdpStepResult r;
   r.info = info;
   for (int k = 0; k < 4 && (k == 0 || r.observation != start->id); ++k)
-    r = env.step(r.info.action_mask.test(MdpAction{*nothing}) ? *nothing : first_allowed(env, r.info));
+    r = env.step(r.info.action_mask.test(*nothing) ? nothing->id : first_allowed(env, r.info));
   ASSERT_EQ(r.observation, start->id) << state_name(MdpState{r.observation});
-  std::optional<int> to_middle;
-  for (int a = 0; a < env.model().num_actions(); ++a)
-    if (env.model().action_name(MdpAction{a}) == "Dribble(StillMidfieldMiddle)") to_middle = a;
+  const std::optional<MdpAction> to_middle = env.model().action_from_name("Dribble(StillMidfieldMiddle)");
   ASSERT_TRUE(to_middle.has_value());
-  ASSERT_TRUE(r.info.action_mask.test(MdpAction{*to_middle}));
+  ASSERT_TRUE(r.info.action_mask.test(*to_middle));
   const double t0 = r.info.sim_seconds;
-  r = env.step(*to_middle);
+  r = env.step(to_middle->id);
   // the failure is a transition, so that a table learns it
   std::optional<Transition> dribble;
   for (const Transition& tr : r.info.transitions)
