@@ -5,9 +5,8 @@
 namespace kicker {
 
 void ClearModelSelector::observe(const Transition& t) {
-  // the dribble to the middle failed (a Loose; the ball perhaps still
-  // here, by a figure's travel limit): the memory kept, so that the next
-  // decision here shoots
+  // the dribble to the middle failed (stalled by a figure's travel limit,
+  // or a Loose): the memory kept, so that the next decision here shoots
   const StateInfo& next = state_info(t.next);
   const bool arrived = tried_middle_ && next.rod == tried_middle_->rod && next.region == Region::Middle;
   if (tried_middle_ && t.module == Module::Dribble && !t.credited && !arrived) return;

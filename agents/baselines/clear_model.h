@@ -12,8 +12,8 @@
 //                     (Still before LowSpeed; a TargetList containing it),
 //                     first by action id. When the last such dribble from
 //                     this rod and region failed (the Player gave it up,
-//                     or it timed out into a Loose: e.g. a figure that
-//                     cannot get beside the ball at its travel limit), the
+//                     or it stalled: e.g. a figure that cannot get beside
+//                     the ball at its travel limit), the
 //                     rod shoots from where the ball is: the dribble to the
 //                     ball's own region (Still before LowSpeed)
 //   DribbleKick     → KickFastForward

@@ -125,10 +125,10 @@ std::vector<MdpState> MdpModel::dribble_end_states(MdpState start, MdpAction a) 
   std::vector<MdpState> ends(dribble_targets(a).begin(), dribble_targets(a).end());
   ends.push_back(loose_state(rod, DribbleOutcome::NegativeLoose));
   ends.push_back(loose_state(rod, DribbleOutcome::PositiveLoose));
-  if (form_ != DribbleForm::Combined) {
-    std::span<const MdpState> stopped = rod_states(StateSet::DribbleStart, rod);
-    ends.insert(ends.end(), stopped.begin(), stopped.end());
-  }
+  // Stopped: Single and TargetList after a pass that missed its target; a
+  // stalled Combined dribble (the ball kept where no pass moves it on)
+  std::span<const MdpState> stopped = rod_states(StateSet::DribbleStart, rod);
+  ends.insert(ends.end(), stopped.begin(), stopped.end());
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
   return ends;
@@ -158,12 +158,15 @@ void MdpModel::count_transitions() {
                                               : "KickFastForward, DoNothing") +
                   ") × KickEndStates";
     } else if (form_ == DribbleForm::Combined) {
+      const std::int64_t ends = 1 + looses + stopped;
       c.actions_per_start = static_cast<int>(targets);
-      c.ends_per_action = static_cast<int>(1 + looses);
-      c.potential = starts * targets * (1 + looses);
-      c.formula = times({starts, targets, 1 + looses});
-      c.counted = "DribbleStartStates × Targets (a 5-region rod's KickStartStates) × "
-                  "outcomes (Success → Target, NegativeLoose, PositiveLoose)";
+      c.ends_per_action = static_cast<int>(ends);
+      c.potential = starts * targets * ends;
+      c.formula = times({starts, targets, ends});
+      c.counted = "DribbleStartStates × Targets (a 5-region rod's KickStartStates) × (Success → Target, "
+                  "NegativeLoose, PositiveLoose, a stall Stopped in one of the rod's " +
+                  std::to_string(stopped) + " DribbleStartStates; the thesis's " + times({starts, targets, 1 + looses}) +
+                  " counts the first three)";
     } else if (form_ == DribbleForm::Single) {
       const std::int64_t acts = kNumPassActions * targets, ends = 1 + looses + stopped;
       c.actions_per_start = static_cast<int>(acts);
@@ -262,7 +265,7 @@ std::optional<MdpState> MdpModel::dribble_end(MdpState start, MdpAction a, Dribb
     case DribbleOutcome::NegativeLoose:
     case DribbleOutcome::PositiveLoose: return loose_state(rod, o);
     case DribbleOutcome::Stopped:
-      if (form_ == DribbleForm::Combined || !reached || !kicker::valid(*reached)) return std::nullopt;
+      if (!reached || !kicker::valid(*reached)) return std::nullopt;
       if (state_set(*reached) != StateSet::DribbleStart || state_info(*reached).rod != rod) return std::nullopt;
       return reached;
   }

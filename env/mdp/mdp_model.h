@@ -16,7 +16,9 @@
 //   potential  — the thesis's convention (Fig. 5.10, Table 7.2): start
 //                states × actions per start × end states per action, with
 //                every rod counted as a 5-region rod and all 8 PassActions
-//                in every DribbleStart state: Combined 90 × 10 × 3 = 2,700,
+//                in every DribbleStart state: Combined 90 × 10 × 28 = 25,200
+//                (the thesis's 90 × 10 × 3 = 2,700 counts Success and the
+//                two Looses; a stalled dribble ends Stopped, mdp_module.h),
 //                Single 90 × 80 × 28 = 201,600, TargetList 90 × 8 × Σ over
 //                a rod's 30 lists (|list| + 2 + 25) = 633,600;
 //                KickImmediately 18 × 2 × 113, DribbleKick 36 × 6 × 113,
@@ -93,8 +95,9 @@ class MdpModel {
   // the next state after a dribble `a` from `start` ended with `o`:
   // Success needs `reached`, the target the ball is in (any of a
   // TargetList; Combined/Single: may be omitted); Stopped needs `reached`,
-  // the DribbleStart state LockSlow stopped the ball in (not in the
-  // Combined form). nullopt when the outcome is not possible.
+  // the rod's DribbleStart state the ball stopped in (Single, TargetList:
+  // after a pass; Combined: a stalled dribble). nullopt when the outcome is
+  // not possible.
   std::optional<MdpState> dribble_end(MdpState start, MdpAction a, DribbleOutcome o,
                                       std::optional<MdpState> reached = std::nullopt) const;
 

@@ -11,7 +11,10 @@
 //
 // Dribble end states (§5.1.3, Fig. 5.12, 5.13):
 //   Combined (Start, Target): Success → Target; NegativeLoose, PositiveLoose
-//     → the states of loose_state() below.
+//     → the states of loose_state() below; and a stall the thesis's three
+//     outcomes do not name (the ball kept where no pass moves it on: a
+//     figure at its travel limit) → the rod's DribbleStartState the ball
+//     stopped in, as Single's Stopped.
 //   Single (Action, Target): Success → Target, the two Looses, or — the ball
 //     was not in Target and LockSlow stopped it — any of the rod's
 //     DribbleStartStates (25; the goalkeeper's 15): 28 outcomes.

@@ -300,6 +300,7 @@ void Player::decide(MdpAction action) {
       dr_.sub_t0 = cur_.t0;
       dr_.reached.reset();
       dr_.intermediates.clear();
+      dr_.last_still.reset();
       dr_.last_pass_y.reset();
       dr_.retries = 0;
       break;
@@ -435,12 +436,10 @@ void Player::finish_dribble(MdpState next) {
 void Player::fail_dribble(std::optional<MdpState> at) {
   // a dribble whose passes no longer move the ball (dribble_retries), or
   // still at its rod after dribble_timeout, cannot take it to the target (a
-  // figure at its travel limit) and has failed,
-  // so that a table learns it: Single and TargetList stopped in the state
-  // the ball is in; Combined, whose only failures are the Looses, lost it
-  // on the side the ball lies (so do the others when the ball is not still
-  // in one of the rod's DribbleStartStates, `at`). Play goes on as after an
-  // abandoned module
+  // figure at its travel limit) and has failed, so that a table learns it:
+  // Stopped in the state the ball is in, `at`, one of the rod's
+  // DribbleStartStates; lost on the side the ball lies when it is in none.
+  // Play goes on as after an abandoned module
   std::optional<MdpState> next;
   if (at) next = model_.dribble_end(cur_.start, cur_.action, DribbleOutcome::Stopped, *at);
   if (!next) next = loose_here();
@@ -482,11 +481,13 @@ void Player::tick_dribble(std::optional<MdpState> end) {
     }
   }
   if (elapsed > config_.dribble_timeout) {
-    // the ball still in this rod's bands: the dribble failed; elsewhere
-    // (nobody's) it is dropped without a transition
+    // the ball still in this rod's bands: the dribble failed, stalled where
+    // the ball is or, while a pass moves it, where it last lay still;
+    // elsewhere (nobody's) it is dropped without a transition
     if (world_.ball_known() && world_.band(rod) != Band::None) {
       std::optional<MdpState> at = end ? end : classify(world_.situation(), StateSet::DribbleStart);
       if (at && !(state_info(*at).rod == rod && state_info(*at).set == StateSet::DribbleStart)) at.reset();
+      if (!at) at = dr_.last_still;
       fail_dribble(at);
     } else {
       abandon();
@@ -503,6 +504,7 @@ void Player::tick_dribble(std::optional<MdpState> end) {
       }
       if (*at != cur_.start && std::find(dr_.intermediates.begin(), dr_.intermediates.end(), *at) == dr_.intermediates.end())
         dr_.intermediates.push_back(*at);
+      dr_.last_still = *at;
       // a still ball in a lock band is locked first
       const StateKind kind = state_info(*at).kind;
       if (kind == StateKind::NegativeLockStill || kind == StateKind::PositiveLockStill) {

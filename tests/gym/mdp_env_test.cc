@@ -169,12 +169,13 @@ TEST(MdpEnv, ABallFlyingOverTheEndWallIsNoGoalAndPlayGoesOn) {
   EXPECT_LE(into_goal, res.info.goals_for);
 }
 
-TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetFailsIntoALooseAtItsTimeout) {
+TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetStallsWhereTheBallIs) {
   // a still ball by the midfield's right wall, beyond its outer figure's
   // reach: no figure gets to its right side, so no Touch moves it left, and
-  // a dribble to the middle never arrives. At dribble_timeout, the ball
-  // still at the rod, it has failed into a Loose (the Combined form's only
-  // failure), a transition a table learns from
+  // a dribble to the middle never arrives. Once its passes no longer move
+  // the ball (dribble_retries), or at dribble_timeout, it has stalled: a
+  // transition into the DribbleStart state the ball lies in, which a table
+  // learns from
   MdpEnv env(config());
   const TableConfig& t = env.sim().table();
   const RodTypeConfig& rod = t.rod_type(RodRole::Midfield);
@@ -202,11 +203,12 @@ TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetFailsIntoALooseAtItsTimeout
     if (tr.module == Module::Dribble && !tr.credited) dribble = tr;
   ASSERT_TRUE(dribble.has_value());
   EXPECT_EQ(dribble->state, *start);
-  EXPECT_TRUE(dribble->next == loose_state(RodRole::Midfield, DribbleOutcome::NegativeLoose) ||
-              dribble->next == loose_state(RodRole::Midfield, DribbleOutcome::PositiveLoose))
-      << state_name(dribble->next);
-  // it ended by its timeout; the step then played on to the next decision
-  EXPECT_GE(r.info.sim_seconds - t0, env.config().player.dribble_timeout);
+  const StateInfo& stalled = state_info(dribble->next);
+  EXPECT_EQ(stalled.set, StateSet::DribbleStart) << state_name(dribble->next);
+  EXPECT_EQ(stalled.rod, RodRole::Midfield) << state_name(dribble->next);
+  EXPECT_EQ(stalled.region, Region::Right1) << state_name(dribble->next);
+  // it ended within its timeout; the step then played on to the next decision
+  EXPECT_LE(r.info.sim_seconds - t0, env.config().player.dribble_timeout + 1.0);
   // every still state on the way credited once
   std::set<int> credited;
   for (const Transition& tr : r.info.transitions)

@@ -227,16 +227,19 @@ TEST(MdpModel, KickAndOpponentModulesEndInKickEndStates) {
     }
 }
 
-TEST(MdpModel, CombinedDribbleEndsInItsTargetOrALooseState) {
+TEST(MdpModel, CombinedDribbleEndsInItsTargetALooseStateOrStalledAtItsRod) {
   const MdpModel& m = model(DribbleForm::Combined);
   for (MdpState s : states_of(StateSet::DribbleStart)) {
     RodRole rod = *state_info(s).rod;
+    std::span<const MdpState> stalls = rod_states(StateSet::DribbleStart, rod);
     for (MdpAction a : m.actions(s)) {
       std::set<MdpState> expected = {m.dribble_targets(a)[0], loose_state(rod, DribbleOutcome::NegativeLoose),
                                      loose_state(rod, DribbleOutcome::PositiveLoose)};
+      expected.insert(stalls.begin(), stalls.end());
       std::span<const MdpState> ends = m.end_states(s, a);
       EXPECT_EQ(std::set<MdpState>(ends.begin(), ends.end()), expected);
-      EXPECT_EQ(ends.size(), 3u);
+      EXPECT_EQ(ends.size(), 3 + stalls.size());
+      EXPECT_TRUE(m.possible(s, a, s)) << "a dribble that stalls where it started";
     }
   }
 }
@@ -244,12 +247,13 @@ TEST(MdpModel, CombinedDribbleEndsInItsTargetOrALooseState) {
 TEST(MdpModel, TheCombinedExampleOfFig512) {
   // DefenderRight1NegativeLock, "pass to LowSpeedLeft0": Success →
   // LowSpeedDefenderLeft0, PositiveLoose → OpponentAttacker, NegativeLoose →
-  // the goalkeeper
+  // the goalkeeper; and, beyond the figure, a stall at the defender
   const MdpModel& m = model(DribbleForm::Combined);
   MdpState s = *state_from_name("DefenderRight1NegativeLock");
   MdpAction a = named(m, "Dribble(LowSpeedDefenderLeft0)");
   std::set<std::string> names;
-  for (MdpState e : m.end_states(s, a)) names.insert(std::string(state_name(e)));
+  for (MdpState e : m.end_states(s, a))
+    if (state_set(e) != StateSet::DribbleStart) names.insert(std::string(state_name(e)));
   EXPECT_EQ(names, (std::set<std::string>{"LowSpeedDefenderLeft0", "OpponentAttacker", "RollingGoalkeeperMiddle"}));
 }
 
@@ -307,7 +311,9 @@ TEST(MdpModel, DribbleEndMapsOutcomesToStates) {
     EXPECT_EQ(m.dribble_end(s, a, DribbleOutcome::NegativeLoose),
               loose_state(RodRole::Attacker, DribbleOutcome::NegativeLoose));
     EXPECT_EQ(m.dribble_end(s, a, DribbleOutcome::PositiveLoose), state_from_name("OpponentDefender"));
-    EXPECT_FALSE(m.dribble_end(s, a, DribbleOutcome::Stopped, stopped)) << "Combined has no Stopped outcome";
+    EXPECT_EQ(m.dribble_end(s, a, DribbleOutcome::Stopped, stopped), stopped) << "a stall at its rod";
+    EXPECT_FALSE(m.dribble_end(s, a, DribbleOutcome::Stopped, *state_from_name("MidfieldLeft1KickableStill")))
+        << "stalled at another rod";
     EXPECT_FALSE(m.dribble_end(s, to_action(BasicAction::KickFastForward), DribbleOutcome::Success));
   }
   {
@@ -350,9 +356,8 @@ TEST(MdpModel, DribbleModuleEndStates) {
   for (RodRole rod : kRods)
     for (DribbleOutcome o : {DribbleOutcome::NegativeLoose, DribbleOutcome::PositiveLoose})
       looses.insert(loose_state(rod, o));
-  std::set<MdpState> combined(states_of(StateSet::KickStart).begin(), states_of(StateSet::KickStart).end());
-  combined.insert(looses.begin(), looses.end());
-  std::set<MdpState> single = combined;
+  std::set<MdpState> single(states_of(StateSet::KickStart).begin(), states_of(StateSet::KickStart).end());
+  single.insert(looses.begin(), looses.end());
   single.insert(states_of(StateSet::DribbleStart).begin(), states_of(StateSet::DribbleStart).end());
 
   auto ends = [](DribbleForm f) {
@@ -360,7 +365,7 @@ TEST(MdpModel, DribbleModuleEndStates) {
     return std::set<MdpState>(e.begin(), e.end());
   };
   EXPECT_EQ(looses.size(), 5u);  // OwnGoal, RollingGoalkeeperMiddle and the three opponent states
-  EXPECT_EQ(ends(DribbleForm::Combined), combined);
+  EXPECT_EQ(ends(DribbleForm::Combined), single);
   EXPECT_EQ(ends(DribbleForm::Single), single);
   EXPECT_EQ(ends(DribbleForm::TargetList), single);
   EXPECT_FALSE(model(DribbleForm::Combined).module_end_set(Module::Dribble));
@@ -373,7 +378,9 @@ TEST(MdpModel, PotentialCountsFollowTheThesisConvention) {
   EXPECT_EQ(c.transition_count(Module::Opponent).potential, 3 * 1 * 113);
   EXPECT_EQ(c.transition_count(Module::KickImmediately).potential, 18 * 2 * 113);
   EXPECT_EQ(c.transition_count(Module::DribbleKick).potential, 36 * 6 * 113);
-  EXPECT_EQ(c.transition_count(Module::Dribble).potential, 90 * 10 * 3);  // 2,700
+  // 90 × 10 × 28 = 25,200: the thesis's 2,700 (Success and two Looses)
+  // and a stall Stopped in one of the rod's 25 DribbleStartStates
+  EXPECT_EQ(c.transition_count(Module::Dribble).potential, 90 * 10 * (3 + 25));
   EXPECT_EQ(model(DribbleForm::Single).transition_count(Module::Dribble).potential, 90 * 80 * 28);  // 201,600
   // TargetList: Σ over a 5-region rod's 30 lists of (|list| + 2 + 25); the
   // runs of lengths 1..5 number 5, 4, 3, 2, 1 per speed
@@ -417,9 +424,11 @@ TEST(MdpModel, ApplicableCountsAreTheExactTriplesAndNeverExceedThePotential) {
   }
 }
 
-TEST(MdpModel, CombinedApplicableCountIsSmallerByTheGoalkeepersSixTargets) {
-  // 15 goalkeeper starts × 6 targets + 75 others × 10, each with 3 outcomes
-  EXPECT_EQ(model(DribbleForm::Combined).transition_count(Module::Dribble).applicable, (15 * 6 + 75 * 10) * 3);
+TEST(MdpModel, CombinedApplicableCountIsSmallerByTheGoalkeepersSixTargetsAndFifteenStalls) {
+  // 15 goalkeeper starts × 6 targets with 3 + 15 outcomes, 75 others × 10
+  // with 3 + 25
+  EXPECT_EQ(model(DribbleForm::Combined).transition_count(Module::Dribble).applicable,
+            15 * 6 * (3 + 15) + 75 * 10 * (3 + 25));
 }
 
 TEST(MdpModel, TotalsDifferFromTheThesisByTwoKickEndStatesPerKickPair) {
@@ -429,11 +438,13 @@ TEST(MdpModel, TotalsDifferFromTheThesisByTwoKickEndStatesPerKickPair) {
     std::int64_t pairs = 0;
     for (Module mod : {Module::Opponent, Module::KickImmediately, Module::DribbleKick})
       pairs += m.transition_count(mod).start_states * m.transition_count(mod).actions_per_start;
+    // Combined: and the stalls the thesis's Dribble count leaves out
+    const std::int64_t stalls = f == DribbleForm::Combined ? 90 * 10 * 25 : 0;
     EXPECT_EQ(m.total_potential() - *thesis_total_transitions(f),
-              pairs * (kNumKickEndStates - kThesisNumKickEndStates))
+              pairs * (kNumKickEndStates - kThesisNumKickEndStates) + stalls)
         << form_str(f);
   }
-  EXPECT_EQ(model(DribbleForm::Combined).total_potential(), 31515);
+  EXPECT_EQ(model(DribbleForm::Combined).total_potential(), 31515 + 90 * 10 * 25);
 }
 
 }  // namespace

@@ -50,11 +50,11 @@ TEST(ClearModel, ShootsFromWhereTheBallIsWhenThePassToTheMiddleCameToNothing) {
   EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerLeft0)");
   // after that, the middle again
   EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerMiddle)");
-  // the dribble timed out into a Loose with the ball still there: a failure too
+  // the dribble stalled with the ball still there: a failure too
   Transition t;
   t.module = Module::Dribble;
   t.state = at;
-  t.next = S("OpponentDefender");
+  t.next = at;
   clear.observe(t);
   EXPECT_EQ(model.action_name(clear.choose(at, model.mask(at))), "Dribble(StillAttackerLeft0)");
   // play went on (another module's transition) before the ball came back:
