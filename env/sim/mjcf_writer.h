@@ -41,6 +41,10 @@ RodInertial rod_inertial(const TableConfig& t, RodRole role);
 // the rotary inertia of a rod about its axis, figures and armature included
 double hinge_inertia(const TableConfig& t, RodRole role);
 
-std::string table_mjcf(const TableConfig& t);
+// which part of the table: the whole table, or its ball world (no rods:
+// the field, border, walls, goals and the ball with its pairs, a dense
+// Jacobian; SimTable's free steps, env/sim/ball_world.h)
+enum class MjcfPart { Table, BallWorld };
+std::string table_mjcf(const TableConfig& t, MjcfPart part = MjcfPart::Table);
 
 }  // namespace kicker

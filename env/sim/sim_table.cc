@@ -80,6 +80,13 @@ SimTable::SimTable(const SimConfig& config)
     }
   }
   index_pairs(file);
+  if (config_.table.physics.free_steps) {
+    ball_world_ = std::make_unique<BallWorld>(config_.table, m_, file);
+    std::vector<int> joints;
+    for (const AxisIds& a : ids_)
+      for (int dof : {a.slide_dof, a.hinge_dof}) joints.push_back(m_->dof_jntid[dof]);
+    free_axes_ = std::make_unique<FreeAxes>(m_, joints, file);
+  }
   reset(0);
 }
 
@@ -260,8 +267,17 @@ void SimTable::write(const RodCommands& commands) {
   for (int i = 0; i < substeps_; ++i) {
     const StepSchedule::Slot plan = schedule_.plan({bp[0], bp[1], bp[2]}, {bv[0], bv[1], bv[2]}, axis_kinematics());
     const int n = plan.steps;
-    use_pairs(plan.rods);
-    for (int j = 0; j < n; ++j) step(slot / n);
+    // no figure can reach the ball: free steps, unless a rod is at a limit
+    const bool free = ball_world_ && plan.rods == 0;
+    for (int j = 0; j < n; ++j) {
+      if (free && free_axes_->clear_of_limits(d_)) {
+        free_step(slot / n);
+        ++step_counts_.free_steps;
+      } else {
+        use_pairs(plan.rods);
+        step(slot / n);
+      }
+    }
     ++step_counts_.slots;
     step_counts_.refined_slots += n > 1;
     step_counts_.steps += n;
@@ -287,6 +303,27 @@ std::array<AxisKinematics, 2 * kRodsPerTeam> SimTable::axis_kinematics() const {
 void SimTable::substep() { step(config_.table.physics.timestep); }
 
 void SimTable::step(double dt) {
+  drive(dt);
+  if (use_mj_step_) {
+    mj_step(m_, d_);
+  } else {
+    mj_step_live();
+  }
+  s_.free = false;
+  check_goal();
+}
+
+void SimTable::free_step(double dt) {
+  drive(dt);
+  ball_world_->step(d_, ball_qpos_, ball_dof_, dt);
+  free_axes_->step(d_, dt);
+  d_->time += dt;
+  s_.free = true;
+  poses_complete_ = false;
+  check_goal();
+}
+
+void SimTable::drive(double dt) {
   const TableConfig& t = config_.table;
   m_->opt.timestep = dt;
   for (int k = 0; k < 2 * kRodsPerTeam; ++k) {
@@ -310,12 +347,6 @@ void SimTable::step(double dt) {
                                           d_->qpos[a.hinge_qpos], d_->qvel[a.hinge_dof],
                                           std::min(c.torque_limit, rt.torque_max), t.rotary.speed);
   }
-  if (use_mj_step_) {
-    mj_step(m_, d_);
-  } else {
-    mj_step_live();
-  }
-  check_goal();
 }
 
 // the sequence below is MuJoCo 2.2.2's (engine_forward.c); another version
@@ -381,6 +412,14 @@ void SimTable::pose_site(int i) {
 
 void SimTable::complete_poses() {
   if (poses_complete_) return;
+  if (s_.free) {
+    // free steps moved the bodies without posing them: the current poses
+    mj_kinematics(m_, d_);
+    mj_comPos(m_, d_);
+    mj_camlight(m_, d_);
+    poses_complete_ = true;
+    return;
+  }
   for (int g = 0; g < m_->ngeom; ++g) pose_geom(g);
   for (int i = 0; i < m_->nsite; ++i) pose_site(i);
   mj_camlight(m_, d_);

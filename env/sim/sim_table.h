@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "kicker/env/sim/ball_world.h"
+#include "kicker/env/sim/free_axes.h"
 #include "kicker/env/sim/motor_model.h"
 #include "kicker/env/sim/sim_config.h"
 #include "kicker/env/sim/step_schedule.h"
@@ -62,6 +64,7 @@ struct SimState {
   std::mt19937_64 rng;
   GoalEvent goal = GoalEvent::None;
   std::int64_t cycle = 0;
+  bool free = false;  // the last step was a free step (mj's body poses are older)
 };
 
 class SimTable final : public Body {
@@ -112,6 +115,7 @@ class SimTable final : public Body {
   // what the schedule did since construction (not part of the state)
   struct StepCounts {
     std::int64_t slots = 0, refined_slots = 0, steps = 0;
+    std::int64_t free_steps = 0;  // of the steps: free steps (ball and rods apart)
   };
   const StepCounts& step_counts() const { return step_counts_; }
 
@@ -130,6 +134,10 @@ class SimTable final : public Body {
     return static_cast<int>(team) * kRodsPerTeam + static_cast<int>(role);
   }
   void step(double dt);  // drives, then one mj_step of dt
+  // drives, then the ball in ball_world_ and the rods by free_axes_: a step
+  // in which no figure can reach the ball (physics.free_steps)
+  void free_step(double dt);
+  void drive(double dt);  // the motor model and servo commands of one step
   // mj_step with a position stage that poses only the geoms the ball's
   // contact pairs in use test (live_geoms_); every other result is
   // mj_step's, bit for bit
@@ -158,6 +166,8 @@ class SimTable final : public Body {
   std::array<double, 2 * kRodsPerTeam> slide_kp_{}, slide_kv_{}, hinge_kp_{}, hinge_kv_{};
   std::shared_ptr<OpponentPolicy> opponent_;
   StepSchedule schedule_;
+  std::unique_ptr<BallWorld> ball_world_;  // free steps (null: off)
+  std::unique_ptr<FreeAxes> free_axes_;
   // every contact pair as the model has them, the table's own first, then
   // by rod; m_'s pair arrays hold the ones in use (rods_in_use_)
   struct Pair {

@@ -102,6 +102,9 @@ struct TableConfig {
     double min_timestep;  // s, timestep / 2^k
     double max_approach;  // m per step
     double margin;        // m added to every reach bound
+    // free steps: while no figure can reach the ball, the ball is stepped
+    // alone and the rods by their drives' equations (env/sim/free_axes.h)
+    bool free_steps;
   } physics{};
   struct Cameras {
     int below_width, below_height;

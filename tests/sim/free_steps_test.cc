@@ -1,0 +1,194 @@
+// Free steps (SimTable with physics.free_steps): while no figure can reach
+// the ball, the rods are stepped by FreeAxes and the ball by BallWorld, and
+// each follows mj_step of the whole table to within the solver's tolerance.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "kicker/env/sim/ball_world.h"
+#include "kicker/env/sim/free_axes.h"
+#include "kicker/env/sim/mjcf_writer.h"
+#include "kicker/env/world/config_error.h"
+#include "sim_fixture.h"
+
+namespace kicker {
+namespace {
+
+const std::string kTableFile = KICKER_SOURCE_DIR "/assets/table.xml";
+
+struct Model {
+  mjModel* m = nullptr;
+  explicit Model(const std::string& file) {
+    char error[1024] = "";
+    m = mj_loadXML(file.c_str(), nullptr, error, sizeof error);
+    EXPECT_NE(m, nullptr) << error;
+  }
+  ~Model() { mj_deleteModel(m); }
+};
+
+// a model from MJCF text (through a file, as a user's model would come)
+Model model_from(const std::string& xml) {
+  const std::string file = ::testing::TempDir() + "/free_steps_model.xml";
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  std::fputs(xml.c_str(), f);
+  std::fclose(f);
+  return Model(file);
+}
+
+std::vector<int> rod_joints(const mjModel* m) {
+  std::vector<int> joints;
+  for (int j = 0; j < m->njnt; ++j)
+    if (m->jnt_type[j] == mjJNT_SLIDE || m->jnt_type[j] == mjJNT_HINGE) joints.push_back(j);
+  return joints;
+}
+
+TEST(FreeAxes, StepsEveryRodAxisAsMjStepOfTheWholeTableDoes) {
+  Model table(kTableFile);
+  mjData* whole = mj_makeData(table.m);
+  mjData* free = mj_makeData(table.m);
+  const std::vector<int> joints = rod_joints(table.m);
+  ASSERT_EQ(joints.size(), 16u);
+  FreeAxes axes(table.m, joints, kTableFile);
+  // the ball out of every figure's way, falling below the table
+  for (mjData* d : {whole, free}) {
+    d->qpos[2] = -0.5;
+    mj_forward(table.m, d);
+  }
+  // set points as the motor model gives them, smooth: slides within their
+  // travel, hinges turning through whole swings
+  double worst = 0;
+  for (int step = 0; step < 3000; ++step) {
+    const double t = step * table.m->opt.timestep;
+    for (int a = 0; a < table.m->nu; ++a) {
+      const int j = table.m->actuator_trnid[2 * a];
+      const bool slide = table.m->jnt_type[j] == mjJNT_SLIDE;
+      const double set = slide ? 0.6 * table.m->jnt_range[2 * j + 1] * std::sin(2.0 * t + a)
+                               : 3.0 * std::sin(5.0 * t + a);
+      whole->ctrl[a] = free->ctrl[a] = set;
+    }
+    mj_step(table.m, whole);
+    ASSERT_TRUE(axes.clear_of_limits(free)) << "step " << step;
+    axes.step(free, table.m->opt.timestep);
+    for (int j : joints) {
+      const int q = table.m->jnt_qposadr[j], v = table.m->jnt_dofadr[j];
+      worst = std::max({worst, std::abs(whole->qpos[q] - free->qpos[q]), 1e-2 * std::abs(whole->qvel[v] - free->qvel[v])});
+    }
+  }
+  // the whole table's solver converges to its tolerance, not exactly
+  EXPECT_LT(worst, 1e-7);
+  mj_deleteData(whole);
+  mj_deleteData(free);
+}
+
+TEST(FreeAxes, SeesARodAtItsTravelLimit) {
+  Model table(kTableFile);
+  mjData* d = mj_makeData(table.m);
+  FreeAxes axes(table.m, rod_joints(table.m), kTableFile);
+  mj_forward(table.m, d);
+  EXPECT_TRUE(axes.clear_of_limits(d));
+  const int slide = mj_name2id(table.m, mjOBJ_JOINT, "robot_midfield_slide");
+  d->qpos[table.m->jnt_qposadr[slide]] = table.m->jnt_range[2 * slide + 1] + 1e-4;
+  EXPECT_FALSE(axes.clear_of_limits(d));
+  mj_deleteData(d);
+}
+
+TEST(FreeAxes, RefusesAnAxisWhoseMassIsCoupledToAnother) {
+  // a slide across the hinge's axis, the mass below it: turning the hinge
+  // moves mass along the slide
+  Model coupled = model_from(R"(<mujoco><worldbody><body pos="0 0 1">
+      <joint name="slide" type="slide" axis="1 0 0"/><joint name="hinge" type="hinge" axis="0 1 0"/>
+      <geom type="sphere" size="0.01" pos="0 0 -0.05" mass="0.2"/></body></worldbody>
+      <actuator><general joint="slide" gainprm="10" biastype="affine" biasprm="0 -10 -1"/>
+      <general joint="hinge" gainprm="10" biastype="affine" biasprm="0 -10 -1"/></actuator></mujoco>)");
+  try {
+    FreeAxes axes(coupled.m, rod_joints(coupled.m), "coupled.xml");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("coupled.xml: joint 'slide'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("coupled"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BallWorld, RollsTheBallAsTheWholeTableDoesWhileNoFigureIsNear) {
+  SimConfig c = test::quiet_sim_config();
+  Model table(kTableFile);
+  BallWorld world(c.table, table.m, kTableFile);
+  mjData* whole = mj_makeData(table.m);
+  mjData* free = mj_makeData(table.m);
+  const int joint = mj_name2id(table.m, mjOBJ_JOINT, "ball");
+  const int q = table.m->jnt_qposadr[joint], v = table.m->jnt_dofadr[joint];
+  // every figure turned up: the ball rolls under them, along the table and
+  // off the side wall
+  for (mjData* d : {whole, free}) {
+    for (int j = 0; j < table.m->njnt; ++j)
+      if (table.m->jnt_type[j] == mjJNT_HINGE) d->qpos[table.m->jnt_qposadr[j]] = std::numbers::pi / 2;
+    d->qpos[q] = -0.45, d->qpos[q + 1] = 0.1, d->qpos[q + 2] = c.table.ball.radius;
+    const Vec3 w = test::rolling_spin(1.2, 0.5, c.table.ball.radius);
+    d->qvel[v] = 1.2, d->qvel[v + 1] = 0.5, d->qvel[v + 3] = w.x, d->qvel[v + 4] = w.y;
+    for (int a = 0; a < table.m->nu; ++a)
+      d->ctrl[a] = table.m->jnt_type[table.m->actuator_trnid[2 * a]] == mjJNT_HINGE ? std::numbers::pi / 2 : 0;
+    mj_forward(table.m, d);
+  }
+  double worst = 0, bounce_y = 0;
+  for (int step = 0; step < 500; ++step) {  // 1 s
+    mj_step(table.m, whole);
+    world.step(free, q, v, table.m->opt.timestep);
+    for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(whole->qpos[q + i] - free->qpos[q + i]));
+    bounce_y = std::max(bounce_y, whole->qpos[q + 1]);
+  }
+  EXPECT_GT(bounce_y, 0.3) << "the ball reached the side wall";
+  EXPECT_LT(worst, 1e-6);
+  mj_deleteData(whole);
+  mj_deleteData(free);
+}
+
+TEST(BallWorld, RefusesATableModelWhoseWorldIsNotTheConfigs) {
+  SimConfig c = test::quiet_sim_config();
+  TableConfig other = c.table;
+  other.contacts.ball_wall.friction[0] = 0.4;
+  Model table = model_from(table_mjcf(other));
+  try {
+    BallWorld world(c.table, table.m, "old_table.xml");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("old_table.xml: the contact pair of '"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("kicker mjcf"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SimTable, FreeStepsMoveTheRodsAsWholeStepsDoAndAreCounted) {
+  // the ball at rest in a corner, out of every figure's reach, while the
+  // robot's rods move: free steps, and the rods end where whole steps leave
+  // them
+  SimConfig on = test::quiet_sim_config(), off = on;
+  off.table.physics.free_steps = false;
+  SimTable a(on), b(off);
+  RodCommands cmd{};
+  for (SimTable* s : {&a, &b}) s->place_ball({-0.57, 0.31, on.table.ball.radius});
+  for (int cycle = 0; cycle < 150; ++cycle) {
+    for (int i = 0; i < kRodsPerTeam; ++i) {
+      cmd[i].slide = 0.04 * std::sin(0.05 * cycle + i);
+      cmd[i].angle = 0.8 * std::sin(0.08 * cycle + i);
+    }
+    a.write(cmd);
+    b.write(cmd);
+  }
+  EXPECT_GT(a.step_counts().free_steps, a.step_counts().steps / 2);
+  EXPECT_EQ(b.step_counts().free_steps, 0);
+  const RodStates ra = a.rods(Team::Robot), rb = b.rods(Team::Robot);
+  for (int i = 0; i < kRodsPerTeam; ++i) {
+    const RodState& x = ra[i];
+    const RodState& y = rb[i];
+    EXPECT_NEAR(x.slide, y.slide, 1e-6) << i;
+    EXPECT_NEAR(x.angle, y.angle, 1e-6) << i;
+  }
+  EXPECT_NEAR(a.ball().position.x, b.ball().position.x, 1e-6);
+  EXPECT_NEAR(a.ball().position.y, b.ball().position.y, 1e-6);
+}
+
+}  // namespace
+}  // namespace kicker
