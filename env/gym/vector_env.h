@@ -111,7 +111,9 @@ class VectorEnv {
  private:
   ThreadPool pool_;
   std::vector<std::unique_ptr<Env>> envs_;
-  std::vector<bool> done_;
+  // one byte per env (not vector<bool>'s shared words): threads write their
+  // own envs' flags concurrently
+  std::vector<char> done_;
   std::vector<std::uint64_t> episodes_;
   std::vector<StepResult> results_;
   std::uint64_t seed_ = 0;
