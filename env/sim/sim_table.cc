@@ -27,6 +27,14 @@ TrapezoidProfile midpoint(const TrapezoidProfile& a, const TrapezoidProfile& b) 
 
 RodState mirrored(const RodState& r) { return {-r.slide, -r.angle, -r.slide_velocity, -r.angle_velocity}; }
 
+// some value is what mju_isBad calls bad (NaN or beyond ±mjMAXVAL): only
+// then can mj_checkPos, mj_checkVel or mj_checkAcc do anything but scan
+bool any_bad(const mjtNum* x, int n) {
+  bool bad = false;
+  for (int i = 0; i < n; ++i) bad |= !(x[i] >= -mjMAXVAL && x[i] <= mjMAXVAL);
+  return bad;
+}
+
 }  // namespace
 
 const char* goal_event_name(GoalEvent g) {
@@ -359,8 +367,10 @@ void SimTable::mj_step_live() {
   // and mj_camlight left out
   const bool timed = mjcb_time != nullptr;
   const mjtNum t0 = timed ? mjcb_time() : 0;
-  mj_checkPos(m_, d_);
-  mj_checkVel(m_, d_);
+  // MuJoCo's checks (warning and reset on a bad value) run only where they
+  // would find one: their scans call mju_isBad per value
+  if (any_bad(d_->qpos, m_->nq)) mj_checkPos(m_, d_);
+  if (any_bad(d_->qvel, m_->nv)) mj_checkVel(m_, d_);
   const int ngeom = m_->ngeom, nsite = m_->nsite;
   m_->ngeom = 0, m_->nsite = 0;
   mj_kinematics(m_, d_);
@@ -384,7 +394,7 @@ void SimTable::mj_step_live() {
   mj_sensorPos(m_, d_);
   if (m_->opt.enableflags & mjENBL_ENERGY) mj_energyPos(m_, d_);
   mj_forwardSkip(m_, d_, mjSTAGE_POS, 0);  // velocity onwards, as mj_forward
-  mj_checkAcc(m_, d_);
+  if (any_bad(d_->qacc, m_->nv)) mj_checkAcc(m_, d_);
   if (m_->opt.enableflags & mjENBL_FWDINV) mj_compareFwdInv(m_, d_);
   mj_Euler(m_, d_);  // the model's integrator (the constructor checks)
   if (timed) {
