@@ -226,7 +226,9 @@ void track_timers(const mjData* d) {
     }
   std::copy_n(d->timer, mjNTIMER, l.last);
 }
+const mjData* tracked = nullptr;  // the table's data (free steps step a ball world's too)
 void count_solver(const mjModel*, mjData* d) {
+  if (d != tracked) return;
   SolverLoad& l = solver_load;
   track_timers(d);
   l.steps += 1;
@@ -244,6 +246,7 @@ void stages(const Variant& v, double wall_budget) {
   solver_load = SolverLoad{};
   std::unique_ptr<MdpEnv> e = make_env(v);
   MdpEnv& env = *e;
+  tracked = env.sim().data();
   auto t0 = std::chrono::steady_clock::now();
   RandomPlay play(env);
   while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < wall_budget) play.next(play.decide());
@@ -260,6 +263,10 @@ void stages(const Variant& v, double wall_budget) {
   std::printf("  %d mj_steps (%.2f per slot), %.2f us each, %.0f %% of the wall time\n", t[mjTIMER_STEP].number,
               static_cast<double>(env.sim().step_counts().steps) / static_cast<double>(std::max<std::int64_t>(1, env.sim().step_counts().slots)),
               step / steps, 100 * step / wall);
+  const SimTable::StepCounts& n = env.sim().step_counts();
+  std::printf("  free steps (ball and rods apart, not in the timers above): %.1f %% of %lld steps\n",
+              100.0 * static_cast<double>(n.free_steps) / static_cast<double>(std::max<std::int64_t>(1, n.steps)),
+              static_cast<long long>(n.steps));
   const SolverLoad& l = solver_load;
   std::printf("  per step: %.2f contacts, %.2f constraint rows, %.2f solver iterations; %.0f %% of steps solve\n",
               l.contacts / l.steps, l.rows / l.steps, l.iterations / l.steps, 100 * l.solved / l.steps);

@@ -1,6 +1,8 @@
 // The adaptive step schedule plays the same table as fine steps everywhere
-// (0.25 ms): every action game on the defender and the attacker and the
-// ball's height in full play agree within their statistical noise.
+// (0.25 ms), and free steps (the ball and the rods stepped apart while no
+// figure can reach the ball) the same as steps of the whole model: every
+// action game on the defender and the attacker, the ball's height and the
+// goals in full play agree within their statistical noise.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,11 +13,12 @@
 namespace kicker {
 namespace {
 
-FidelityReport measure(TableConfig::Schedule schedule) {
+FidelityReport measure(TableConfig::Schedule schedule, bool free_steps = true) {
   FidelityInputs in{MdpEnvConfig::load(test::config_path("mdp_env.json")),
                     GameConfig::load(test::config_path("games.json")), AdpConfig::load(test::config_path("adp.json")),
                     FidelityConfig::load(test::config_path("fidelity.json"))};
   in.env.sim.table.physics.schedule = schedule;
+  in.env.sim.table.physics.free_steps = free_steps;
   FidelityOptions o;
   o.rods = {RodRole::Defender, RodRole::Attacker};
   o.trials = 60;
@@ -37,30 +40,45 @@ bool agree(int s1, int n1, int s2, int n2) {
   return std::abs(double(s1) / n1 - double(s2) / n2) <= 3 * se + 1.0 / std::min(n1, n2);
 }
 
-TEST(StepScheduleSlow, AdaptiveStepsPlayTheGamesAndTheBallHeightOfFineSteps) {
-  const FidelityReport a = measure(TableConfig::Schedule::Adaptive);
-  const FidelityReport f = measure(TableConfig::Schedule::Fine);
-  ASSERT_EQ(a.games.size(), f.games.size());
+// the games, the ball's height and the goals of `a` and `b` agree
+void expect_same_play(const FidelityReport& a, const FidelityReport& b, const char* na, const char* nb) {
+  ASSERT_EQ(a.games.size(), b.games.size());
   for (std::size_t i = 0; i < a.games.size(); ++i) {
     const GameResult& x = a.games[i];
-    const GameResult& y = f.games[i];
+    const GameResult& y = b.games[i];
     const std::string name = std::string(rod_role_name(x.options.rod)) + " " + game_name(x.options.kind);
-    std::printf("%-26s adaptive %3d/%-3d fine %3d/%-3d\n", name.c_str(), x.successes, x.trials, y.successes,
+    std::printf("%-26s %s %3d/%-3d %s %3d/%-3d\n", name.c_str(), na, x.successes, x.trials, nb, y.successes,
                 y.trials);
     EXPECT_TRUE(agree(x.successes, x.trials, y.successes, y.trials))
-        << name << ": adaptive " << x.successes << "/" << x.trials << ", fine " << y.successes << "/" << y.trials;
+        << name << ": " << na << " " << x.successes << "/" << x.trials << ", " << nb << " " << y.successes << "/"
+        << y.trials;
   }
   const BallHeightStats& ha = a.height;
-  const BallHeightStats& hf = f.height;
-  std::printf("ball above 3 cm: adaptive %.2f %%, fine %.2f %%; flights/min %.2f vs %.2f; max %.3f vs %.3f m\n",
-              100 * ha.low_fraction(), 100 * hf.low_fraction(), ha.flights_per_minute(), hf.flights_per_minute(),
-              ha.max_height, hf.max_height);
+  const BallHeightStats& hb = b.height;
+  std::printf("ball above 3 cm: %s %.2f %%, %s %.2f %%; flights/min %.2f vs %.2f; max %.3f vs %.3f m\n", na,
+              100 * ha.low_fraction(), nb, 100 * hb.low_fraction(), ha.flights_per_minute(), hb.flights_per_minute(),
+              ha.max_height, hb.max_height);
+  std::printf("goals in full play: %s %lld : %lld, %s %lld : %lld\n", na, static_cast<long long>(ha.play.goals_for),
+              static_cast<long long>(ha.play.goals_against), nb, static_cast<long long>(hb.play.goals_for),
+              static_cast<long long>(hb.play.goals_against));
   // counts of rare events over thirty minutes: Poisson noise, 3 sigma
   auto poisson_agree = [](double x, double y) { return std::abs(x - y) <= 3 * std::sqrt(x + y) + 2; };
   auto d = [](std::int64_t n) { return static_cast<double>(n); };
-  EXPECT_TRUE(poisson_agree(d(ha.cycles_above_low), d(hf.cycles_above_low) * d(ha.cycles) / d(hf.cycles)));
-  EXPECT_TRUE(poisson_agree(d(ha.flights), d(hf.flights)));
-  EXPECT_TRUE(poisson_agree(d(ha.high_or_out), d(hf.high_or_out)));
+  EXPECT_TRUE(poisson_agree(d(ha.cycles_above_low), d(hb.cycles_above_low) * d(ha.cycles) / d(hb.cycles)));
+  EXPECT_TRUE(poisson_agree(d(ha.flights), d(hb.flights)));
+  EXPECT_TRUE(poisson_agree(d(ha.high_or_out), d(hb.high_or_out)));
+  EXPECT_TRUE(poisson_agree(d(ha.play.goals_for), d(hb.play.goals_for)));
+  EXPECT_TRUE(poisson_agree(d(ha.play.goals_against), d(hb.play.goals_against)));
+}
+
+TEST(StepScheduleSlow, AdaptiveStepsPlayTheGamesAndTheBallHeightOfFineSteps) {
+  expect_same_play(measure(TableConfig::Schedule::Adaptive), measure(TableConfig::Schedule::Fine), "adaptive",
+                   "fine");
+}
+
+TEST(StepScheduleSlow, FreeStepsPlayTheGamesTheBallHeightAndTheGoalsOfWholeModelSteps) {
+  expect_same_play(measure(TableConfig::Schedule::Adaptive, true), measure(TableConfig::Schedule::Adaptive, false),
+                   "free", "whole");
 }
 
 }  // namespace
