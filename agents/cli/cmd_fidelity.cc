@@ -56,7 +56,7 @@ int cmd_fidelity(int argc, char** argv) {
                 {"all", "", "action games on all four rods (the default)", ""},
                 {"trials", "N", "trials per action game and rod (LockFast: per speed class) (default: the fidelity config's)", ""},
                 {"seed", "S", "random seed (same seed, same report)", "1"},
-                {"minutes", "M", "ball height: simulated minutes of full play", "60"},
+                {"minutes", "M", "ball height: simulated minutes of full play (default: the fidelity config's)", ""},
                 {"goals", "G", "Table 7.3: play until the robot scores G, figures per 10 goals (default: the config's)", ""},
                 {"combined-table", "T", "Table 7.3's Combined-Dribble table, learning on; 'scratch': one learning from scratch (default: the fidelity config's)", ""},
                 {"single-table", "T", "Table 7.3's Single-Dribble table, likewise (default: the fidelity config's)", ""},
@@ -82,8 +82,6 @@ int cmd_fidelity(int argc, char** argv) {
     o.trials = static_cast<int>(trials);
   }
   o.seed = args.seed("seed");
-  o.minutes = args.number("minutes");
-  if (!(o.minutes > 0) || o.minutes > 1e5) throw UsageError("kicker fidelity: --minutes must be in (0, 100000]");
   if (const std::string g = args.optional_str("goals"); !g.empty()) {
     const std::int64_t goals = args.integer("goals");
     if (goals < 1 || goals > 1000) throw UsageError("kicker fidelity: --goals must be in [1, 1000]");
@@ -96,6 +94,11 @@ int cmd_fidelity(int argc, char** argv) {
                     GameConfig::load(data_path(args.str("games"))),
                     AdpConfig::load(data_path(args.str("adp"))),
                     FidelityConfig::load(data_path(args.str("fidelity")))};
+  o.minutes = in.targets.height_minutes;
+  if (!args.optional_str("minutes").empty()) {
+    o.minutes = args.number("minutes");
+    if (!(o.minutes > 0) || o.minutes > 1e5) throw UsageError("kicker fidelity: --minutes must be in (0, 100000]");
+  }
   // Table 7.3's tables: the option's, else the config's; "scratch" (or an
   // empty config entry) is a table learning from scratch
   auto table = [&](const char* option, const std::string& configured) -> std::filesystem::path {

@@ -1,6 +1,8 @@
 #include "kicker/agents/training/ball_height.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <cstdio>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -59,7 +61,10 @@ nlohmann::json BallHeightStats::to_json() const {
 }
 
 BallHeightWatch::BallHeightWatch(const BallHeightOptions& o, double control_period)
-    : low_(o.low_height), flight_(o.flight_height), high_(o.high_height), period_(control_period) {}
+    : low_(o.low_height), flight_(o.flight_height), high_(o.high_height), period_(control_period) {
+  const char* t = std::getenv("KICKER_HEIGHT_TRACE");
+  trace_ = t && *t && *t != '0';
+}
 
 void BallHeightWatch::observe(const SimTable& sim) {
   const double z = sim.ball().position.z;
@@ -68,7 +73,17 @@ void BallHeightWatch::observe(const SimTable& sim) {
   stats_.cycles_above_low += z > low_;
   stats_.max_height = std::max(stats_.max_height, z);
   stats_.flights += flights_.add(z > flight_);
-  stats_.high_or_out += events_.add(z > high_ || sim.ball_out_of_play());
+  const bool started = events_.add(z > high_ || sim.ball_out_of_play());
+  stats_.high_or_out += started;
+  recent_[static_cast<std::size_t>(seen_++ % static_cast<std::int64_t>(recent_.size()))] = sim.ball();
+  if (trace_ && started) {
+    std::fprintf(stderr, "[height %.2f] ball above %.2f m or out of play; the cycles before:\n", sim.time(), high_);
+    for (std::int64_t k = std::max<std::int64_t>(0, seen_ - static_cast<std::int64_t>(recent_.size())); k < seen_; ++k) {
+      const BallState& b = recent_[static_cast<std::size_t>(k % static_cast<std::int64_t>(recent_.size()))];
+      std::fprintf(stderr, "  p (%.3f, %.3f, %.3f) v (%.2f, %.2f, %.2f)\n", b.position.x, b.position.y, b.position.z,
+                   b.velocity.x, b.velocity.y, b.velocity.z);
+    }
+  }
 }
 
 BallHeightStats measure_ball_height(const MdpEnvConfig& env, const BallHeightOptions& o,

@@ -6,6 +6,8 @@
 // ball's centre (m); it rests at its radius.
 #pragma once
 
+#include <array>
+
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -80,6 +82,11 @@ class BallHeightWatch {
   double low_, flight_, high_, period_;
   ExcursionCounter flights_, events_;
   BallHeightStats stats_;
+  // KICKER_HEIGHT_TRACE=1: each high or out event is printed with the
+  // cycles before it
+  bool trace_ = false;
+  std::array<BallState, 40> recent_{};
+  std::int64_t seen_ = 0;
 };
 
 // plays options.minutes of random legal actions on `env` (its opponent as

@@ -38,7 +38,7 @@ struct FidelityOptions {
   std::vector<RodRole> rods{RodRole::Goalkeeper, RodRole::Defender, RodRole::Midfield, RodRole::Attacker};
   int trials = 0;        // per action game and rod, LockFast's in each speed class (0: the config's)
   std::uint64_t seed = 1;
-  double minutes = 60;   // ball height: simulated minutes of play (an hour: the rarest target is per hour)
+  double minutes = 600;  // ball height: simulated minutes of play (kicker fidelity: the config's height_minutes)
   int goals = 0;         // Table 7.3: goals to play for (0: the config's)
   int threads = 2;
   // Table 7.3's ADP tables: empty, a table learns from scratch while it plays

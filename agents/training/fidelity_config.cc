@@ -71,6 +71,7 @@ FidelityConfig FidelityConfig::load(const std::filesystem::path& file) {
   JsonConfig::Node h = root.at("ball_height");
   c.height_opponent = opponent(h);
   c.height_envs = h.integer("envs", 1, 64);
+  c.height_minutes = h.number("minutes", 1.0, 1e5);
   JsonConfig::Node low = h.at("low");
   c.low_height = low.positive("height");
   c.low_max_fraction = low.number("max_fraction", 0.0, 1.0);

@@ -36,6 +36,7 @@ struct FidelityConfig {
   // ---- the ball's height in full play
   std::string height_opponent = "blocked";
   int height_envs = 4;  // envs sharing the simulated minutes (results do not depend on threads)
+  double height_minutes = 600;  // simulated minutes of full play
   double low_height = 0.03, low_max_fraction = 0.01;        // m; fraction of cycles above
   double flight_height = 0.05, flights_max_per_minute = 0.5;  // m; excursions per simulated minute
   double high_height = 0.12, high_or_out_max_per_hour = 1.0;  // m; events per simulated hour
