@@ -124,6 +124,7 @@ class SimTable final : public Body {
   const mjModel_* model() const { return m_; }
   // the whole mjData, as mj_step would leave it: the poses of geoms, sites,
   // cameras and lights that the last steps did not need are completed first
+  // (after a free step, the bodies' too, at the current state)
   mjData_* data();
 
  private:
