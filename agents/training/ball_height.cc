@@ -67,7 +67,8 @@ BallHeightWatch::BallHeightWatch(const BallHeightOptions& o, double control_peri
 }
 
 void BallHeightWatch::observe(const SimTable& sim) {
-  const double z = sim.ball().position.z;
+  const BallState ball = sim.ball();
+  const double z = ball.position.z;
   ++stats_.cycles;
   stats_.seconds += period_;
   stats_.cycles_above_low += z > low_;
@@ -75,8 +76,9 @@ void BallHeightWatch::observe(const SimTable& sim) {
   stats_.flights += flights_.add(z > flight_);
   const bool started = events_.add(z > high_ || sim.ball_out_of_play());
   stats_.high_or_out += started;
-  recent_[static_cast<std::size_t>(seen_++ % static_cast<std::int64_t>(recent_.size()))] = sim.ball();
-  if (trace_ && started) {
+  if (!trace_) return;
+  recent_[static_cast<std::size_t>(seen_++ % static_cast<std::int64_t>(recent_.size()))] = ball;
+  if (started) {
     std::fprintf(stderr, "[height %.2f] ball above %.2f m or out of play; the cycles before:\n", sim.time(), high_);
     for (std::int64_t k = std::max<std::int64_t>(0, seen_ - static_cast<std::int64_t>(recent_.size())); k < seen_; ++k) {
       const BallState& b = recent_[static_cast<std::size_t>(k % static_cast<std::int64_t>(recent_.size()))];

@@ -156,7 +156,7 @@ class Player {
     double sub_t0 = 0;
     std::bitset<kNumMdpStates> reached;    // KickStart states seen after a pass
     std::vector<MdpState> intermediates;   // Combined: still states on the way
-    std::optional<MdpState> last_still;    // Combined: the latest of them, or the start
+    std::optional<MdpState> last_still;    // Combined: the still state the latest pass started from
     std::optional<double> last_pass_y;     // Combined: the ball's y when the previous pass started
     int retries = 0;                       // passes in a row that left it there
   } dr_;

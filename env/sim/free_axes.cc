@@ -33,7 +33,18 @@ double bias_at(const mjModel* m, mjData* d, int qpos, int dof, double q, double 
 FreeAxes::FreeAxes(const mjModel* m, std::span<const int> joints, const std::string& file) {
   std::unique_ptr<mjData, DataDeleter> scratch(mj_makeData(m));
   mjData* d = scratch.get();
-  std::vector<mjtNum> full(static_cast<std::size_t>(m->nv) * static_cast<std::size_t>(m->nv));
+  // the mass matrix at two poses: every hinge at 0, and at a quarter turn
+  const std::size_t nv = static_cast<std::size_t>(m->nv);
+  std::vector<mjtNum> full[2];
+  for (int pose = 0; pose < 2; ++pose) {
+    mj_resetData(m, d);
+    if (pose == 1)
+      for (int k = 0; k < m->njnt; ++k)
+        if (m->jnt_type[k] == mjJNT_HINGE) d->qpos[m->jnt_qposadr[k]] = 0.5 * std::numbers::pi;
+    mj_forward(m, d);
+    full[pose].resize(nv * nv);
+    mj_fullM(m, full[pose].data(), d->qM);
+  }
   for (int j : joints) {
     const std::string name = mj_id2name(m, mjOBJ_JOINT, j) ? mj_id2name(m, mjOBJ_JOINT, j) : std::to_string(j);
     auto refuse = [&](const std::string& why) {
@@ -72,20 +83,14 @@ FreeAxes::FreeAxes(const mjModel* m, std::span<const int> joints, const std::str
     a.lo = m->jnt_range[2 * j] + m->jnt_margin[j];
     a.hi = m->jnt_range[2 * j + 1] - m->jnt_margin[j];
 
-    // the mass matrix: the axis's row has its diagonal only, the same at
-    // two angles of every hinge
+    // the axis's row of the mass matrix has its diagonal only, the same at
+    // both poses
     double inertia[2] = {0, 0};
+    const std::size_t row = static_cast<std::size_t>(a.dof) * nv;
     for (int pose = 0; pose < 2; ++pose) {
-      mj_resetData(m, d);
-      if (pose == 1)
-        for (int k = 0; k < m->njnt; ++k)
-          if (m->jnt_type[k] == mjJNT_HINGE) d->qpos[m->jnt_qposadr[k]] = 0.5 * std::numbers::pi;
-      mj_forward(m, d);
-      mj_fullM(m, full.data(), d->qM);
-      const std::size_t row = static_cast<std::size_t>(a.dof) * static_cast<std::size_t>(m->nv);
-      inertia[pose] = full[row + static_cast<std::size_t>(a.dof)];
-      for (int c = 0; c < m->nv; ++c)
-        if (c != a.dof && std::abs(full[row + static_cast<std::size_t>(c)]) > 1e-12 * inertia[pose])
+      inertia[pose] = full[pose][row + static_cast<std::size_t>(a.dof)];
+      for (std::size_t c = 0; c < nv; ++c)
+        if (c != static_cast<std::size_t>(a.dof) && std::abs(full[pose][row + c]) > 1e-12 * inertia[pose])
           refuse("its mass is coupled to another degree of freedom");
     }
     if (!(inertia[0] > 0) || std::abs(inertia[1] - inertia[0]) > 1e-12 * inertia[0])
