@@ -12,6 +12,14 @@ std::optional<Weighting> weighting_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+const char* untried_name(Untried u) { return u == Untried::Optimistic ? "optimistic" : "statistics"; }
+
+std::optional<Untried> untried_from_name(std::string_view name) {
+  if (name == "optimistic") return Untried::Optimistic;
+  if (name == "statistics") return Untried::Statistics;
+  return std::nullopt;
+}
+
 int AdpConfig::recent_capacity(Module m) const {
   switch (m) {
     case Module::Opponent: return dynamic.opponent_recent;
@@ -33,6 +41,13 @@ AdpConfig AdpConfig::read(const JsonConfig::Node& n) {
   std::optional<Weighting> parsed = weighting_from_name(weighting);
   if (!parsed) n.fail("weighting", "'" + weighting + "' is not blocked or dynamic");
   c.weighting = *parsed;
+  // tables saved before the key existed were optimistic
+  if (n.has("untried")) {
+    std::string untried = n.string("untried");
+    std::optional<Untried> u = untried_from_name(untried);
+    if (!u) n.fail("untried", "'" + untried + "' is not optimistic or statistics");
+    c.untried = *u;
+  }
   JsonConfig::Node d = n.at("dynamic");
   c.dynamic.opponent_recent = d.integer("opponent_recent", 0, 1000);
   c.dynamic.opponent_recent_mass = d.number("opponent_recent_mass", 0, 1);
@@ -64,6 +79,7 @@ nlohmann::json AdpConfig::to_json() const {
   return {{"gamma", gamma},
           {"well_learned", wl},
           {"weighting", weighting_name(weighting)},
+          {"untried", untried_name(untried)},
           {"dynamic",
            {{"opponent_recent", dynamic.opponent_recent},
             {"opponent_recent_mass", dynamic.opponent_recent_mass},

@@ -18,6 +18,17 @@
 namespace kicker {
 
 enum class Weighting : std::uint8_t { Blocked, Dynamic };
+// what a pair below its well-learned threshold is assumed to do
+//   Optimistic — the thesis's exploration function: it scores or reaches
+//                its target (normalized_model.h)
+//   Statistics — its own counts, filled up to the threshold with the
+//                pooled outcomes of the same action from the rod's other
+//                states (the thesis's §8.2: initialize from the
+//                statistics of what is known); optimistic only while the
+//                pool itself is below the threshold
+enum class Untried : std::uint8_t { Optimistic, Statistics };
+const char* untried_name(Untried u);  // "optimistic", "statistics"
+std::optional<Untried> untried_from_name(std::string_view name);
 const char* weighting_name(Weighting w);  // "blocked", "dynamic"
 std::optional<Weighting> weighting_from_name(std::string_view name);
 
@@ -26,6 +37,7 @@ struct AdpConfig {
   // N_e per module, indexed by Module
   std::array<int, kNumModules> well_learned{20, 10, 5, 3};
   Weighting weighting = Weighting::Blocked;
+  Untried untried = Untried::Optimistic;
   struct Dynamic {
     int opponent_recent = 10;            // Opponent module: the last n transitions of a start state...
     double opponent_recent_mass = 0.3;   // ...share this much of its probability mass

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <map>
 #include <numeric>
+#include <tuple>
 
 namespace kicker {
 
@@ -41,6 +42,21 @@ NormalizedModel::NormalizedModel(const TransitionTable& table) {
     group_of_[row] = it->second;
     lane_of_[row] = static_cast<int>(g.rows.size());
     g.rows.push_back(row);
+  }
+  // the pools: (module, rod, action); the Opponent module's by state
+  std::map<std::tuple<int, int, int>, int> pools;
+  pool_of_.assign(rows, 0);
+  stamp_.assign(rows, 0);
+  for (int row = 0; row < rows; ++row) {
+    const Module m = table.row_module(row);
+    const MdpState st = table.row_state(row);
+    const std::optional<RodRole> rod = state_info(st).rod;
+    const int where = m == Module::Opponent || !rod ? 100 + st.id : static_cast<int>(*rod);
+    auto [it, added] = pools.emplace(std::tuple{static_cast<int>(m), where, table.row_action(row).id},
+                                     static_cast<int>(pools_.size()));
+    if (added) pools_.emplace_back();
+    pool_of_[row] = it->second;
+    pools_[static_cast<std::size_t>(it->second)].push_back(row);
   }
   std::size_t values = 0;
   for (Group& g : groups_) {
@@ -174,8 +190,8 @@ void NormalizedModel::update_row(const TransitionTable& table, const AdpConfig& 
 void NormalizedModel::row_values(const TransitionTable& table, const AdpConfig& config, int row) {
   ++version_;
   const std::int64_t total = table.row_total(row);
-  if (total < config.threshold(table.row_module(row)) || total == 0) set_optimistic(table, row);
-  else set_counted(table, config, row);
+  if (total >= config.threshold(table.row_module(row)) && total > 0) set_counted(table, config, row);
+  else if (config.untried != Untried::Statistics || !set_from_pool(table, config, row)) set_optimistic(table, row);
   const int f = first_[row];
   for (int k = 0; k < nnz_[row]; ++k) pf_[f + k] = static_cast<float>(p_[f + k]);
 }
@@ -218,8 +234,54 @@ void NormalizedModel::set_counted(const TransitionTable& table, const AdpConfig&
   nnz_[row] = k;
 }
 
+bool NormalizedModel::set_from_pool(const TransitionTable& table, const AdpConfig& config, int row) {
+  const std::int64_t threshold = config.threshold(table.row_module(row));
+  if (threshold <= 0) return false;
+  std::span<const MdpState> ends = table.model().row_end_states(row);
+  // the pool's counts on this row's possible next states
+  double pooled[kNumMdpStates] = {};
+  double pool_total = 0;
+  for (int r : pools_[static_cast<std::size_t>(pool_of_[row])]) {
+    std::span<const MdpState> e = table.model().row_end_states(r);
+    std::span<const std::int64_t> c = table.row_counts(r);
+    for (std::size_t k = 0; k < e.size(); ++k) pooled[e[k].id] += static_cast<double>(c[k]);
+  }
+  for (MdpState e : ends) pool_total += pooled[e.id];
+  if (pool_total < static_cast<double>(threshold)) return false;
+  optimistic_[row] = 0;
+  const std::int64_t own = table.row_total(row);
+  std::span<const std::int64_t> counts = table.row_counts(row);
+  const double fill = static_cast<double>(threshold - own) / pool_total;
+  const int f = first_[row];
+  int k = 0;
+  for (std::size_t e = 0; e < ends.size(); ++e) {
+    const double p = (static_cast<double>(counts[e]) + fill * pooled[ends[e].id]) / static_cast<double>(threshold);
+    if (p <= 0) continue;
+    col_[f + k] = ends[e].id;
+    p_[f + k] = p;
+    ++k;
+  }
+  nnz_[row] = k;
+  return true;
+}
+
 void NormalizedModel::update_dirty(const TransitionTable& table, const AdpConfig& config) {
-  for (int row : table.dirty_rows()) update_row(table, config, row);
+  if (config.untried != Untried::Statistics) {
+    for (int row : table.dirty_rows()) update_row(table, config, row);
+    return;
+  }
+  // a count changes the pool of its row: every row of it below its threshold
+  std::vector<int> rows;
+  for (int row : table.dirty_rows())
+    for (int r : pools_[static_cast<std::size_t>(pool_of_[row])])
+      if (!stamp_[r] && (r == row || table.row_total(r) < config.threshold(table.row_module(r)))) {
+        stamp_[r] = 1;
+        rows.push_back(r);
+      }
+  for (int r : rows) {
+    stamp_[r] = 0;
+    update_row(table, config, r);
+  }
 }
 
 void NormalizedModel::update_all(const TransitionTable& table, const AdpConfig& config) {

@@ -15,6 +15,14 @@
 //                      opponent attacker always scores: OpponentDefender →
 //                      OpponentMidfield → OpponentAttacker → OwnGoal
 //
+// With AdpConfig::untried = Statistics, a row below its threshold is
+// instead its own counts filled up to N_e with its pool's outcomes: the
+// pooled counts of the same action from every state of the same rod and
+// module (the Opponent module's rows pool alone),
+//   T = (N(s,a,s') + (N_e − N(s,a)) P_pool(s')) / N_e,
+// P_pool restricted to the row's possible next states; the optimistic
+// assumption stands in only while the pool has fewer than N_e counts.
+//
 // Weighting. Blocked: plain counts, T = N(s,a,s') / N(s,a). Dynamic
 // (§5.3.2): the row's recent next states take a fixed share of its mass,
 // the rest is spread by the counts:
@@ -83,6 +91,8 @@ class NormalizedModel {
 
  private:
   void set_optimistic(const TransitionTable& table, int row);
+  // Untried::Statistics: false (nothing set) while the pool is below the threshold
+  bool set_from_pool(const TransitionTable& table, const AdpConfig& config, int row);
 
   // update_row() without the pattern groups
   void row_values(const TransitionTable& table, const AdpConfig& config, int row);
@@ -94,6 +104,10 @@ class NormalizedModel {
   std::vector<int> col_;              // next-state ids, by row slots
   std::vector<double> p_;             // probabilities, by row slots
   std::vector<std::uint8_t> optimistic_;
+  // pools (Untried::Statistics): rows of the same module, rod and action
+  std::vector<int> pool_of_;                // num_rows
+  std::vector<std::vector<int>> pools_;     // their rows
+  std::vector<std::uint8_t> stamp_;         // num_rows: update_dirty's rows this call
   std::vector<float> pf_;             // p_ in single precision: the planner's T
   // pattern groups: rows with the same possible next states
   struct Group {

@@ -1,6 +1,7 @@
 // kicker play: full games in MdpEnv against a scripted opponent, the robot's
-// decisions made by a selector; prints goals, module transitions and the
-// states visited.
+// decisions made by a selector (random, KiRo's decision tree, or a table's
+// converged policy); prints goals, module transitions and the states
+// visited, and can film the games from above.
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -13,6 +14,9 @@
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
+#include "kicker/agents/adp/table_file.h"
+#include "kicker/agents/baselines/decision_tree.h"
+#include "kicker/agents/training/trainer.h"
 #include "kicker/env/gym/mdp_env.h"
 #include "kicker/env/mdp/selector.h"
 #include "kicker/env/opponents/scripted_opponent.h"
@@ -27,13 +31,14 @@ int cmd_play(int argc, char** argv) {
                "Play full games of the MDP (MdpEnv) against a scripted opponent. Each game lasts\n"
                "until a goal or the time limit; decisions come from the selector.",
                {{"opponent", "clear|centered|blocked|dynamic", "the scripted opponent", "centered"},
-                {"selector", "random", "who decides at the robot's decision points", "random"},
+                {"selector", "random|decision-tree", "who decides at the robot's decision points (without --table)", "random"},
+                {"table", "FILE", "a table written by kicker train: its converged policy decides (not learning)", ""},
                 {"dribble", "combined|single|targetlist", "the Dribble form", "combined"},
                 {"games", "N", "games to play", "1"},
                 {"players", "K", "scripted opponents: game g meets player g mod K, each with skills drawn from the profile (0: the nominal player)", "0"},
                 {"seed", "S", "random seed (game i uses seed S + i)", "1"},
                 {"seconds", "T", "time limit per game (s of play)", ""},
-                {"video", "FILE", "write the first game as a video (.mp4 or .avi)", ""},
+                {"video", "FILE", "write the games, one after the other, as a video (.mp4 or .avi)", ""},
                 {"json", "", "print the results as JSON", ""},
                 {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"}});
   if (!args.parse(argc, argv)) {
@@ -41,7 +46,25 @@ int cmd_play(int argc, char** argv) {
     return 0;
   }
   MdpEnvConfig config = mdp_env_from_args(args, "play", true);
-  if (args.str("selector") != "random") throw UsageError("kicker play: --selector must be random (for now)");
+  const std::string selector_name = args.str("selector"), table_file = args.optional_str("table");
+  if (selector_name != "random" && selector_name != "decision-tree")
+    throw UsageError("kicker play: --selector must be random or decision-tree");
+  std::optional<TableData> table;
+  if (!table_file.empty()) {
+    table = load_table(table_file);
+    config.dribble = table->form;
+    config.player = table->player;  // the rules saved with the table
+  }
+  const MdpModel model(config.dribble);
+  std::unique_ptr<AdpAgent> policy;
+  if (table) {
+    policy = std::make_unique<AdpAgent>(model, table->config, table->rewards, 1);
+    table->apply_to(*policy);
+    policy->iterate_offline();
+    policy->set_learning(false);
+    policy->set_plan_before_choose(false);
+  }
+  const DecisionTreeSelector tree(model);
   std::int64_t games = args.integer("games");
   if (games < 1) throw UsageError("kicker play: --games must be at least 1");
   const std::uint64_t seed = args.seed("seed");
@@ -64,7 +87,11 @@ int cmd_play(int argc, char** argv) {
   std::vector<int> visits(kNumMdpStates, 0);  // states entered (decision points and transition ends)
   Progress bar("play vs " + config.opponent, static_cast<double>(games), "games");
   for (std::int64_t g = 0; g < games; ++g) {
-    RandomSelector selector(seed * 1000003ULL + static_cast<std::uint64_t>(g));
+    RandomSelector random(seed * 1000003ULL + static_cast<std::uint64_t>(g));
+    DecisionTreeSelector decision_tree = tree;
+    Selector& selector = policy ? static_cast<Selector&>(*policy)
+                                : selector_name == "decision-tree" ? static_cast<Selector&>(decision_tree)
+                                                                   : static_cast<Selector&>(random);
     if (players > 0) {
       auto* scripted = dynamic_cast<ScriptedOpponent*>(&env.opponent());
       if (!scripted) throw UsageError("kicker play: --players needs a scripted opponent");
@@ -92,11 +119,11 @@ int cmd_play(int argc, char** argv) {
         break;
       }
     }
-    if (video) {
-      video->close();
-      video.reset();
-    }
     bar.update(static_cast<double>(g + 1));
+  }
+  if (video) {
+    video->close();
+    video.reset();
   }
   bar.finish();
   int covered = 0;
@@ -104,6 +131,7 @@ int cmd_play(int argc, char** argv) {
   const double hours = seconds / 3600.0;
   if (args.flag("json")) {
     nlohmann::json j = {{"opponent", config.opponent},
+                        {"selector", table ? table_file : selector_name},
                         {"dribble", dribble_form_name(config.dribble)},
                         {"games", games},
                         {"goals_for", goals_for},

@@ -100,8 +100,8 @@ int cmd_smallgame(int argc, char** argv) {
   const std::vector<double> cs = curve(scratch), cp = curve(pretrained);
   if (!args.optional_str("plot").empty()) {
     LineChart chart{"Fig. 7.8: the small game (attacker only), " + std::string(dribble_form_name(env.dribble)) + " dribble",
-                    "episode", "success rate (moving, " + std::to_string(window) + " episodes)", {}, static_cast<double>(episodes), 0.0};
-    LineChart::Series a{"from scratch", {}, cs}, b{"after " + std::to_string(pretrain) + " episodes of pretraining", {}, cp};
+                    "episode", "success rate (moving, " + std::to_string(window) + " episodes)", {}, static_cast<double>(episodes), 0.0, {}};
+    LineChart::Series a{"from scratch", {}, cs, {}, {}}, b{"after " + std::to_string(pretrain) + " episodes of pretraining", {}, cp, {}, {}};
     for (int e = 0; e < episodes; ++e) {
       a.x.push_back(e + 1);
       b.x.push_back(e + 1);

@@ -209,12 +209,12 @@ int table_curve(int argc, char** argv) {
   }
   if (files.empty()) throw UsageError("kicker table curve: give one or more tables");
   LineChart chart{"Fig. 7.7: well-learned Dribble state-action pairs", "Dribble transitions recorded",
-                  "fraction well learned", {}, 1.0, 1.0};
+                  "fraction well learned", {}, 1.0, 1.0, {}};
   for (const std::string& f : files) {
     TableData d = load_table(f);
     auto it = d.info.find("curve.dribble");
     if (it == d.info.end()) throw UsageError(f + ": no training curve (not written by kicker train)");
-    LineChart::Series ser{std::string(dribble_form_name(d.form)) + " (N_e " + std::to_string(d.config.threshold(Module::Dribble)) + ")", {0}, {0}};
+    LineChart::Series ser{std::string(dribble_form_name(d.form)) + " (N_e " + std::to_string(d.config.threshold(Module::Dribble)) + ")", {0}, {0}, {}, {}};
     for (const Trainer::CurvePoint& p : parse_curve(it->second)) {
       ser.x.push_back(static_cast<double>(p.dribbles));
       ser.y.push_back(p.well_learned);

@@ -24,6 +24,7 @@ constexpr Subcommand kCommands[] = {
     {"play", kicker::cli::cmd_play, "play full MDP games (MdpEnv) against a scripted opponent"},
     {"train", kicker::cli::cmd_train, "pretrain the ADP agent's table in simulation against a scripted opponent"},
     {"eval", kicker::cli::cmd_eval, "evaluate a table or a baseline selector: goals per hour, time and kicks to score 10"},
+    {"curve", kicker::cli::cmd_curve, "the pretraining curve: goal share after each amount of pretraining, with the baselines and 95% intervals"},
     {"table", kicker::cli::cmd_table, "show a table: counts, well-learned pairs, policy and utilities"},
     {"iterate", kicker::cli::cmd_iterate, "policy iteration on a table to convergence (Iterate Offline)"},
     {"compare", kicker::cli::cmd_compare, "eval results side by side: a table and a bar chart of goals per hour"},

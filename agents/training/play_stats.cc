@@ -1,5 +1,6 @@
 #include "kicker/agents/training/play_stats.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace kicker {
@@ -24,6 +25,9 @@ void PlayStats::add_episode(const MdpInfo& info, bool truncated_episode) {
   sim_seconds += info.sim_seconds;
   dead_seconds += info.dead_seconds;
   kicks += info.kicks;
+  possession_lost += info.possession_lost;
+  possession_won += info.possession_won;
+  longest_possession = std::max(longest_possession, info.longest_possession);
 }
 
 void PlayStats::merge(const PlayStats& o) {
@@ -36,6 +40,9 @@ void PlayStats::merge(const PlayStats& o) {
   kicks += o.kicks;
   sim_seconds += o.sim_seconds;
   dead_seconds += o.dead_seconds;
+  possession_lost += o.possession_lost;
+  possession_won += o.possession_won;
+  longest_possession = std::max(longest_possession, o.longest_possession);
   credited += o.credited;
   for (int m = 0; m < kNumModules; ++m) transitions[m] += o.transitions[m];
   for (int s = 0; s < kNumMdpStates; ++s) visits[s] += o.visits[s];
@@ -69,7 +76,10 @@ nlohmann::json PlayStats::to_json() const {
                       {"goals_against_per_hour", goals_against_per_hour()},
                       {"seconds_to_score_10", seconds_to_score_10()},
                       {"kicks_to_score_10", kicks_to_score_10()},
-                      {"credited_transitions", credited}};
+                      {"credited_transitions", credited},
+                      {"possession_lost", possession_lost},
+                      {"possession_won", possession_won},
+                      {"longest_possession_seconds", longest_possession}};
   for (int m = 0; m < kNumModules; ++m) j["transitions"][module_name(static_cast<Module>(m))] = transitions[m];
   int covered = 0;
   for (std::int64_t v : visits) covered += v > 0;
@@ -89,7 +99,10 @@ std::map<std::string, std::string> PlayStats::to_info(const std::string& prefix)
       {prefix + "goals_against", std::to_string(goals_against)}, {prefix + "truncated", std::to_string(truncated)},
       {prefix + "decisions", std::to_string(decisions)}, {prefix + "kicks", std::to_string(kicks)},
       {prefix + "sim_seconds", sec},                     {prefix + "credited", std::to_string(credited)},
-      {prefix + "goals_overruled", std::to_string(goals_overruled)}, {prefix + "dead_seconds", dead}};
+      {prefix + "goals_overruled", std::to_string(goals_overruled)}, {prefix + "dead_seconds", dead},
+      {prefix + "possession_lost", std::to_string(possession_lost)},
+      {prefix + "possession_won", std::to_string(possession_won)},
+      {prefix + "longest_possession", exact(longest_possession)}};
   for (int i = 0; i < kNumModules; ++i)
     m[prefix + "transitions." + module_name(static_cast<Module>(i))] = std::to_string(transitions[i]);
   return m;
@@ -114,6 +127,10 @@ PlayStats PlayStats::from_info(const std::map<std::string, std::string>& info, c
   if (auto it = info.find(prefix + "goals_overruled"); it != info.end()) s.goals_overruled = std::stoll(it->second);
   // nor a dead balls' time before it was counted
   if (auto it = info.find(prefix + "dead_seconds"); it != info.end()) s.dead_seconds = std::stod(it->second);
+  // nor the time-of-possession rule's counts before the referee enforced it
+  if (auto it = info.find(prefix + "possession_lost"); it != info.end()) s.possession_lost = std::stoll(it->second);
+  if (auto it = info.find(prefix + "possession_won"); it != info.end()) s.possession_won = std::stoll(it->second);
+  if (auto it = info.find(prefix + "longest_possession"); it != info.end()) s.longest_possession = std::stod(it->second);
   for (int i = 0; i < kNumModules; ++i)
     s.transitions[i] = std::stoll(get(std::string("transitions.") + module_name(static_cast<Module>(i))));
   return s;

@@ -22,6 +22,10 @@ struct PlayStats {
   std::int64_t decisions = 0, kicks = 0;
   double sim_seconds = 0;
   double dead_seconds = 0;  // of sim_seconds: dead balls waiting for their serve (MdpEnv)
+  // the time-of-possession rule (MdpEnv's referee): the robot's violations,
+  // the opponent's, and the longest the robot kept the ball in one zone (s)
+  std::int64_t possession_lost = 0, possession_won = 0;
+  double longest_possession = 0;
   std::array<std::int64_t, kNumModules> transitions{};  // by module, credited ones included
   std::int64_t credited = 0;
   std::array<std::int64_t, kNumMdpStates> visits{};     // states entered

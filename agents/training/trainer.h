@@ -58,6 +58,12 @@ class Trainer {
   void play_round();
 
   bool done() const;
+  // new stopping targets (as TrainOptions::transitions, sim_hours): a
+  // run continues where it stands, bit for bit as one run to the new target
+  void set_targets(std::int64_t transitions, double sim_hours) {
+    options_.transitions = transitions;
+    options_.sim_hours = sim_hours;
+  }
   // Fig. 7.7: after each round, the Dribble transitions recorded so far and
   // the fraction of Dribble state-action pairs that are well learned
   struct CurvePoint {

@@ -290,6 +290,10 @@ Image render_line_chart(const LineChart& chart, int width, int height) {
     if (ser.x.size() != ser.y.size())
       throw std::invalid_argument("line chart '" + chart.title + "': series '" + ser.name + "' has " +
                                   std::to_string(ser.x.size()) + " x and " + std::to_string(ser.y.size()) + " y");
+    else if ((!ser.lo.empty() || !ser.hi.empty()) && (ser.lo.size() != ser.x.size() || ser.hi.size() != ser.x.size()))
+      throw std::invalid_argument("line chart '" + chart.title + "': series '" + ser.name + "' has " +
+                                  std::to_string(ser.x.size()) + " points but " + std::to_string(ser.lo.size()) +
+                                  " lo and " + std::to_string(ser.hi.size()) + " hi");
   cv::Mat img(height, width, CV_8UC3, kWhite);
   const double s = std::min(width / 800.0, height / 500.0);
   const double fs = std::max(0.35, 0.5 * s);
@@ -328,10 +332,16 @@ Image render_line_chart(const LineChart& chart, int width, int height) {
     TextSize ts = measure(lbl, fs, th);
     text(img, lbl, cv::Point(px0 - ri(8 * s) - ts.width, y + ts.height / 2), fs, kBlack, th);
   }
-  for (double v = 0; v <= chart.x_max * (1 + 1e-9); v += xstep) {
+  if (chart.x_ticks.empty())
+    for (double v = 0; v <= chart.x_max * (1 + 1e-9); v += xstep) {
+      int x = ri(x_of(v));
+      cv::line(img, cv::Point(x, py1), cv::Point(x, py1 + ri(5 * s)), kBlack, 1);
+      text_centred(img, format(v, xdec), x, py1 + 18 * s, fs, kBlack, th);
+    }
+  for (const auto& [v, label] : chart.x_ticks) {
     int x = ri(x_of(v));
     cv::line(img, cv::Point(x, py1), cv::Point(x, py1 + ri(5 * s)), kBlack, 1);
-    text_centred(img, format(v, xdec), x, py1 + 18 * s, fs, kBlack, th);
+    text_centred(img, label, x, py1 + 18 * s, fs, kBlack, th);
   }
   text_vertical(img, chart.y_label, 14 * s + 0.5 * measure("Xg", fs, th).height, 0.5 * (py0 + py1), fs, kBlack, th);
   text_centred(img, chart.x_label, 0.5 * (px0 + px1), py1 + 44 * s, fs, kBlack, th);
@@ -346,6 +356,14 @@ Image render_line_chart(const LineChart& chart, int width, int height) {
       cv::polylines(img, pts, false, rgb(colours[i % colours.size()]), std::max(2, 2 * th), cv::LINE_AA);
     else if (pts.size() == 1)
       cv::circle(img, pts[0], ri(3 * s), rgb(colours[i % colours.size()]), cv::FILLED);
+    for (std::size_t k = 0; k < ser.lo.size(); ++k) {
+      const cv::Scalar c = rgb(colours[i % colours.size()]);
+      const int x = pts[k].x, y0 = ri(y_of(ser.lo[k])), y1 = ri(y_of(ser.hi[k])), w = ri(5 * s);
+      cv::line(img, cv::Point(x, y0), cv::Point(x, y1), c, std::max(1, th), cv::LINE_AA);
+      cv::line(img, cv::Point(x - w, y0), cv::Point(x + w, y0), c, std::max(1, th), cv::LINE_AA);
+      cv::line(img, cv::Point(x - w, y1), cv::Point(x + w, y1), c, std::max(1, th), cv::LINE_AA);
+      cv::circle(img, pts[k], ri(4 * s), c, cv::FILLED);
+    }
   }
   if (chart.series.empty()) text_centred(img, "no data", 0.5 * (px0 + px1), 0.5 * (py0 + py1), fs, kGrey, th);
   return to_image(img);

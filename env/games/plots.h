@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kicker/env/sim/image.h"
@@ -54,13 +55,20 @@ struct LineChart {
   struct Series {
     std::string name;
     std::vector<double> x, y;  // same length, x increasing
+    // an interval per point (a 95 % confidence interval), drawn as a
+    // whisker with a dot on the point; empty: a plain line
+    std::vector<double> lo, hi;
   };
   std::vector<Series> series;  // drawn in the bar colours, then further ones
   double x_max = 1.0, y_max = 1.0;  // the axes run from 0; points beyond are clipped
+  // labelled ticks at these x instead of evenly spaced numbers (a
+  // categorical axis such as hours of pretraining 0, 0.5, 1, 2, 5, …)
+  std::vector<std::pair<double, std::string>> x_ticks;
 };
 
 // the chart as pixels; throws std::invalid_argument for a size below
-// 200 × 150, an axis maximum ≤ 0, or a series whose x and y differ in length
+// 200 × 150, an axis maximum ≤ 0, or a series whose x and y (or lo and hi,
+// when given) differ in length
 Image render_line_chart(const LineChart& chart, int width = 800, int height = 500);
 void draw_line_chart(const LineChart& chart, const std::filesystem::path& png, int width = 800,
                      int height = 500);

@@ -56,6 +56,9 @@ MdpEnvConfig MdpEnvConfig::load(const std::filesystem::path& file) {
   if (pv[0] > pv[1]) p.fail("speed_range", "needs lo <= hi");
   c.serve.pass_speed_lo = pv[0];
   c.serve.pass_speed_hi = pv[1];
+  JsonConfig::Node a = s.at("after_possession");
+  c.serve.restart_dx = a.number("dx", 0.0, 0.1);
+  c.serve.restart_y_margin = a.number("y_margin", 0.0, 0.1);
   doc.finish();
   return c;
 }
@@ -134,10 +137,47 @@ void serve_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& si
   sim.place_ball({x, y, r}, {vx, vy, 0}, {-vy / r, vx / r, 0});
 }
 
+void restart_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& sim, PossessionZone to) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const TableConfig& t = sim.table();
+  std::array<double, 2> reach = figures_y_reach(t, to.rod, s.restart_y_margin);
+  Vec2 own{t.rod_type(to.rod).x + s.restart_dx, reach[0] + (reach[1] - reach[0]) * u(rng)};
+  Vec2 p = to.team == Team::Robot ? own : mirror(own);
+  sim.place_ball({p.x, p.y, t.rest_height(p.x, p.y)});
+}
+
 // the ball into play (serve_ball)
 void MdpEnv::serve() {
   serve_ball(config_.serve, rng_, sim_);
   last_progress_ = sim_.time();
+  possession_.reset();
+}
+
+bool MdpEnv::enforce_possession() {
+  const PossessionRule& rule = config_.player.possession;
+  if (!rule.enabled) return false;
+  possession_.update(sim_.table(), sim_.time(), sim_.ball().position.x);
+  std::optional<PossessionZone> z = possession_.zone();
+  if (!z) return false;
+  const double held = possession_.held(sim_.time());
+  if (z->team == Team::Robot) longest_possession_ = std::max(longest_possession_, held);
+  if (held < possession_limit(rule, *z)) return false;
+  const PossessionZone to = possession_given_to(*z);
+  if (trace_)
+    std::fprintf(stderr, "[mdp_env %.2f] %s held the ball %.2f s at its %s: given to the %s's %s\n", sim_.time(),
+                 z->team == Team::Robot ? "robot" : "opponent", held, rod_role_name(z->rod),
+                 to.team == Team::Robot ? "robot" : "opponent", rod_role_name(to.rod));
+  if (z->team == Team::Robot) {
+    ++possession_lost_;
+    player_->concede(opponent_state(to.rod));
+  } else {
+    ++possession_won_;
+    player_->abandon();
+  }
+  restart_ball(config_.serve, rng_, sim_, to);
+  last_progress_ = sim_.time();
+  possession_.reset();
+  return true;
 }
 
 // plays on (the rods as the Player left them) until the simulation has a
@@ -157,6 +197,8 @@ std::pair<int, MdpInfo> MdpEnv::reset(std::uint64_t seed) {
   rng_.seed(seed);
   overruled_ = 0;
   dead_seconds_ = 0;
+  possession_lost_ = possession_won_ = 0;
+  longest_possession_ = 0;
   sim_.reset(rng_());
   opponent_->reset(rng_());
   player_->reset();
@@ -207,6 +249,7 @@ void MdpEnv::play(MdpStepResult& r) {
     }
     sim_.write(commands_);
     if (on_cycle_) on_cycle_(sim_);
+    if (enforce_possession()) continue;
     if (sim_.time() >= config_.episode_seconds) {
       r.truncated = true;
       break;
@@ -251,6 +294,9 @@ void MdpEnv::play(MdpStepResult& r) {
   r.info.kicks = player_->kicks();
   r.info.goals_overruled = overruled_;
   r.info.dead_seconds = dead_seconds_;
+  r.info.possession_lost = possession_lost_;
+  r.info.possession_won = possession_won_;
+  r.info.longest_possession = longest_possession_;
 }
 
 }  // namespace kicker

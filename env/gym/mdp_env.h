@@ -23,7 +23,12 @@
 // episode only if the simulation confirms it (the ball in that goal within
 // goal_confirm_seconds): a lifted ball flying over the end wall vanishes
 // from the camera like a goal, and such a goal is overruled (its
-// transitions withdrawn, the ball served again). Same seed, same episode.
+// transitions withdrawn, the ball served again). The referee also enforces
+// the time-of-possession rule (possession.h, configs/player.json) on the
+// true ball: a robot that holds the ball too long loses it — the running
+// module ends in the OpponentStartState of the rod the ball is given to,
+// and the ball is laid there — and an opponent that does gives it to the
+// robot. Same seed, same episode.
 #pragma once
 
 #include <cstdint>
@@ -83,6 +88,10 @@ struct MdpEnvConfig {
     // speed uniform in [pass_speed_lo, pass_speed_hi]
     double pass_release_gap = 0.005, pass_y_margin = 0.03;  // m
     double pass_speed_lo = 0.5, pass_speed_hi = 1.0;          // m/s
+    // after a possession violation: at rest restart_dx ahead of the
+    // receiving rod (its team's frame), y uniform in its reach narrowed by
+    // restart_y_margin
+    double restart_dx = 0.045, restart_y_margin = 0.03;  // m
   } serve;
 
   static MdpEnvConfig load(const std::filesystem::path& file);
@@ -99,6 +108,12 @@ struct MdpInfo {
   // since reset: the time dead balls (at rest, not the robot's) lay before
   // they were served again, stall_seconds each (s; counted in sim_seconds)
   double dead_seconds = 0;
+  // since reset: the time-of-possession rule (possession.h) as the referee
+  // enforced it on the true ball — the robot's violations (the ball given
+  // to the opponent), the opponent's (given to the robot), and the longest
+  // the robot kept the ball in one zone (s)
+  int possession_lost = 0, possession_won = 0;
+  double longest_possession = 0;
 };
 
 struct MdpStepResult {
@@ -120,6 +135,9 @@ OpponentFactory default_opponent_factory();
 // range; every random number is drawn from `rng`. MdpEnv serves with it, and
 // so does the virtual table's referee.
 void serve_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& sim);
+// the restart after a possession violation: the ball at rest in front of
+// the rod of `to` (possession_given_to), anywhere its figures reach
+void restart_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& sim, PossessionZone to);
 
 class MdpEnv {
  public:
@@ -152,6 +170,8 @@ class MdpEnv {
   // plays cycles until a decision point, a goal or the time limit
   void play(MdpStepResult& r);
   bool goal_confirmed();
+  // the time-of-possession rule, once a cycle; true when it moved the ball
+  bool enforce_possession();
 
   MdpEnvConfig config_;
   MdpModel model_;
@@ -163,6 +183,9 @@ class MdpEnv {
   double last_progress_ = 0;
   int overruled_ = 0;  // goals overruled since reset
   double dead_seconds_ = 0;  // since reset: dead balls' wait for their serve (s)
+  PossessionClock possession_;  // the referee's, on the true ball
+  int possession_lost_ = 0, possession_won_ = 0;
+  double longest_possession_ = 0;
   std::function<void(const SimTable&)> on_cycle_;
   bool trace_ = false;  // KICKER_PLAYER_TRACE: serves to stderr
 };

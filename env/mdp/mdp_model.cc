@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "kicker/env/mdp/possession.h"
+
 namespace kicker {
 namespace {
 
@@ -129,6 +131,10 @@ std::vector<MdpState> MdpModel::dribble_end_states(MdpState start, MdpAction a) 
   // stalled Combined dribble (the ball kept where no pass moves it on)
   std::span<const MdpState> stopped = rod_states(StateSet::DribbleStart, rod);
   ends.insert(ends.end(), stopped.begin(), stopped.end());
+  // held too long (possession.h): the referee gives the opponent the ball
+  // (the attacker's and the midfield's are their positive looses already)
+  const RodRole zone = rod == RodRole::Goalkeeper ? RodRole::Defender : rod;
+  ends.push_back(opponent_state(possession_given_to({Team::Robot, zone}).rod));
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
   return ends;

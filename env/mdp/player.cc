@@ -42,6 +42,7 @@ Player::Player(const TableConfig& table, const WorldModelConfig& world, const Ac
     : table_(table), action_config_(actions), config_(config), model_(model), world_(table, world),
       trace_(std::getenv("KICKER_PLAYER_TRACE") != nullptr) {
   transitions_.reserve(64);
+  decision_mask_.assign(model_.mask(MdpState{0}).words().size(), 0);
   reset();
 }
 
@@ -57,6 +58,7 @@ void Player::reset() {
   decision_ = MdpState{};
   decision_module_ = Module::Opponent;
   world_.reset();
+  possession_.reset();
   active_.fill(nullptr);
   wanted_.fill(nullptr);
   status_.fill(ActionStatus::Running);
@@ -88,8 +90,31 @@ void Player::abandon() {
       std::fprintf(stderr, "[player %.2f] abandon %s from %s after %.2f s\n", world_.time(), mode_name(),
                    std::string(state_name(cur_.start)).c_str(), world_.time() - cur_.t0);
   }
+  possession_.reset();  // a new ball in play
   free_play();
 }
+
+void Player::concede(MdpState to) {
+  if (mode_ == Mode::Done) return;
+  if (trace_)
+    std::fprintf(stderr, "[player %.2f] possession lost after %.2f s: %s, to %s\n", world_.time(),
+                 possession_.held(world_.time()), mode_name(), std::string(state_name(to)).c_str());
+  if (awaiting_) {
+    // the decision had not started: nothing ran
+    awaiting_ = false;
+  } else if (mode_ == Mode::Dribble) {
+    emit_dribble(to);
+  } else if (mode_ != Mode::Free && mode_ != Mode::Opponent) {
+    emit(cur_.module, cur_.start, cur_.action, to);
+  }
+  possession_.reset();
+  candidate_.reset();
+  candidate_count_ = 0;
+  mode_ = Mode::Free;
+  start_from(to);
+}
+
+ActionMask Player::mask() const { return ActionMask(decision_mask_, model_.num_actions()); }
 
 // no module runs and no decision waits: the next settled state starts one
 void Player::free_play() {
@@ -267,6 +292,12 @@ void Player::start_from(MdpState state) {
   awaiting_ = true;
   decision_ = state;
   decision_module_ = *m;
+  std::span<const std::uint64_t> words = model_.mask(state).words();
+  std::copy(words.begin(), words.end(), decision_mask_.begin());
+  const MdpAction nothing = to_action(BasicAction::DoNothing);
+  if (model_.mask(state).test(nothing) && model_.mask(state).count() > 1 &&
+      !may_hold(config_.possession, possession_, world_.time()))
+    decision_mask_[static_cast<std::size_t>(nothing.id / 64)] &= ~(std::uint64_t{1} << (nothing.id % 64));
 }
 
 void Player::decide(MdpAction action) {
@@ -315,6 +346,7 @@ void Player::decide(MdpAction action) {
 
 bool Player::tick(const Observation& obs, RodCommands& commands) {
   world_.update(obs);
+  possession_.update(table_, world_.time(), world_.ball().x);
   if (mode_ == Mode::Done || awaiting_) return awaiting_;
   // what this cycle emits belongs to the goal, should it end in one
   goal_transitions_from_ = transitions_.size();

@@ -31,6 +31,7 @@
 #include "kicker/env/actions/pass_actions.h"
 #include "kicker/env/mdp/mdp_model.h"
 #include "kicker/env/mdp/player_config.h"
+#include "kicker/env/mdp/possession.h"
 #include "kicker/env/mdp/transition.h"
 #include "kicker/env/world/world_model.h"
 
@@ -49,7 +50,10 @@ class Player {
   bool awaiting_decision() const { return awaiting_; }
   MdpState decision_state() const { return decision_; }
   Module decision_module() const { return decision_module_; }
-  ActionMask mask() const { return model_.mask(decision_); }
+  // the decision state's actions; with less than the possession rule's
+  // shoot_margin left of the robot's time on the ball, DoNothing is taken
+  // out where a kick applies (the robot knows the rule and shoots)
+  ActionMask mask() const;
   // starts `action` at the decision state; throws std::invalid_argument
   // (naming the action and the state) if the mask does not allow it
   void decide(MdpAction action);
@@ -63,6 +67,14 @@ class Player {
   // the transitions that goal emitted are withdrawn, the world model
   // forgets the ball, and play goes on (the ball is served again)
   void overrule_goal();
+
+  // the referee took the ball for a possession violation and gave it to
+  // the opponent at `to` (an OpponentStartState): the running module (or
+  // the pending decision) ends in `to`, and the Opponent module runs from
+  // `to` (the referee lays the ball there, as it does a serve)
+  void concede(MdpState to);
+  // how long the ball the robot sees has stayed in one possession zone (s)
+  const PossessionClock& possession() const { return possession_; }
 
   // the transitions emitted (in order) since clear_transitions()
   const std::vector<Transition>& transitions() const { return transitions_; }
@@ -163,6 +175,8 @@ class Player {
 
   std::optional<MdpState> candidate_;
   int candidate_count_ = 0;
+  PossessionClock possession_;  // on the ball the world model sees
+  std::vector<std::uint64_t> decision_mask_;  // mask() at the decision point
   std::vector<Transition> transitions_;
   int kicks_total_ = 0;
   int abandoned_ = 0;

@@ -17,6 +17,8 @@ PlayerConfig PlayerConfig::read(const JsonConfig::Node& n) {
   c.transient.lock_slow_slow = t.boolean("lock_slow_slow");
   c.transient.clear_ahead = t.boolean("clear_ahead");
   c.transient.tap_dead_balls = t.boolean("tap_dead_balls");
+  // tables saved before the key existed: the rules of the game as they are
+  if (n.has("possession")) c.possession = PossessionRule::read(n.at("possession"));
   return c;
 }
 
@@ -39,7 +41,8 @@ nlohmann::json PlayerConfig::to_json() const {
             {"lock_fast_medium", transient.lock_fast_medium},
             {"lock_slow_slow", transient.lock_slow_slow},
             {"clear_ahead", transient.clear_ahead},
-            {"tap_dead_balls", transient.tap_dead_balls}}}};
+            {"tap_dead_balls", transient.tap_dead_balls}}},
+          {"possession", possession.to_json()}};
 }
 
 }  // namespace kicker

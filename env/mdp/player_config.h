@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kicker/env/mdp/possession.h"
 #include "kicker/env/world/json_config.h"
 
 namespace kicker {
@@ -29,6 +30,8 @@ struct PlayerConfig {
     bool clear_ahead = true;       // a ball moving towards the opponent: the rods ahead turn up
     bool tap_dead_balls = true;    // a ball at rest ahead of a rod, outside its bands but in reach: tapped on
   } transient;
+  // the time-of-possession rule the robot plays by (possession.h)
+  PossessionRule possession;
 
   static PlayerConfig load(const std::filesystem::path& file);
   static PlayerConfig read(const JsonConfig::Node& node);

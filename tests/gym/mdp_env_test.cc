@@ -175,8 +175,11 @@ TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetStallsWhereTheBallIs) {
   // a dribble to the middle never arrives. Once its passes no longer move
   // the ball (dribble_retries), or at dribble_timeout, it has stalled: a
   // transition into the DribbleStart state the ball lies in, which a table
-  // learns from
-  MdpEnv env(config());
+  // learns from. (The time-of-possession rule would take the ball first:
+  // it is off here, and the next test holds it to the rule.)
+  MdpEnvConfig c = config();
+  c.player.possession.enabled = false;
+  MdpEnv env(c);
   const TableConfig& t = env.sim().table();
   const RodTypeConfig& rod = t.rod_type(RodRole::Midfield);
   const double y = -2 * rod.spacing - rod.travel - 0.007;
@@ -215,6 +218,68 @@ TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetStallsWhereTheBallIs) {
     if (tr.module == Module::Dribble && tr.credited) {
       EXPECT_TRUE(credited.insert(tr.state.id).second) << state_name(tr.state);
     }
+}
+
+TEST(MdpEnv, ARobotThatHoldsTheBallTooLongLosesItToTheOpponentAndTheTransitionSaysSo) {
+  // the stalling dribble above, chosen again and again: the ball never
+  // leaves the midfield's zone, and after the five-man rod's 10 s the
+  // referee gives it to the opponent's midfield
+  MdpEnv env(config());
+  const TableConfig& t = env.sim().table();
+  const RodTypeConfig& rod = t.rod_type(RodRole::Midfield);
+  auto [state, info] = env.reset(3);
+  env.sim().place_ball({rod_x(t, Team::Robot, RodRole::Midfield) + 0.01, -2 * rod.spacing - rod.travel - 0.007,
+                        t.ball.radius},
+                       {0.0, 0.0, 0.0});
+  const std::optional<MdpAction> to_middle = env.model().action_from_name("Dribble(StillMidfieldMiddle)");
+  const std::optional<MdpAction> nothing = env.model().action_from_name("DoNothing");
+  const std::optional<MdpState> start = state_from_name("MidfieldRight1KickableStill");
+  ASSERT_TRUE(to_middle && nothing && start);
+  MdpStepResult r;
+  r.info = info;
+  for (int k = 0; k < 4 && (k == 0 || r.observation != start->id); ++k)
+    r = env.step(r.info.action_mask.test(*nothing) ? nothing->id : first_allowed(env, r.info));
+  ASSERT_EQ(r.observation, start->id) << state_name(MdpState{r.observation});
+  std::optional<Transition> lost;
+  for (int k = 0; k < 20 && r.info.possession_lost == 0 && !r.terminated; ++k) {
+    r = env.step(r.info.action_mask.test(*to_middle) ? to_middle->id
+                 : r.info.action_mask.test(*nothing) ? nothing->id
+                                                     : first_allowed(env, r.info));
+    if (r.info.possession_lost > 0)
+      for (const Transition& tr : r.info.transitions)
+        if (!tr.credited && state_info(tr.next).set == StateSet::OpponentStart && !lost) lost = tr;
+  }
+  ASSERT_EQ(r.info.possession_lost, 1);
+  EXPECT_EQ(r.info.possession_won, 0);
+  ASSERT_TRUE(lost.has_value());
+  EXPECT_EQ(lost->module, Module::Dribble);
+  EXPECT_EQ(state_info(lost->state).rod, RodRole::Midfield);
+  EXPECT_EQ(lost->next, opponent_state(RodRole::Midfield));
+  EXPECT_TRUE(env.model().possible(lost->state, lost->action, lost->next));
+  // held to the rule's limit and not a cycle longer
+  const double limit = env.config().player.possession.five_man_rod;
+  EXPECT_GE(r.info.longest_possession, limit - env.sim().config().control_period);
+  EXPECT_LE(r.info.longest_possession, limit + env.sim().config().control_period);
+}
+
+TEST(MdpEnv, RandomPlayNeverHoldsTheBallLongerThanTheRuleAllows) {
+  MdpEnvConfig c = config("blocked");
+  c.serve.at_rod_fraction = 1.0;  // every serve at rest at a robot rod
+  MdpEnv env(c);
+  RandomSelector selector(5);
+  auto [state, info] = env.reset(5);
+  double longest = 0;
+  for (int k = 0; k < 150; ++k) {
+    MdpStepResult r = env.step(selector.choose(MdpState{state}, info.action_mask).id);
+    longest = std::max(longest, r.info.longest_possession);
+    if (r.terminated || r.truncated) {
+      std::tie(state, info) = env.reset(6 + static_cast<std::uint64_t>(k));
+    } else {
+      state = r.observation;
+      info = std::move(r.info);
+    }
+  }
+  EXPECT_LE(longest, env.config().player.possession.other_rods + env.sim().config().control_period);
 }
 
 TEST(MdpEnv, ADeadBallIsServedAgainAndItsWaitIsCountedAsDeadTime) {

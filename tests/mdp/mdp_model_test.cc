@@ -227,18 +227,26 @@ TEST(MdpModel, KickAndOpponentModulesEndInKickEndStates) {
     }
 }
 
-TEST(MdpModel, CombinedDribbleEndsInItsTargetALooseStateOrStalledAtItsRod) {
+// where the time-of-possession rule gives the ball when `rod` held it too
+// long: the opponent's defender after the attacker, its midfield otherwise
+MdpState given_away(RodRole rod) {
+  return opponent_state(rod == RodRole::Attacker ? RodRole::Defender : RodRole::Midfield);
+}
+
+TEST(MdpModel, CombinedDribbleEndsInItsTargetALooseStateStalledAtItsRodOrGivenAway) {
   const MdpModel& m = model(DribbleForm::Combined);
   for (MdpState s : states_of(StateSet::DribbleStart)) {
     RodRole rod = *state_info(s).rod;
     std::span<const MdpState> stalls = rod_states(StateSet::DribbleStart, rod);
     for (MdpAction a : m.actions(s)) {
       std::set<MdpState> expected = {m.dribble_targets(a)[0], loose_state(rod, DribbleOutcome::NegativeLoose),
-                                     loose_state(rod, DribbleOutcome::PositiveLoose)};
+                                     loose_state(rod, DribbleOutcome::PositiveLoose), given_away(rod)};
       expected.insert(stalls.begin(), stalls.end());
       std::span<const MdpState> ends = m.end_states(s, a);
       EXPECT_EQ(std::set<MdpState>(ends.begin(), ends.end()), expected);
-      EXPECT_EQ(ends.size(), 3 + stalls.size());
+      // the attacker and the midfield give the ball away to their forward loose
+      const bool own_state = rod == RodRole::Attacker || rod == RodRole::Midfield;
+      EXPECT_EQ(ends.size(), 3 + stalls.size() + (own_state ? 0 : 1)) << rod_role_name(rod);
       EXPECT_TRUE(m.possible(s, a, s)) << "a dribble that stalls where it started";
     }
   }
@@ -254,7 +262,9 @@ TEST(MdpModel, TheCombinedExampleOfFig512) {
   std::set<std::string> names;
   for (MdpState e : m.end_states(s, a))
     if (state_set(e) != StateSet::DribbleStart) names.insert(std::string(state_name(e)));
-  EXPECT_EQ(names, (std::set<std::string>{"LowSpeedDefenderLeft0", "OpponentAttacker", "RollingGoalkeeperMiddle"}));
+  EXPECT_EQ(names, (std::set<std::string>{"LowSpeedDefenderLeft0", "OpponentAttacker", "RollingGoalkeeperMiddle",
+                                          "OpponentMidfield"}))
+      << "and the ball given to the opponent's midfield after the defender held it too long";
 }
 
 TEST(MdpModel, SingleAndTargetListDribblesAlsoEndInTheRodsDribbleStartStates) {
@@ -267,6 +277,7 @@ TEST(MdpModel, SingleAndTargetListDribblesAlsoEndInTheRodsDribbleStartStates) {
         expected.insert(loose_state(rod, DribbleOutcome::NegativeLoose));
         expected.insert(loose_state(rod, DribbleOutcome::PositiveLoose));
         for (MdpState d : rod_states(StateSet::DribbleStart, rod)) expected.insert(d);
+        expected.insert(given_away(rod));
         std::span<const MdpState> ends = m.end_states(s, a);
         EXPECT_TRUE(std::is_sorted(ends.begin(), ends.end()));
         EXPECT_EQ(std::set<MdpState>(ends.begin(), ends.end()), expected) << m.action_name(a);
@@ -280,10 +291,12 @@ TEST(MdpModel, TheSingleExampleOfFig513Has28EndStates) {
   const MdpModel& m = model(DribbleForm::Single);
   MdpState s = *state_from_name("DefenderLeft1NegativeLock");
   MdpAction a = named(m, "Dribble(PassLongBackRight,LowSpeedDefenderRight0)");
-  EXPECT_EQ(m.end_states(s, a).size(), 28u);
+  // the target, two looses, the rod's 25 DribbleStartStates, and the
+  // opponent's midfield that the possession rule gives the ball to
+  EXPECT_EQ(m.end_states(s, a).size(), 28u + 1u);
   MdpState keeper = *state_from_name("GoalkeeperMiddleNegativeLock");
   MdpAction b = named(m, "Dribble(PassShortBackLeft,StillGoalkeeperLeft0)");
-  EXPECT_EQ(m.end_states(keeper, b).size(), 1u + 2u + 15u);  // the goalkeeper's 15 DribbleStartStates
+  EXPECT_EQ(m.end_states(keeper, b).size(), 1u + 2u + 15u + 1u);  // the goalkeeper's 15 DribbleStartStates
 }
 
 TEST(MdpModel, PossibleIsMembershipInTheEndStates) {
@@ -426,9 +439,10 @@ TEST(MdpModel, ApplicableCountsAreTheExactTriplesAndNeverExceedThePotential) {
 
 TEST(MdpModel, CombinedApplicableCountIsSmallerByTheGoalkeepersSixTargetsAndFifteenStalls) {
   // 15 goalkeeper starts × 6 targets with 3 + 15 outcomes, 75 others × 10
-  // with 3 + 25
+  // with 3 + 25; the goalkeeper's and the defender's rows one more (the
+  // ball given to the opponent's midfield)
   EXPECT_EQ(model(DribbleForm::Combined).transition_count(Module::Dribble).applicable,
-            15 * 6 * (3 + 15) + 75 * 10 * (3 + 25));
+            15 * 6 * (3 + 15 + 1) + 25 * 10 * (3 + 25 + 1) + 50 * 10 * (3 + 25));
 }
 
 TEST(MdpModel, TotalsDifferFromTheThesisByTwoKickEndStatesPerKickPair) {

@@ -71,6 +71,43 @@ TEST(NormalizedModel, CountsReplaceTheAssumptionAtTheWellLearnedThreshold) {
   EXPECT_EQ(f.nm.next_states(r).size(), 2u);
 }
 
+TEST(NormalizedModel, StatisticsFillAnUntriedPairWithTheSameActionsOutcomesFromTheRodsOtherStates) {
+  Fixture f;
+  f.config.untried = Untried::Statistics;
+  // DribbleKick (N_e = 5): KickFastForward from the attacker's middle,
+  // well learned: 3 of 5 lost to the opponent's defender, 2 scored
+  f.add("StillAttackerMiddle", "KickFastForward", "OpponentDefender", 3);
+  f.add("StillAttackerMiddle", "KickFastForward", "OpponentGoal", 2);
+  // tried once from Left0, and scored
+  f.add("StillAttackerLeft0", "KickFastForward", "OpponentGoal");
+  f.nm.update_all(f.table, f.config);
+  const int left = f.row("StillAttackerLeft0", "KickFastForward");
+  EXPECT_FALSE(f.nm.optimistic(left));
+  // its 1 count, filled up to 5 with the pool's 6 (3 lost, 3 scored): 4 × 3/6 each
+  EXPECT_DOUBLE_EQ(f.p(left, "OpponentGoal"), (1 + 4 * 3.0 / 6) / 5);
+  EXPECT_DOUBLE_EQ(f.p(left, "OpponentDefender"), (4 * 3.0 / 6) / 5);
+  // never tried from Right1: the pool alone
+  const int right = f.row("StillAttackerRight1", "KickFastForward");
+  EXPECT_DOUBLE_EQ(f.p(right, "OpponentGoal"), 0.5);
+  // another rod's kick is another pool, still below its threshold: optimistic
+  const int mid = f.row("StillMidfieldMiddle", "KickFastForward");
+  EXPECT_TRUE(f.nm.optimistic(mid));
+  EXPECT_DOUBLE_EQ(f.p(mid, "OpponentGoal"), 1.0);
+  // a new count anywhere in the pool reaches every untried row of it
+  f.add("StillAttackerMiddle", "KickFastForward", "OpponentDefender", 2);
+  f.nm.update_dirty(f.table, f.config);
+  EXPECT_DOUBLE_EQ(f.p(right, "OpponentGoal"), 3.0 / 8);
+}
+
+TEST(NormalizedModel, StatisticsStayOptimisticWhileThePoolIsBelowTheThreshold) {
+  Fixture f;
+  f.config.untried = Untried::Statistics;
+  f.add("StillAttackerMiddle", "KickFastForward", "OpponentDefender", 4);
+  f.nm.update_all(f.table, f.config);
+  EXPECT_TRUE(f.nm.optimistic(f.row("StillAttackerRight1", "KickFastForward")));
+  EXPECT_TRUE(f.nm.optimistic(f.row("StillAttackerMiddle", "KickFastForward")));
+}
+
 TEST(NormalizedModel, BlockedWeightingIsPlainCounts) {
   Fixture f;
   f.add("StillAttackerMiddle", "KickFastForward", "OpponentGoal", 8);
