@@ -81,11 +81,13 @@ int cmd_curve(int argc, char** argv) {
 
   std::string current;
   std::unique_ptr<Progress> bar;
-  CurveResult r = run_curve(env, adp, o, [&](const std::string& phase, const std::string& label, double done) {
+  CurveResult r = run_curve(env, adp, o, [&](const std::string& phase, const std::string& label, double done, double total) {
     const std::string name = phase + " " + label;
     if (name != current) {
       if (bar) bar->finish();
-      bar = std::make_unique<Progress>("curve vs " + env.opponent + ": " + name, 1.0, "");
+      const bool train = phase == "train";
+      bar = std::make_unique<Progress>((train ? "pretrain vs " : "evaluate vs ") + env.opponent + ": " + label, total,
+                                       train ? "sim h" : "games");
       current = name;
     }
     bar->update(done);

@@ -64,11 +64,11 @@ CurveResult run_curve(const MdpEnvConfig& env, const AdpConfig& adp, const Curve
   for (std::size_t i = 0; i < options.hours.size(); ++i)
     if (!(options.hours[i] >= 0) || (i > 0 && !(options.hours[i] > options.hours[i - 1])))
       throw std::invalid_argument("the hours of the curve must be increasing and not negative");
-  auto report = [&](const std::string& phase, const std::string& label, double done) {
-    if (progress) progress(phase, label, done);
+  auto report = [&](const std::string& phase, const std::string& label, double done, double total) {
+    if (progress) progress(phase, label, done, total);
   };
   auto eval_progress = [&](const std::string& label) {
-    return [&, label](int done) { report("eval", label, static_cast<double>(done) / options.eval.games); };
+    return [&, label](int done) { report("eval", label, done, options.eval.games); };
   };
 
   CurveResult r;
@@ -81,9 +81,9 @@ CurveResult run_curve(const MdpEnvConfig& env, const AdpConfig& adp, const Curve
     const std::string label = hours_label(h);
     if (h > 0) {
       trainer.set_targets(0, h);
-      report("train", label, 0);
+      report("train", label, trainer.stats().hours(), h);
       trainer.run([&](const Trainer& tr) {
-        report("train", label, std::min(1.0, tr.stats().hours() / h));
+        report("train", label, tr.stats().hours(), h);
         return true;
       });
     }

@@ -44,9 +44,10 @@ struct CurveResult {
   TableData table;            // the table after the longest pretraining (Trainer::table())
 };
 
-// what happens while the curve runs: "train" or "eval", the point's label,
-// and fraction done of that part
-using CurveProgress = std::function<void(const std::string& phase, const std::string& label, double done)>;
+// what happens while the curve runs: "train" (done and total in simulated
+// hours) or "eval" (in games), and the point's label
+using CurveProgress =
+    std::function<void(const std::string& phase, const std::string& label, double done, double total)>;
 
 CurveResult run_curve(const MdpEnvConfig& env, const AdpConfig& adp, const CurveOptions& options,
                       const CurveProgress& progress = {});
