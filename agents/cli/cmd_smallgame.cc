@@ -1,8 +1,13 @@
-// kicker smallgame: the thesis's small game (§7.2, Fig. 7.8) — the success
-// rate over episodes of a learner restricted to the attacker, from scratch
-// and after pretraining in the same game, averaged over repeats. Repeat r
-// plays the same evaluation episodes from scratch and pretrained (paired);
-// repeats run in parallel.
+// kicker smallgame: thesis Fig. 7.8 — learning the Single-Dribble module in
+// the small game (§7.2: attacker only). Each episode the opponent's
+// defender passes the ball to the robot's attacker; success is a goal,
+// failure the ball lost (or the pass not caught). Both runs start with the
+// same 139 DribbleKick transitions recorded in an earlier session of the
+// small game (the ball at rest at the attacker); one learns from zero
+// episodes, the other starts from a pretrained table of the full game. At
+// stages of learning a copy with learning off plays ten evaluation passes;
+// the curve is the success rate of those evaluations, averaged over
+// repeats (repeat r: the same seeds in both runs; repeats run in parallel).
 #include <cstdio>
 #include <iostream>
 #include <mutex>
@@ -11,8 +16,10 @@
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
+#include "kicker/agents/adp/table_file.h"
 #include "kicker/agents/training/small_game.h"
 #include "kicker/agents/training/trainer.h"
+#include "kicker/agents/training/wilson.h"
 #include "kicker/env/games/plots.h"
 #include "kicker/env/world/paths.h"
 
@@ -20,112 +27,160 @@ namespace kicker::cli {
 
 int cmd_smallgame(int argc, char** argv) {
   CliArgs args("smallgame",
-               "The small game of thesis 7.2 (Fig. 7.8): attacker only, KickImmediately fixed to DoNothing,\n"
-               "DribbleKick only KickFastForward, no PassLongBack; success rate over episodes from scratch\n"
-               "and after pretraining.",
-               {{"dribble", "combined|single", "the Dribble form", "combined"},
+               "Thesis Fig. 7.8: the small game of 7.2 (attacker only: KickImmediately fixed to DoNothing,\n"
+               "DribbleKick only KickFastForward, no PassLongBack), the ball passed from the opponent's defender\n"
+               "to the robot's attacker each episode, Single-Dribble. Both runs start with the DribbleKick\n"
+               "transitions of an earlier session; one learns from scratch, one from the pretrained --table.\n"
+               "Evaluations of --passes passes (learning off) every --every episodes: success rate vs episodes.",
+               {{"table", "FILE", "the pretrained Single-Dribble table (kicker train)", "assets/tables/blocked_single_30h.table"},
                 {"opponent", "clear|centered|blocked|dynamic", "the scripted opponent", "blocked"},
-                {"episodes", "N", "evaluation episodes (the thesis: 60)", "60"},
-                {"pretrain", "P", "episodes of pretraining before the pretrained run", "300"},
+                {"dribble", "single", "the Dribble form (Fig. 7.8: single)", "single"},
+                {"episodes", "N", "learning episodes", "120"},
+                {"every", "E", "episodes between evaluations", "10"},
+                {"passes", "P", "passes per evaluation (the thesis: 10)", "10"},
+                {"kicks", "K", "DribbleKick transitions learned before, loaded at the start (the thesis: 139)", "139"},
                 {"repeats", "R", "independent repeats averaged", "8"},
-                {"window", "W", "episodes per point of the moving success rate", "10"},
                 {"seconds", "T", "time limit of an episode (s of play)", "30"},
                 {"threads", "K", "threads (repeats in parallel)", "2"},
                 {"seed", "S", "random seed", "1"},
-                {"plot", "F.png", "draw the success rates (Fig. 7.8)", ""},
+                {"plot", "F.png", "draw both success curves (Fig. 7.8)", ""},
                 {"json", "", "print the curves as JSON", ""},
-                {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"},
-                {"adp", "FILE", "ADP config", "configs/adp.json"}});
+                {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"}});
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
     return 0;
   }
   MdpEnvConfig env = small_game_env(mdp_env_from_args(args, "smallgame", false), args.number("seconds"));
-  const AdpConfig adp = AdpConfig::load(data_path(args.str("adp")));
-  const int episodes = static_cast<int>(args.integer("episodes")), pretrain = static_cast<int>(args.integer("pretrain"));
-  const int repeats = static_cast<int>(args.integer("repeats")), window = static_cast<int>(args.integer("window"));
-  if (episodes < 1 || pretrain < 0 || repeats < 1 || window < 1) throw UsageError("kicker smallgame: counts must be positive");
+  if (env.dribble != DribbleForm::Single) throw UsageError("kicker smallgame: Fig. 7.8 learns the Single-Dribble module (--dribble single)");
+  Fig78Options o;
+  o.episodes = static_cast<int>(args.integer("episodes"));
+  o.every = static_cast<int>(args.integer("every"));
+  o.passes = static_cast<int>(args.integer("passes"));
+  const int repeats = static_cast<int>(args.integer("repeats")), kicks = static_cast<int>(args.integer("kicks"));
+  if (o.episodes < 1 || o.every < 1 || o.passes < 1 || repeats < 1 || kicks < 0)
+    throw UsageError("kicker smallgame: --episodes, --every, --passes and --repeats must be positive, --kicks at least 0");
   const std::uint64_t seed = args.seed("seed");
   const MdpModel model(env.dribble);
 
-  std::vector<SmallGameRun> scratch(static_cast<std::size_t>(repeats)), pretrained(scratch.size());
-  Progress bar("small game", repeats, "repeats");
+  // the pretrained table: its counts start the pretrained run; its ADP
+  // config, rewards and transient rules are those of both runs
+  const std::string table_file = args.str("table");
+  const TableData data = load_table(data_path(table_file), DribbleForm::Single);
+  env.player = data.player;
+
+  // "the 139 DribbleKick transitions learned before"
+  int prelim_episodes = 0;
+  const std::vector<Transition> learned_before =
+      record_dribble_kicks(small_game_at_rest_env(env, env.episode_seconds), data.config, data.rewards, kicks,
+                           derive_seed(seed, 7), &prelim_episodes);
+  int prelim_goals = 0;
+  for (const Transition& t : learned_before) prelim_goals += t.next == kOpponentGoal;
+
+  std::vector<Fig78Run> scratch(static_cast<std::size_t>(repeats)), pretrained(scratch.size());
+  Progress bar("small game", 2 * repeats, "runs");
   int done = 0;
   std::mutex mutex;
   ThreadPool pool(static_cast<int>(args.integer("threads")));
-  pool.run(repeats, [&](int r) {
-    const auto k = static_cast<std::size_t>(r);
-    auto fresh_agent = [&] {
-      auto a = std::make_unique<AdpAgent>(model, adp, rewards_of(env), derive_seed(seed, k, 9));
-      a->restrict_actions([&](MdpState s, MdpAction x) { return small_game_keeps(model, s, x); });
-      return a;
-    };
-    const std::uint64_t eval_seed = derive_seed(seed, k, 0);
-    {
-      MdpEnv e(env);
-      auto agent = fresh_agent();
-      scratch[k] = play_small_game(e, *agent, episodes, eval_seed);
-    }
-    {
-      MdpEnv e(env);
-      auto agent = fresh_agent();
-      play_small_game(e, *agent, pretrain, derive_seed(seed, k, 1));
-      MdpEnv e2(env);
-      pretrained[k] = play_small_game(e2, *agent, episodes, eval_seed);
-    }
+  pool.run(2 * repeats, [&](int job) {
+    const auto k = static_cast<std::size_t>(job / 2);
+    const bool from_table = job % 2 == 1;
+    AdpAgent agent(model, data.config, data.rewards, derive_seed(seed, k, 9));
+    if (from_table) data.apply_to(agent);
+    agent.restrict_actions([&](MdpState s, MdpAction x) { return small_game_keeps(model, s, x); });
+    for (const Transition& t : learned_before) agent.observe(t);
+    Fig78Options ro = o;
+    ro.seed = derive_seed(seed, k, 0);
+    Fig78Run run = run_fig78(env, agent, ro);
     std::lock_guard<std::mutex> lock(mutex);
+    (from_table ? pretrained : scratch)[k] = std::move(run);
     bar.update(++done);
   });
   bar.finish();
 
-  // the mean success per episode over repeats, smoothed over `window` episodes
-  auto curve = [&](const std::vector<SmallGameRun>& runs) {
-    std::vector<double> mean(static_cast<std::size_t>(episodes), 0.0), smooth;
-    for (const SmallGameRun& run : runs)
-      for (int e = 0; e < episodes; ++e) mean[static_cast<std::size_t>(e)] += run.success[static_cast<std::size_t>(e)] / static_cast<double>(repeats);
-    for (int e = 0; e < episodes; ++e) {
-      const int lo = std::max(0, e - window + 1);
-      double s = 0;
-      for (int j = lo; j <= e; ++j) s += mean[static_cast<std::size_t>(j)];
-      smooth.push_back(s / (e - lo + 1));
+  const std::vector<int>& stages = scratch[0].stages;
+  const std::size_t n = stages.size();
+  // per stage: goals over all repeats' passes, and the rate
+  auto totals = [&](const std::vector<Fig78Run>& runs, std::vector<int> Fig78Run::*field) {
+    std::vector<int> t(n, 0);
+    for (const Fig78Run& r : runs)
+      for (std::size_t i = 0; i < n; ++i) t[i] += (r.*field)[i];
+    return t;
+  };
+  const int per_stage = repeats * o.passes;
+  auto rates = [&](const std::vector<int>& goals) {
+    std::vector<double> r;
+    for (int g : goals) r.push_back(static_cast<double>(g) / per_stage);
+    return r;
+  };
+  // the thesis's (b): averaged within ±10 episodes
+  auto smooth = [&](const std::vector<double>& v) {
+    std::vector<double> s;
+    for (std::size_t i = 0; i < n; ++i) {
+      double sum = 0;
+      int m = 0;
+      for (std::size_t j = 0; j < n; ++j)
+        if (std::abs(stages[j] - stages[i]) <= 10) sum += v[j], ++m;
+      s.push_back(sum / m);
     }
-    return smooth;
+    return s;
   };
-  auto total = [&](const std::vector<SmallGameRun>& runs) {
-    double s = 0;
-    for (const SmallGameRun& run : runs)
-      for (int x : run.success) s += x;
-    return s / (static_cast<double>(repeats) * episodes);
+  const std::vector<int> gs = totals(scratch, &Fig78Run::goals), gp = totals(pretrained, &Fig78Run::goals);
+  const std::vector<int> cs = totals(scratch, &Fig78Run::caught), cp = totals(pretrained, &Fig78Run::caught);
+  const std::vector<double> rs = rates(gs), rp = rates(gp);
+  // the stage at 60 episodes (or the last before it)
+  std::size_t at60 = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (stages[i] <= 60) at60 = i;
+  auto wilson_json = [&](int goals) {
+    const Interval w = wilson_interval(goals, per_stage);
+    return nlohmann::json{{"rate", static_cast<double>(goals) / per_stage}, {"lo", w.lo}, {"hi", w.hi}};
   };
-  const std::vector<double> cs = curve(scratch), cp = curve(pretrained);
+
   if (!args.optional_str("plot").empty()) {
-    LineChart chart{"Fig. 7.8: the small game (attacker only), " + std::string(dribble_form_name(env.dribble)) + " dribble",
-                    "episode", "success rate (moving, " + std::to_string(window) + " episodes)", {}, static_cast<double>(episodes), 0.0};
-    LineChart::Series a{"from scratch", {}, cs}, b{"after " + std::to_string(pretrain) + " episodes of pretraining", {}, cp};
-    for (int e = 0; e < episodes; ++e) {
-      a.x.push_back(e + 1);
-      b.x.push_back(e + 1);
+    LineChart chart{"Fig. 7.8: learning the Single-Dribble module in the small game (vs " + env.opponent + ")",
+                    "episodes learned", "success rate (" + std::to_string(per_stage) + " passes per point)", {},
+                    static_cast<double>(stages.back()), 0.0};
+    LineChart::Series a{"from scratch", {}, rs}, b{"after pretraining (" + std::filesystem::path(table_file).filename().string() + ")", {}, rp};
+    for (int s : stages) {
+      a.x.push_back(s);
+      b.x.push_back(s);
     }
     double top = 0.05;
-    for (double v : cs) top = std::max(top, v);
-    for (double v : cp) top = std::max(top, v);
+    for (double v : rs) top = std::max(top, v);
+    for (double v : rp) top = std::max(top, v);
     chart.y_max = std::min(1.0, 1.2 * top);
     chart.series = {a, b};
     draw_line_chart(chart, args.optional_str("plot"));
   }
   if (args.flag("json")) {
-    std::cout << nlohmann::json{{"dribble", dribble_form_name(env.dribble)}, {"opponent", env.opponent}, {"episodes", episodes},
-                                {"pretrain", pretrain}, {"repeats", repeats}, {"scratch_success", total(scratch)},
-                                {"pretrained_success", total(pretrained)}, {"scratch_curve", cs}, {"pretrained_curve", cp}}
+    std::cout << nlohmann::json{{"opponent", env.opponent},
+                                {"table", table_file},
+                                {"episodes", o.episodes},
+                                {"every", o.every},
+                                {"passes", o.passes},
+                                {"repeats", repeats},
+                                {"seed", seed},
+                                {"learned_before", {{"dribble_kicks", learned_before.size()}, {"goals", prelim_goals}, {"episodes", prelim_episodes}}},
+                                {"stages", stages},
+                                {"scratch", {{"goals", gs}, {"caught", cs}, {"rate", rs}, {"smoothed", smooth(rs)}}},
+                                {"pretrained", {{"goals", gp}, {"caught", cp}, {"rate", rp}, {"smoothed", smooth(rp)}}},
+                                {"at", {{"episodes", stages[at60]}, {"scratch", wilson_json(gs[at60])}, {"pretrained", wilson_json(gp[at60])}}},
+                                {"start", {{"scratch", wilson_json(gs[0])}, {"pretrained", wilson_json(gp[0])}}}}
                      .dump(2)
               << "\n";
-  } else {
-    std::printf("small game (%s dribble) vs %s, %d repeats of %d episodes\n", dribble_form_name(env.dribble),
-                env.opponent.c_str(), repeats, episodes);
-    std::printf("  success rate from scratch: %.3f (last %d episodes %.3f)\n", total(scratch), window, cs.back());
-    std::printf("  after %d pretraining episodes: %.3f (last %d episodes %.3f); thesis: about 0.3 after 60 episodes\n",
-                pretrain, total(pretrained), window, cp.back());
+    return 0;
   }
+  std::printf("small game (Single dribble, pass from the opponent defender) vs %s: %d repeats, %d passes per evaluation\n",
+              env.opponent.c_str(), repeats, o.passes);
+  std::printf("learned before: %zu DribbleKick transitions (%d goals) from %d episodes with the ball at rest at the attacker\n",
+              learned_before.size(), prelim_goals, prelim_episodes);
+  std::printf("%9s  %-24s  %-24s\n", "episodes", "from scratch", "after pretraining");
+  for (std::size_t i = 0; i < n; ++i)
+    std::printf("%9d  %5.3f (%3d/%d, %3d caught)  %5.3f (%3d/%d, %3d caught)\n", stages[i], rs[i], gs[i], per_stage, cs[i],
+                rp[i], gp[i], per_stage, cp[i]);
+  const Interval w0 = wilson_interval(gs[at60], per_stage), w1 = wilson_interval(gp[at60], per_stage);
+  std::printf("after %d episodes: from scratch %.3f [%.3f, %.3f], after pretraining %.3f [%.3f, %.3f] (95 %% Wilson); thesis: about 0.3\n",
+              stages[at60], rs[at60], w0.lo, w0.hi, rp[at60], w1.lo, w1.hi);
   return 0;
 }
 

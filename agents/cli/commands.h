@@ -18,6 +18,7 @@ int cmd_iterate(int argc, char** argv);
 int cmd_compare(int argc, char** argv);
 int cmd_calibrate(int argc, char** argv);
 int cmd_smallgame(int argc, char** argv);
+int cmd_players(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_virtual_table(int argc, char** argv);
 int cmd_drives_emulator(int argc, char** argv);

@@ -29,6 +29,7 @@ constexpr Subcommand kCommands[] = {
     {"compare", kicker::cli::cmd_compare, "eval results side by side: a table and a bar chart of goals per hour"},
     {"calibrate", kicker::cli::cmd_calibrate, "camera-to-table homography from frames of the ball on known marks"},
     {"smallgame", kicker::cli::cmd_smallgame, "the thesis's small game (attacker only): success over episodes, Fig. 7.8"},
+    {"players", kicker::cli::cmd_players, "Dynamic vs Blocked weighting after a change of player: goal share per game after it"},
     {"run", kicker::cli::cmd_run, "play on the real table: camera in, CAN out, a pretrained table or a baseline"},
     {"virtual-table", kicker::cli::cmd_virtual_table, "the hardware runner through the simulated table (rendered camera, emulated drives)"},
     {"drives-emulator", kicker::cli::cmd_drives_emulator, "the eight CiA 402 drives emulated over UDP, for kicker run --can udp"},

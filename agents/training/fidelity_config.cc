@@ -87,7 +87,7 @@ FidelityConfig FidelityConfig::load(const std::filesystem::path& file) {
   c.table73_opponent = opponent(t);
   std::string serve = t.string("serve");
   std::optional<ServeMode> mode = serve_mode_from_name(serve);
-  if (!mode) t.fail("serve", "'" + serve + "' is not throw_in or pass_to_attacker");
+  if (!mode) t.fail("serve", "'" + serve + "' is not throw_in, pass_to_attacker or pass_from_defender");
   c.table73_serve = *mode;
   c.table73_combined_table = t.string("combined_table");
   c.table73_single_table = t.string("single_table");

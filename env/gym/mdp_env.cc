@@ -37,7 +37,7 @@ MdpEnvConfig MdpEnvConfig::load(const std::filesystem::path& file) {
   JsonConfig::Node s = n.at("serve");
   std::string mode = s.string("mode");
   std::optional<ServeMode> m = serve_mode_from_name(mode);
-  if (!m) s.fail("mode", "'" + mode + "' is not throw_in or pass_to_attacker");
+  if (!m) s.fail("mode", "'" + mode + "' is not throw_in, pass_to_attacker or pass_from_defender");
   c.serve.mode = *m;
   auto x = s.numbers<2>("x_range", -0.6, 0.6);
   auto y = s.numbers<2>("y_range", -0.34, 0.34);
@@ -56,16 +56,28 @@ MdpEnvConfig MdpEnvConfig::load(const std::filesystem::path& file) {
   if (pv[0] > pv[1]) p.fail("speed_range", "needs lo <= hi");
   c.serve.pass_speed_lo = pv[0];
   c.serve.pass_speed_hi = pv[1];
+  JsonConfig::Node d = s.at("pass_from_defender");
+  c.serve.defender_release_gap = d.number("release_gap", 0.0, 0.05);
+  c.serve.defender_y_margin = d.number("y_margin", 0.0, 0.1);
+  auto dv = d.numbers<2>("speed_range", 0.01, 10.0);
+  if (dv[0] > dv[1]) d.fail("speed_range", "needs lo <= hi");
+  c.serve.defender_speed_lo = dv[0];
+  c.serve.defender_speed_hi = dv[1];
   doc.finish();
   return c;
 }
 
 const char* serve_mode_name(ServeMode m) {
-  return m == ServeMode::ThrowIn ? "throw_in" : "pass_to_attacker";
+  switch (m) {
+    case ServeMode::ThrowIn: return "throw_in";
+    case ServeMode::PassToAttacker: return "pass_to_attacker";
+    case ServeMode::PassFromDefender: return "pass_from_defender";
+  }
+  return "?";
 }
 
 std::optional<ServeMode> serve_mode_from_name(const std::string& name) {
-  for (ServeMode m : {ServeMode::ThrowIn, ServeMode::PassToAttacker})
+  for (ServeMode m : {ServeMode::ThrowIn, ServeMode::PassToAttacker, ServeMode::PassFromDefender})
     if (name == serve_mode_name(m)) return m;
   return std::nullopt;
 }
@@ -124,6 +136,17 @@ void serve_ball(const MdpEnvConfig::Serve& s, std::mt19937_64& rng, SimTable& si
     double y = reach[0] + (reach[1] - reach[0]) * u(rng);
     double v = s.pass_speed_lo + (s.pass_speed_hi - s.pass_speed_lo) * u(rng);
     sim.place_ball({x, y, r}, {v, 0, 0}, {0, v / r, 0});
+    return;
+  }
+  if (s.mode == ServeMode::PassFromDefender) {
+    // from just in front of the opponent defender (its forward is -x), out
+    // of its figures' reach, rolling along -x to the robot's attacker,
+    // inside the reach of its figures
+    std::array<double, 2> reach = figures_y_reach(t, RodRole::Attacker, s.defender_y_margin);
+    double x = rod_x(t, Team::Opponent, RodRole::Defender) - rod_reach(t) - s.defender_release_gap;
+    double y = reach[0] + (reach[1] - reach[0]) * u(rng);
+    double v = s.defender_speed_lo + (s.defender_speed_hi - s.defender_speed_lo) * u(rng);
+    sim.place_ball({x, y, r}, {-v, 0, 0}, {0, -v / r, 0});
     return;
   }
   double x = s.x_lo + (s.x_hi - s.x_lo) * u(rng);

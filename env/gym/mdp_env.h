@@ -46,8 +46,8 @@
 namespace kicker {
 
 // how MdpEnv puts the ball into play (configs/mdp_env.json "serve.mode")
-enum class ServeMode { ThrowIn, PassToAttacker };
-const char* serve_mode_name(ServeMode m);  // "throw_in", "pass_to_attacker"
+enum class ServeMode { ThrowIn, PassToAttacker, PassFromDefender };
+const char* serve_mode_name(ServeMode m);  // "throw_in", "pass_to_attacker", "pass_from_defender"
 std::optional<ServeMode> serve_mode_from_name(const std::string& name);
 
 struct MdpEnvConfig {
@@ -67,7 +67,8 @@ struct MdpEnvConfig {
   struct Serve {
     // throw_in: the ball thrown in near the centre line, direction uniform;
     // pass_to_attacker (thesis Table 7.3's setting): the ball passed from
-    // the opponent attacker to the robot's attacker
+    // the opponent attacker to the robot's attacker; pass_from_defender
+    // (Fig. 7.8's setting): passed from the opponent defender to it
     ServeMode mode = ServeMode::ThrowIn;
     double x_lo = -0.02, x_hi = 0.02, y_lo = -0.25, y_hi = 0.25;  // throw-in: where (m)
     double speed_lo = 0.2, speed_hi = 1.0;                        // throw-in: how fast (m/s)
@@ -83,6 +84,14 @@ struct MdpEnvConfig {
     // speed uniform in [pass_speed_lo, pass_speed_hi]
     double pass_release_gap = 0.005, pass_y_margin = 0.03;  // m
     double pass_speed_lo = 0.5, pass_speed_hi = 1.0;          // m/s
+    // pass_from_defender (thesis Fig. 7.8's small game): the same pass from
+    // the opponent defender, the rod just beyond the robot's attacker:
+    // released rolling (no slip) defender_release_gap beyond the reach of
+    // its figures, straight along -x towards the robot's attacker, at a y
+    // uniform in the attacker's reach narrowed by defender_y_margin, at a
+    // speed uniform in [defender_speed_lo, defender_speed_hi]
+    double defender_release_gap = 0.005, defender_y_margin = 0.03;  // m
+    double defender_speed_lo = 0.1, defender_speed_hi = 0.3;        // m/s
   } serve;
 
   static MdpEnvConfig load(const std::filesystem::path& file);
@@ -115,7 +124,8 @@ using OpponentFactory =
 OpponentFactory default_opponent_factory();
 
 // the serve of `s` on `sim`: the ball thrown in near the centre line or
-// passed from the opponent attacker to the robot's attacker (s.mode), or
+// passed to the robot's attacker from the opponent attacker or the opponent
+// defender (s.mode), or
 // (at_rod_fraction of the serves) laid at rest in a robot rod's control
 // range; every random number is drawn from `rng`. MdpEnv serves with it, and
 // so does the virtual table's referee.

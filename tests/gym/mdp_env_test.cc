@@ -346,6 +346,8 @@ TEST(MdpEnv, TheCycleObserverSeesEveryCycleAndDoesNotChangeTheEpisode) {
 TEST(MdpEnv, TheDefaultServeIsTheThrowIn) {
   EXPECT_EQ(config().serve.mode, ServeMode::ThrowIn);
   EXPECT_EQ(serve_mode_from_name("pass_to_attacker"), ServeMode::PassToAttacker);
+  EXPECT_EQ(serve_mode_from_name("pass_from_defender"), ServeMode::PassFromDefender);
+  EXPECT_STREQ(serve_mode_name(ServeMode::PassFromDefender), "pass_from_defender");
   EXPECT_FALSE(serve_mode_from_name("penalty").has_value());
 }
 
@@ -394,6 +396,63 @@ TEST(MdpEnv, PassToAttackerServeRollsTheBallFromTheOpponentAttackerToTheRobotsAt
     EXPECT_GT(sim.ball().position.y, reach[0]);
     EXPECT_LT(sim.ball().position.y, reach[1]);
   }
+}
+
+// Fig. 7.8's setting: the ball leaves just in front of the opponent
+// defender (out of its figures' reach), rolling without slip straight
+// along -x at a configured speed, at a y inside the reach of the robot
+// attacker's figures, and rolls on to the attacker's axis
+TEST(MdpEnv, PassFromDefenderServeRollsTheBallFromTheOpponentDefenderToTheRobotsAttacker) {
+  MdpEnvConfig c = config("clear");
+  c.serve.mode = ServeMode::PassFromDefender;
+  const MdpEnvConfig::Serve& s = c.serve;
+  const TableConfig& t = c.sim.table;
+  const double x_from = rod_x(t, Team::Opponent, RodRole::Defender);
+  const double x_to = rod_x(t, Team::Robot, RodRole::Attacker);
+  const std::array<double, 2> reach = figures_y_reach(t, RodRole::Attacker);
+  SimTable sim(c.sim);
+  sim.set_opponent(default_opponent_factory()(c));
+  std::mt19937_64 rng(3);
+  for (std::uint64_t k = 0; k < 8; ++k) {
+    sim.reset(k);
+    RodCommands up{};
+    for (int r = 0; r < kRodsPerTeam; ++r) {
+      sim.place_rod(Team::Robot, static_cast<RodRole>(r), 0.0, c.actions.angles.up);
+      up[r].angle = c.actions.angles.up;
+    }
+    serve_ball(s, rng, sim);
+    const BallState b = sim.ball();
+    EXPECT_NEAR(b.position.x, x_from - rod_reach(t) - s.defender_release_gap, 1e-9);
+    EXPECT_GT(x_from - b.position.x, rod_reach(t));
+    EXPECT_GT(b.position.x, x_to);  // between the two rods
+    EXPECT_NEAR(b.position.z, t.ball.radius, 1e-9);
+    EXPECT_GE(b.position.y, reach[0] + s.defender_y_margin - 1e-9);
+    EXPECT_LE(b.position.y, reach[1] - s.defender_y_margin + 1e-9);
+    EXPECT_GE(-b.velocity.x, s.defender_speed_lo - 1e-9);
+    EXPECT_LE(-b.velocity.x, s.defender_speed_hi + 1e-9);
+    EXPECT_EQ(b.velocity.y, 0.0);
+    EXPECT_NEAR(b.angular_velocity.y * t.ball.radius, b.velocity.x, 1e-9);  // no slip
+    bool arrived = false;
+    for (int i = 0; i < 100 && !arrived; ++i) {
+      sim.write(up);
+      arrived = sim.ball().position.x <= x_to;
+    }
+    EXPECT_TRUE(arrived) << "serve " << k << " stopped at x = " << sim.ball().position.x;
+    EXPECT_GT(sim.ball().position.y, reach[0]);
+    EXPECT_LT(sim.ball().position.y, reach[1]);
+  }
+}
+
+TEST(MdpEnv, AnInvertedPassFromDefenderSpeedRangeIsAConfigErrorNamingFileAndKey) {
+  test::ScratchDir dir;
+  for (const auto& f : std::filesystem::directory_iterator(test::source_dir() / "configs"))
+    std::filesystem::copy(f.path(), dir / f.path().filename(), std::filesystem::copy_options::recursive);
+  nlohmann::json j = test::read_json(dir / "mdp_env.json");
+  j["serve"]["pass_from_defender"]["speed_range"] = {0.8, 0.4};
+  test::write_json(dir / "mdp_env.json", j);
+  const std::string msg = test::config_error_of([&] { MdpEnvConfig::load(dir / "mdp_env.json"); });
+  EXPECT_CONTAINS(msg, "mdp_env.json");
+  EXPECT_CONTAINS(msg, test::key_of("serve.pass_from_defender.speed_range"));
 }
 
 TEST(MdpEnv, AnUnknownServeModeIsAConfigErrorNamingFileAndKey) {
