@@ -136,6 +136,17 @@ int cmd_smallgame(int argc, char** argv) {
     return nlohmann::json{{"rate", static_cast<double>(goals) / per_stage}, {"lo", w.lo}, {"hi", w.hi}};
   };
 
+  // where the evaluation passes ended, over every stage and repeat
+  auto ends_json = [&](const std::vector<Fig78Run>& runs) {
+    nlohmann::json j = nlohmann::json::object();
+    for (int e = 0; e < kNumSmallGameEnds; ++e) {
+      int n_end = 0, goals = 0;
+      for (const Fig78Run& r : runs) n_end += r.ends[static_cast<std::size_t>(e)], goals += r.end_goals[static_cast<std::size_t>(e)];
+      j[small_game_end_name(static_cast<SmallGameEnd>(e))] = {{"passes", n_end}, {"goals", goals}};
+    }
+    return j;
+  };
+
   if (!args.optional_str("plot").empty()) {
     LineChart chart{"Fig. 7.8: learning the Single-Dribble module in the small game (vs " + env.opponent + ")",
                     "episodes learned", "success rate (" + std::to_string(per_stage) + " passes per point)", {},
@@ -162,8 +173,8 @@ int cmd_smallgame(int argc, char** argv) {
                                 {"seed", seed},
                                 {"learned_before", {{"dribble_kicks", learned_before.size()}, {"goals", prelim_goals}, {"episodes", prelim_episodes}}},
                                 {"stages", stages},
-                                {"scratch", {{"goals", gs}, {"caught", cs}, {"rate", rs}, {"smoothed", smooth(rs)}}},
-                                {"pretrained", {{"goals", gp}, {"caught", cp}, {"rate", rp}, {"smoothed", smooth(rp)}}},
+                                {"scratch", {{"goals", gs}, {"caught", cs}, {"rate", rs}, {"smoothed", smooth(rs)}, {"ended_in", ends_json(scratch)}}},
+                                {"pretrained", {{"goals", gp}, {"caught", cp}, {"rate", rp}, {"smoothed", smooth(rp)}, {"ended_in", ends_json(pretrained)}}},
                                 {"at", {{"episodes", stages[at60]}, {"scratch", wilson_json(gs[at60])}, {"pretrained", wilson_json(gp[at60])}}},
                                 {"start", {{"scratch", wilson_json(gs[0])}, {"pretrained", wilson_json(gp[0])}}}}
                      .dump(2)
@@ -178,6 +189,12 @@ int cmd_smallgame(int argc, char** argv) {
   for (std::size_t i = 0; i < n; ++i)
     std::printf("%9d  %5.3f (%3d/%d, %3d caught)  %5.3f (%3d/%d, %3d caught)\n", stages[i], rs[i], gs[i], per_stage, cs[i],
                 rp[i], gp[i], per_stage, cp[i]);
+  for (const auto& [name, runs] : {std::pair<const char*, const std::vector<Fig78Run>*>{"from scratch", &scratch}, {"after pretraining", &pretrained}}) {
+    std::printf("%s, where the %d evaluation passes ended:", name, static_cast<int>(n) * per_stage);
+    const nlohmann::json j = ends_json(*runs);
+    for (const auto& [end, v] : j.items()) std::printf(" %s %d (%d goals);", end.c_str(), v["passes"].get<int>(), v["goals"].get<int>());
+    std::printf("\n");
+  }
   const Interval w0 = wilson_interval(gs[at60], per_stage), w1 = wilson_interval(gp[at60], per_stage);
   std::printf("after %d episodes: from scratch %.3f [%.3f, %.3f], after pretraining %.3f [%.3f, %.3f] (95 %% Wilson); thesis: about 0.3\n",
               stages[at60], rs[at60], w0.lo, w0.hi, rp[at60], w1.lo, w1.hi);

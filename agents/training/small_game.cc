@@ -35,6 +35,17 @@ MdpEnvConfig small_game_at_rest_env(MdpEnvConfig env, double episode_seconds) {
   return env;
 }
 
+const char* small_game_end_name(SmallGameEnd e) {
+  switch (e) {
+    case SmallGameEnd::None: return "not caught or time limit";
+    case SmallGameEnd::KickImmediately: return "KickImmediately";
+    case SmallGameEnd::Dribble: return "Dribble";
+    case SmallGameEnd::DribbleKick: return "DribbleKick";
+    case SmallGameEnd::Between: return "between modules";
+  }
+  return "?";
+}
+
 SmallGameEpisode play_small_game_episode(MdpEnv& env, AdpAgent& agent, std::uint64_t seed, bool until_attacker,
                                          const std::function<void(const Transition&)>& on_transition) {
   constexpr int kMaxServes = 200;  // at rest: a quarter of the serves land at the attacker
@@ -56,10 +67,17 @@ SmallGameEpisode play_small_game_episode(MdpEnv& env, AdpAgent& agent, std::uint
       } else if (!is_attacker_state(t.next)) {
         over = true;  // lost: the small game's one opponent state ends it too
       }
+      if (over) episode.end = t.module == Module::KickImmediately ? SmallGameEnd::KickImmediately
+                              : t.module == Module::Dribble       ? SmallGameEnd::Dribble
+                              : t.module == Module::DribbleKick   ? SmallGameEnd::DribbleKick
+                                                                  : SmallGameEnd::Between;
     }
     // a goal no module's transition entered (the ball went in between
     // modules) counts if the ball was not lost before it
-    if (!over && r.terminated && r.observation == kOpponentGoal.id) episode.success = true;
+    if (!over && r.terminated && r.observation == kOpponentGoal.id) {
+      episode.success = true;
+      episode.end = SmallGameEnd::Between;
+    }
     if (r.terminated || r.truncated) over = true;
     state = r.observation;
     info = std::move(r.info);
@@ -103,6 +121,8 @@ Fig78Run run_fig78(const MdpEnvConfig& env, AdpAgent& agent, const Fig78Options&
       SmallGameEpisode ep = play_small_game_episode(evaluation, frozen, derive_seed(o.seed, 2, static_cast<std::uint64_t>(i)), false);
       goals += ep.success;
       caught += ep.caught;
+      ++run.ends[static_cast<std::size_t>(ep.end)];
+      run.end_goals[static_cast<std::size_t>(ep.end)] += ep.success;
     }
     run.stages.push_back(stage);
     run.goals.push_back(goals);

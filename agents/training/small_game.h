@@ -19,6 +19,7 @@
 // with learning off.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -40,9 +41,17 @@ MdpEnvConfig small_game_env(MdpEnvConfig env, double episode_seconds);
 // rod's control range (episodes start once one lies at the attacker)
 MdpEnvConfig small_game_at_rest_env(MdpEnvConfig env, double episode_seconds);
 
+// how an episode ended: in which module the ball left the attacker (or
+// was scored); None: the pass never reached an attacker decision, or the
+// time limit
+enum class SmallGameEnd { None, KickImmediately, Dribble, DribbleKick, Between };
+inline constexpr int kNumSmallGameEnds = 5;
+const char* small_game_end_name(SmallGameEnd e);  // "not caught or time limit", "KickImmediately", ...
+
 struct SmallGameEpisode {
   bool success = false;  // scored
   bool caught = false;   // the first decision was the attacker's (the pass reached it)
+  SmallGameEnd end = SmallGameEnd::None;  // Between: a goal no module's transition entered
 };
 
 // one episode of the small game from the serve seeded by `seed`, `agent`
@@ -73,6 +82,8 @@ struct Fig78Run {
   std::vector<int> stages;  // episodes learned before each evaluation: 0, every, 2 every, ...
   std::vector<int> goals;   // per stage: goals in the evaluation's passes
   std::vector<int> caught;  // per stage: passes the attacker caught
+  // over all evaluations: passes ended by each SmallGameEnd, and goals among them
+  std::array<int, kNumSmallGameEnds> ends{}, end_goals{};
   int learning_goals = 0;   // goals in the learning episodes
   std::int64_t dribbles = 0;  // Dribble transitions recorded while learning
 };

@@ -68,6 +68,17 @@ TEST(SmallGame, EveryEpisodeIsAPassFromTheOpponentDefenderAndEndsInSuccessOrFail
     EXPECT_EQ(agent.table().count(s, to_action(BasicAction::KickFastForward), kOpponentGoal), 0);
 }
 
+// the pass is slow (the speed class slow): nearly every one reaches a
+// decision of the attacker (seed 1: 36 of 40), whose figures then have to
+// catch it
+TEST(SmallGame, NearlyEveryPassFromTheDefenderReachesAnAttackerDecision) {
+  const MdpEnvConfig env = small_game_config(10);
+  MdpEnv e(env);
+  int caught = 0;
+  for (std::uint64_t k = 0; k < 40; ++k) caught += is_attacker_state(MdpState{e.reset(derive_seed(1, k)).first});
+  EXPECT_GE(caught, 32);
+}
+
 // "the 139 DribbleKick transitions learned before": KickFastForward from
 // the attacker's KickStartStates, recorded in an earlier session of the
 // small game with the ball at rest at the attacker, the same for a seed
@@ -113,6 +124,9 @@ TEST(SmallGame, Fig78EvaluatesAtEveryStageWithoutChangingTheLearningRun) {
     EXPECT_LE(one.caught[i], 1);
     EXPECT_LE(two.caught[i], 2);
   }
+  int ended = 0;
+  for (int n : two.ends) ended += n;
+  EXPECT_EQ(ended, 3 * 2);  // every evaluation pass ended somewhere
   EXPECT_EQ(one.learning_goals, two.learning_goals);
   EXPECT_EQ(one.dribbles, two.dribbles);
   for (Module m : {Module::KickImmediately, Module::DribbleKick, Module::Dribble, Module::Opponent})
