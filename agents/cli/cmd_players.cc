@@ -110,7 +110,7 @@ int cmd_players(int argc, char** argv) {
                     static_cast<double>(o.games_per_player), 1.0};
     for (int i = 0; i < nw; ++i) {
       const char* name = weighting_name(weightings[static_cast<std::size_t>(i)]);
-      LineChart::Series after{std::string(name) + " weighting", {}, {}}, pre{std::string(name) + ": before the change", {}, {}};
+      LineChart::Series after{name, {}, {}}, pre{std::string(name) + ", before", {}, {}};
       for (int j = 0; j < o.games_per_player; ++j) {
         after.x.push_back(j + 1);
         after.y.push_back(sums[static_cast<std::size_t>(i)].after[static_cast<std::size_t>(j)].share());

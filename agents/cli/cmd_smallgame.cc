@@ -8,6 +8,7 @@
 // stages of learning a copy with learning off plays ten evaluation passes;
 // the curve is the success rate of those evaluations, averaged over
 // repeats (repeat r: the same seeds in both runs; repeats run in parallel).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <mutex>
@@ -148,19 +149,22 @@ int cmd_smallgame(int argc, char** argv) {
   };
 
   if (!args.optional_str("plot").empty()) {
-    LineChart chart{"Fig. 7.8: learning the Single-Dribble module in the small game (vs " + env.opponent + ")",
+    LineChart chart{"Fig. 7.8: the small game, Single-Dribble, vs " + env.opponent,
                     "episodes learned", "success rate (" + std::to_string(per_stage) + " passes per point)", {},
                     static_cast<double>(stages.back()), 0.0};
-    LineChart::Series a{"from scratch", {}, rs}, b{"after pretraining (" + std::filesystem::path(table_file).filename().string() + ")", {}, rp};
+    LineChart::Series a{"from scratch", {}, rs}, b{"after pretraining", {}, rp};
+    // the thesis's (real table): "around 0.3 after 60 episodes"
+    LineChart::Series thesis{"thesis, after 60 episodes", {60.0, static_cast<double>(std::max(stages.back(), 60))}, {0.3, 0.3}};
     for (int s : stages) {
       a.x.push_back(s);
       b.x.push_back(s);
     }
-    double top = 0.05;
+    double top = 0.3;
     for (double v : rs) top = std::max(top, v);
     for (double v : rp) top = std::max(top, v);
     chart.y_max = std::min(1.0, 1.2 * top);
-    chart.series = {a, b};
+    chart.x_max = std::max(chart.x_max, 60.0);
+    chart.series = {a, b, thesis};
     draw_line_chart(chart, args.optional_str("plot"));
   }
   if (args.flag("json")) {
