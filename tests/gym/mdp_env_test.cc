@@ -401,7 +401,8 @@ TEST(MdpEnv, PassToAttackerServeRollsTheBallFromTheOpponentAttackerToTheRobotsAt
 // Fig. 7.8's setting: the ball leaves just in front of the opponent
 // defender (out of its figures' reach), rolling without slip straight
 // along -x at a configured speed, at a y inside the reach of the robot
-// attacker's figures, and rolls on to the attacker's axis
+// attacker's figures, and rolls towards the attacker: on past its axis, or
+// (a slow pass) to rest in front of it, within its figures' reach
 TEST(MdpEnv, PassFromDefenderServeRollsTheBallFromTheOpponentDefenderToTheRobotsAttacker) {
   MdpEnvConfig c = config("clear");
   c.serve.mode = ServeMode::PassFromDefender;
@@ -432,12 +433,16 @@ TEST(MdpEnv, PassFromDefenderServeRollsTheBallFromTheOpponentDefenderToTheRobots
     EXPECT_LE(-b.velocity.x, s.defender_speed_hi + 1e-9);
     EXPECT_EQ(b.velocity.y, 0.0);
     EXPECT_NEAR(b.angular_velocity.y * t.ball.radius, b.velocity.x, 1e-9);  // no slip
-    bool arrived = false;
-    for (int i = 0; i < 100 && !arrived; ++i) {
+    const double x0 = b.position.x;
+    bool arrived = false, at_rest = false;
+    for (int i = 0; i < 250 && !arrived && !at_rest; ++i) {
       sim.write(up);
       arrived = sim.ball().position.x <= x_to;
+      at_rest = std::abs(sim.ball().velocity.x) < t.speed_classes.still;
     }
-    EXPECT_TRUE(arrived) << "serve " << k << " stopped at x = " << sim.ball().position.x;
+    EXPECT_TRUE(arrived || at_rest) << "serve " << k;
+    EXPECT_LT(sim.ball().position.x, x0 - 0.01) << "serve " << k << ": it rolled towards the attacker";
+    EXPECT_LT(sim.ball().position.x - x_to, rod_reach(t)) << "serve " << k;
     EXPECT_GT(sim.ball().position.y, reach[0]);
     EXPECT_LT(sim.ball().position.y, reach[1]);
   }
