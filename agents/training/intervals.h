@@ -3,7 +3,7 @@
 // interval) and a rate (goals per simulated hour: a Poisson count over an
 // exposure, Byar's approximation). Both are closed forms accurate at the
 // few dozen goals of an evaluation, where the normal approximation is
-// not; written here because no Debian-packaged statistics library the
+// not (kicker curve, kicker smallgame, kicker players); written here because no Debian-packaged statistics library the
 // project already uses provides them (Eigen, OpenCV and Ceres do not).
 #pragma once
 
@@ -13,6 +13,8 @@ namespace kicker {
 
 struct Interval {
   double lo = 0, hi = 0;
+  bool contains(double x) const { return lo <= x && x <= hi; }
+  bool overlaps(const Interval& o) const { return lo <= o.hi && o.lo <= hi; }
 };
 
 inline constexpr double kZ95 = 1.959963984540054;  // the normal quantile of a two-sided 95 % interval
