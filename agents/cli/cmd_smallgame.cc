@@ -151,7 +151,7 @@ int cmd_smallgame(int argc, char** argv) {
   if (!args.optional_str("plot").empty()) {
     LineChart chart{"Fig. 7.8: the small game, Single-Dribble, vs " + env.opponent,
                     "episodes learned", "success rate (" + std::to_string(per_stage) + " passes per point)", {},
-                    static_cast<double>(stages.back()), 0.0};
+                    static_cast<double>(stages.back()), 0.0, {}};
     LineChart::Series a{"from scratch", {}, rs, {}, {}}, b{"after pretraining", {}, rp, {}, {}};
     // the thesis's (real table): "around 0.3 after 60 episodes"
     LineChart::Series thesis{"thesis, after 60 episodes", {60.0, static_cast<double>(std::max(stages.back(), 60))}, {0.3, 0.3}, {}, {}};
