@@ -2,6 +2,11 @@
 // scripted opponent (agents/training/trainer.h), with a progress bar,
 // atomic checkpoints after every round, and --resume that continues a
 // checkpoint bit for bit. Ctrl-C stops after the current round and saves.
+// --sweep first places the ball in every start state until each reachable
+// state-action pair is well learned (agents/training/sweep.h), saves the
+// table, and then the Trainer goes on from its counts. The sweep is not
+// checkpointed within: --resume of a table whose sweep finished skips the
+// sweep and continues its Trainer rounds bit for bit.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -11,6 +16,7 @@
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
+#include "kicker/agents/training/sweep.h"
 #include "kicker/agents/training/trainer.h"
 #include "kicker/env/world/paths.h"
 
@@ -19,6 +25,72 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
+
+// the sweep (agents/training/sweep.h) with its progress bar: pairs well
+// learned of those reachable; its table saved to `out` (what the Trainer
+// then resumes)
+SweepReport run_sweep(const CliArgs& args, const MdpEnvConfig& env, const TrainOptions& o, const std::string& out) {
+  SweepOptions so;
+  so.envs = o.envs;
+  so.threads = o.threads;
+  so.seed = o.seed;
+  Sweep sweep(env, AdpConfig::load(data_path(args.str("adp"))),
+              SweepConfig::load(data_path(args.str("sweep-config")), env.sim.table), so);
+  Progress bar("sweep vs " + env.opponent, sweep.reachable_rows(), "pairs");
+  auto report = [&](const Sweep& s) {
+    const PlayStats& st = s.stats();
+    char note[160];
+    std::snprintf(note, sizeof note, "%.2f sim h, %lld transitions", st.hours(),
+                  static_cast<long long>(st.total_transitions()));
+    bar.set_note(note);
+    bar.set_total(s.reachable_rows());
+    bar.update(s.well_learned_rows());
+  };
+  report(sweep);
+  sweep.run([&](const Sweep& s) {
+    report(s);
+    return !g_stop.load();
+  });
+  report(sweep);
+  bar.finish();
+  save_table(out, sweep.table(o));
+  return sweep.report();
+}
+
+nlohmann::json sweep_json(const SweepReport& r, const MdpModel& model) {
+  nlohmann::json j;
+  j["placements"] = r.placements;
+  j["decisions"] = r.decisions;
+  j["sim_hours"] = r.stats.hours();
+  j["transitions"] = r.stats.to_json()["transitions"];
+  for (int m = 0; m < kNumModules; ++m) {
+    const SweepReport::ModuleRows& rows = r.modules[static_cast<std::size_t>(m)];
+    j["modules"][module_name(static_cast<Module>(m))] = {{"pairs", rows.rows},
+                                                          {"reachable", rows.rows - rows.unreachable},
+                                                          {"well_learned", rows.well_learned},
+                                                          {"unreachable", rows.unreachable}};
+  }
+  j["unreachable"] = nlohmann::json::array();
+  for (const UnreachablePair& u : r.unreachable)
+    j["unreachable"].push_back(
+        {{"state", state_name(u.state)}, {"action", model.action_name(u.action)}, {"reason", u.reason}});
+  return j;
+}
+
+void print_sweep(const SweepReport& r, const MdpModel& model) {
+  std::printf("sweep: %lld placements, %lld decisions, %.2f simulated hours, %lld transitions\n",
+              static_cast<long long>(r.placements), static_cast<long long>(r.decisions), r.stats.hours(),
+              static_cast<long long>(r.stats.total_transitions()));
+  for (int m = 0; m < kNumModules; ++m) {
+    const SweepReport::ModuleRows& rows = r.modules[static_cast<std::size_t>(m)];
+    std::printf("  %-15s %5d pairs: %5d reachable (%d well learned), %d unreachable; %lld transitions\n",
+                module_name(static_cast<Module>(m)), rows.rows, rows.rows - rows.unreachable, rows.well_learned,
+                rows.unreachable, static_cast<long long>(r.stats.transitions[static_cast<std::size_t>(m)]));
+  }
+  for (const UnreachablePair& u : r.unreachable)
+    std::printf("  unreachable: %s %s: %s\n", std::string(state_name(u.state)).c_str(),
+                std::string(model.action_name(u.action)).c_str(), u.reason.c_str());
+}
 
 }  // namespace
 
@@ -39,6 +111,8 @@ int cmd_train(int argc, char** argv) {
                 {"resume", "FILE", "continue this checkpoint (same options)", ""},
                 {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"},
                 {"adp", "FILE", "ADP agent config (not with --resume: the checkpoint's own)", "configs/adp.json"},
+                {"sweep", "", "first place the ball in every start state until every reachable pair is well learned", ""},
+                {"sweep-config", "FILE", "the sweep's config", "configs/sweep.json"},
                 {"json", "", "print the final totals as JSON", ""}});
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
@@ -49,7 +123,9 @@ int cmd_train(int argc, char** argv) {
   TrainOptions o;
   if (args.has("transitions") && !args.str("transitions").empty()) o.transitions = args.integer("transitions");
   if (args.has("sim-hours") && !args.str("sim-hours").empty()) o.sim_hours = args.number("sim-hours");
-  if (o.transitions <= 0 && o.sim_hours <= 0) throw UsageError("kicker train: give --transitions N or --sim-hours H");
+  const bool sweep = args.flag("sweep");
+  if (o.transitions <= 0 && o.sim_hours <= 0 && !sweep)
+    throw UsageError("kicker train: give --transitions N or --sim-hours H (or --sweep)");
   o.threads = static_cast<int>(args.integer("threads"));
   o.envs = static_cast<int>(args.integer("envs"));
   o.round_seconds = args.number("round-seconds");
@@ -60,35 +136,52 @@ int cmd_train(int argc, char** argv) {
   if (out.empty()) out = resume;
   if (out.empty()) throw UsageError("kicker train: --out FILE is required");
 
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   Trainer trainer(env, AdpConfig::load(data_path(args.str("adp"))), o);
+  std::optional<SweepReport> swept;
   if (!resume.empty()) {
-    trainer.resume(load_table(resume, env.dribble));
+    TableData checkpoint = load_table(resume, env.dribble);
+    const bool has_sweep = checkpoint.info.count("sweep.complete") != 0;
+    if (has_sweep != sweep)
+      throw UsageError("kicker train: " + resume + (has_sweep ? " was pretrained with --sweep: add --sweep"
+                                                              : " was not pretrained with --sweep: drop --sweep"));
+    trainer.resume(checkpoint);
     std::fprintf(stderr, "resuming %s: %d rounds, %lld transitions, %.2f sim hours\n", resume.c_str(),
                  trainer.rounds(), static_cast<long long>(trainer.stats().total_transitions()),
                  trainer.stats().hours());
+  } else if (sweep) {
+    swept = run_sweep(args, env, o, out);
+    if (g_stop) {
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+      std::fprintf(stderr, "sweep stopped: %s holds its counts so far (not resumable)\n", out.c_str());
+      return 1;
+    }
+    trainer.resume(load_table(out, env.dribble));
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  const bool by_transitions = o.transitions > 0;
-  Progress bar("train vs " + env.opponent, by_transitions ? static_cast<double>(o.transitions) : o.sim_hours,
-               by_transitions ? "transitions" : "sim h");
-  auto report = [&](const Trainer& t) {
-    const PlayStats& s = t.stats();
-    char note[160];
-    std::snprintf(note, sizeof note, "%.2f sim h, %lld transitions, goals %lld:%lld", s.hours(),
-                  static_cast<long long>(s.total_transitions()), static_cast<long long>(s.goals_for),
-                  static_cast<long long>(s.goals_against));
-    bar.set_note(note);
-    bar.update(by_transitions ? static_cast<double>(s.total_transitions()) : s.hours());
-  };
-  report(trainer);
-  trainer.run([&](const Trainer& t) {
-    save_table(out, t.table());  // the checkpoint
-    report(t);
-    return !g_stop.load();
-  });
-  bar.finish();
+  if (!trainer.done()) {
+    const bool by_transitions = o.transitions > 0;
+    Progress bar("train vs " + env.opponent, by_transitions ? static_cast<double>(o.transitions) : o.sim_hours,
+                 by_transitions ? "transitions" : "sim h");
+    auto report = [&](const Trainer& t) {
+      const PlayStats& s = t.stats();
+      char note[160];
+      std::snprintf(note, sizeof note, "%.2f sim h, %lld transitions, goals %lld:%lld", s.hours(),
+                    static_cast<long long>(s.total_transitions()), static_cast<long long>(s.goals_for),
+                    static_cast<long long>(s.goals_against));
+      bar.set_note(note);
+      bar.update(by_transitions ? static_cast<double>(s.total_transitions()) : s.hours());
+    };
+    report(trainer);
+    trainer.run([&](const Trainer& t) {
+      save_table(out, t.table());  // the checkpoint
+      report(t);
+      return !g_stop.load();
+    });
+    bar.finish();
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
@@ -105,8 +198,10 @@ int cmd_train(int argc, char** argv) {
     j["rounds"] = trainer.rounds();
     j["table"] = out;
     j["stopped"] = g_stop.load();
+    if (swept) j["sweep"] = sweep_json(*swept, trainer.model());
     std::cout << j.dump(2) << "\n";
   } else {
+    if (swept) print_sweep(*swept, trainer.model());
     std::printf("%s: %d rounds, %.2f simulated hours vs %s (%s dribble)%s\n", out.c_str(), trainer.rounds(),
                 s.hours(), env.opponent.c_str(), dribble_form_name(env.dribble), g_stop ? " (stopped)" : "");
     std::printf("  transitions: %lld (Dribble %lld, KickImmediately %lld, DribbleKick %lld, Opponent %lld; %lld credited)\n",

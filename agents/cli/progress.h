@@ -13,6 +13,8 @@ class Progress {
   void update(double done);
   // a short text shown after the ETA (goals, hours, ...)
   void set_note(std::string note) { note_ = std::move(note); }
+  // the total may change as the work is found (the sweep's reachable pairs)
+  void set_total(double total) { total_ = total; }
   void finish();
 
  private:

@@ -39,6 +39,9 @@ void Trainer::resume(const TableData& c) {
   rounds_ = std::stoi(c.info.at("trainer.rounds"));
   stats_ = PlayStats::from_info(c.info, "stats.");
   curve_ = parse_curve(c.info.count("curve.dribble") ? c.info.at("curve.dribble") : "[]");
+  carried_.clear();
+  for (const auto& [k, v] : c.info)
+    if (k.rfind("sweep.", 0) == 0) carried_[k] = v;
 }
 
 bool Trainer::done() const {
@@ -162,6 +165,7 @@ TableData Trainer::table() const {
   info["trainer.players"] = std::to_string(options_.players);
   info["trainer.rounds"] = std::to_string(rounds_);
   info["curve.dribble"] = format_curve(curve_);
+  for (const auto& [k, v] : carried_) info[k] = v;
   return TableData::from_agent(*agent_, env_config_.player, std::move(info));
 }
 

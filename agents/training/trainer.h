@@ -18,8 +18,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "kicker/agents/adp/adp_agent.h"
@@ -48,7 +50,9 @@ class Trainer {
   ~Trainer();
 
   // continues a checkpoint: its counts, rounds and totals; the options must
-  // match those it was trained with (std::invalid_argument naming them)
+  // match those it was trained with (std::invalid_argument naming them).
+  // Its "sweep.*" [info] (a table pretrained by the sweep, sweep.h) is
+  // carried into table().
   void resume(const TableData& checkpoint);
 
   // plays round after round until a target is reached; after each round
@@ -83,6 +87,7 @@ class Trainer {
   int rounds_ = 0;
   PlayStats stats_;
   std::vector<CurvePoint> curve_;
+  std::map<std::string, std::string> carried_;  // the checkpoint's sweep.* info
 };
 
 // the learning curve as stored in [info] "curve.dribble", and back

@@ -153,7 +153,13 @@ bool MdpEnv::goal_confirmed() {
   return sim_.goal() == want;
 }
 
-std::pair<int, MdpInfo> MdpEnv::reset(std::uint64_t seed) {
+std::pair<int, MdpInfo> MdpEnv::reset(std::uint64_t seed) { return start(seed, nullptr); }
+
+std::pair<int, MdpInfo> MdpEnv::reset(std::uint64_t seed, const BallPlacement& placement) {
+  return start(seed, &placement);
+}
+
+std::pair<int, MdpInfo> MdpEnv::start(std::uint64_t seed, const BallPlacement* placement) {
   rng_.seed(seed);
   overruled_ = 0;
   dead_seconds_ = 0;
@@ -161,17 +167,39 @@ std::pair<int, MdpInfo> MdpEnv::reset(std::uint64_t seed) {
   opponent_->reset(rng_());
   player_->reset();
   commands_ = RodCommands{};
-  serve();
+  if (placement) {
+    apply_placement(*placement, sim_);
+    // the Player watches the ball first, the robot's rods held as placed
+    RodCommands hold{};
+    const RodStates rods = sim_.rods(Team::Robot);
+    for (int i = 0; i < kRodsPerTeam; ++i) {
+      hold[i].slide = rods[i].slide;
+      hold[i].angle = rods[i].angle;
+    }
+    for (int i = 0; i < placement->watch_cycles; ++i) {
+      player_->watch(sim_.read());
+      sim_.write(hold);
+      if (on_cycle_) on_cycle_(sim_);
+    }
+    if (placement->start_in) player_->start_in(*placement->start_in);
+    last_progress_ = sim_.time();
+  } else {
+    serve();
+  }
   MdpStepResult r;
   play(r);
-  // an episode that ended before its first decision is served again
+  // an episode that ended before its first decision is served again (a
+  // placement's transitions are kept)
+  std::vector<Transition> before;
   while (r.terminated || r.truncated) {
+    if (placement) before.insert(before.end(), r.info.transitions.begin(), r.info.transitions.end());
     sim_.reset(rng_());
     player_->reset();
     serve();
     r = MdpStepResult{};
     play(r);
   }
+  if (!before.empty()) r.info.transitions.insert(r.info.transitions.begin(), before.begin(), before.end());
   return {r.observation, std::move(r.info)};
 }
 

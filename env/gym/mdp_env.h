@@ -36,6 +36,7 @@
 #include <utility>
 #include <vector>
 
+#include "kicker/env/gym/ball_placement.h"
 #include "kicker/env/gym/spaces.h"
 #include "kicker/env/gym/vector_env.h"
 #include "kicker/env/mdp/mdp_model.h"
@@ -129,6 +130,13 @@ class MdpEnv {
   MdpEnv& operator=(const MdpEnv&) = delete;
 
   std::pair<int, MdpInfo> reset(std::uint64_t seed);
+  // an episode that starts from a placement (ball_placement.h: the ball,
+  // and a robot rod, put by hand) instead of a serve; later serves are as
+  // usual. Unlike reset(seed), the transitions played before the first
+  // decision are returned in info.transitions (an Opponent placement's
+  // Opponent transition), those of an episode that ended before it too
+  // (it is served again, as reset(seed) does).
+  std::pair<int, MdpInfo> reset(std::uint64_t seed, const BallPlacement& placement);
   MdpStepResult step(int action);
 
   Discrete observation_space() const { return {kNumMdpStates}; }
@@ -149,6 +157,7 @@ class MdpEnv {
 
  private:
   void serve();
+  std::pair<int, MdpInfo> start(std::uint64_t seed, const BallPlacement* placement);
   // plays cycles until a decision point, a goal or the time limit
   void play(MdpStepResult& r);
   bool goal_confirmed();

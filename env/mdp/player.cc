@@ -61,6 +61,7 @@ void Player::reset() {
   wanted_.fill(nullptr);
   status_.fill(ActionStatus::Running);
   free_play();
+  start_in_.reset();
   terminal_.reset();
   transitions_.clear();
   kicks_total_ = 0;
@@ -243,6 +244,7 @@ void Player::end_module(MdpState next) {
 }
 
 void Player::start_from(MdpState state) {
+  start_in_.reset();
   cur_ = Running{};
   cur_.start = state;
   cur_.t0 = world_.time();
@@ -338,7 +340,10 @@ bool Player::tick(const Observation& obs, RodCommands& commands) {
     return false;
   }
 
-  std::optional<MdpState> end = settled(classify_end(s));
+  std::optional<MdpState> now = classify_end(s);
+  if (start_in_ && mode_ == Mode::Free)
+    if (std::optional<MdpState> placed = classify(s, *start_in_)) now = placed;
+  std::optional<MdpState> end = settled(now);
   switch (mode_) {
     case Mode::Free:
       transient();

@@ -54,6 +54,19 @@ class Player {
   // (naming the action and the state) if the mask does not allow it
   void decide(MdpAction action);
 
+  // the ball was placed by hand to start in a state of `set` (MdpEnv's
+  // reset from a placement, the sweep's exploring starts): while no module
+  // runs, a situation that is a state of `set` settles as that state
+  // rather than as a KickEndState; any other as usual. KickStart: a still
+  // or slow ball in the kick-able band is a DribbleKick decision, as if a
+  // dribble had brought it there. Cleared once a state starts, and by reset().
+  void start_in(StateSet set) { start_in_ = set; }
+  // one cycle in which only the world model sees the frame: no module, no
+  // transient rule, no decision (the caller holds the rods). A ball placed
+  // by hand is watched for a few cycles first, so that a ball at rest is
+  // still (still_cycles) when play starts, not a slow ball settling
+  void watch(const Observation& obs) { world_.update(obs); }
+
   // the ball was moved by hand (a new serve): whatever module runs is
   // dropped without a transition, and play starts afresh
   void abandon();
@@ -161,6 +174,7 @@ class Player {
     int retries = 0;                       // passes in a row that left it there
   } dr_;
 
+  std::optional<StateSet> start_in_;  // start_in()
   std::optional<MdpState> candidate_;
   int candidate_count_ = 0;
   std::vector<Transition> transitions_;
