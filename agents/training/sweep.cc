@@ -18,6 +18,7 @@ SweepConfig SweepConfig::load(const std::filesystem::path& file, const TableConf
   c.placements_per_reach = n.integer("placements_per_reach", 1, 1000000);
   c.choice_attempts = n.integer("choice_attempts", 1, 1000000);
   c.choices_per_count = n.integer("choices_per_count", 1, 1000000);
+  c.episode_seconds = n.positive("episode_seconds");
   c.max_sim_hours = n.positive("max_sim_hours");
   doc.finish();
   return c;
@@ -105,6 +106,8 @@ Sweep::Sweep(const MdpEnvConfig& env, const AdpConfig& adp, const SweepConfig& c
     : env_config_(env), config_(config), options_(options), model_(env.dribble) {
   if (options.envs < 1 || options.threads < 1) throw std::invalid_argument("envs and threads must be at least 1");
   agent_ = std::make_unique<AdpAgent>(model_, adp, rewards_of(env), options.seed);
+  // an episode from a placement is cut short after episode_seconds
+  env_config_.episode_seconds = std::min(env_config_.episode_seconds, config_.episode_seconds);
   envs_.resize(static_cast<std::size_t>(options.envs));
   pool_ = std::make_unique<ThreadPool>(std::min(options.threads, options.envs));
   pool_->run(options.envs, [&](int k) { envs_[static_cast<std::size_t>(k)] = std::make_unique<MdpEnv>(env_config_); });
@@ -149,9 +152,17 @@ void Sweep::give_up_state(MdpState s, const std::string& reason) {
   for (int row = t.first_row(s); row < t.first_row(s) + t.row_count(s); ++row) give_up_row(row, reason);
 }
 
+// a row given up counts as unreachable while below N_e (credited counts
+// may still bring it there)
+bool Sweep::unreachable(int row) const {
+  const TransitionTable& t = agent_->table();
+  return given_up_[static_cast<std::size_t>(row)] != 0 &&
+         t.row_total(row) < agent_->config().threshold(t.row_module(row));
+}
+
 int Sweep::reachable_rows() const {
   int n = 0;
-  for (int row = 0; row < model_.num_rows(); ++row) n += given_up_[static_cast<std::size_t>(row)] == 0;
+  for (int row = 0; row < model_.num_rows(); ++row) n += !unreachable(row);
   return n;
 }
 
@@ -212,8 +223,8 @@ void Sweep::review_row(int row) {
   const std::int64_t n = agent_->table().row_total(row);
   if (chosen < config_.choice_attempts || n * config_.choices_per_count >= chosen) return;
   give_up_row(row, n == 0 ? "chosen " + std::to_string(chosen) +
-                                " times, never ended in a transition (the action was abandoned: no pass or kick "
-                                "got the ball out, or a new serve)"
+                                " times, never ended in a transition (the Player abandoned it every time: a "
+                                "module timeout, or the ball served again)"
                           : "counted " + std::to_string(n) + " times in " + std::to_string(chosen) +
                                 " choices (below 1 in " + std::to_string(config_.choices_per_count) + ")");
 }
@@ -341,7 +352,7 @@ SweepReport Sweep::report() const {
     SweepReport::ModuleRows& m = r.modules[static_cast<int>(t.row_module(row))];
     ++m.rows;
     if (t.row_total(row) >= agent_->config().threshold(t.row_module(row))) ++m.well_learned;
-    if (given_up_[static_cast<std::size_t>(row)]) {
+    if (unreachable(row)) {
       ++m.unreachable;
       r.unreachable.push_back({t.row_state(row), t.row_action(row), reason_[static_cast<std::size_t>(row)]});
     }

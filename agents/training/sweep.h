@@ -54,6 +54,9 @@ struct SweepConfig {
   // fewer than 1 of every choices_per_count choices
   int choice_attempts = 8;
   int choices_per_count = 5;
+  // an episode from a placement is cut off (truncated) after this much
+  // simulated time (s): a ball the opponent keeps teaches little
+  double episode_seconds = 20;
   double max_sim_hours = 20;  // the sweep stops here whatever is left (h)
 
   static SweepConfig load(const std::filesystem::path& file, const TableConfig& table);
@@ -122,6 +125,7 @@ class Sweep {
  private:
   struct Slot;
   bool row_open(int row) const;       // below N_e and not given up
+  bool unreachable(int row) const;    // given up and below N_e
   bool state_open(MdpState s) const;  // has an open row
   void give_up_state(MdpState s, const std::string& reason);
   void give_up_row(int row, const std::string& reason);
