@@ -146,6 +146,9 @@ int cmd_train(int argc, char** argv) {
     if (has_sweep != sweep)
       throw UsageError("kicker train: " + resume + (has_sweep ? " was pretrained with --sweep: add --sweep"
                                                               : " was not pretrained with --sweep: drop --sweep"));
+    if (has_sweep && checkpoint.info.at("sweep.complete") != "1")
+      throw UsageError("kicker train: the sweep of " + resume +
+                       " was stopped before it finished (it is not resumable): run it again without --resume");
     trainer.resume(checkpoint);
     std::fprintf(stderr, "resuming %s: %d rounds, %lld transitions, %.2f sim hours\n", resume.c_str(),
                  trainer.rounds(), static_cast<long long>(trainer.stats().total_transitions()),

@@ -40,7 +40,7 @@ int SweepReport::well_learned() const {
 
 std::map<std::string, std::string> SweepReport::to_info(const MdpModel& model) const {
   std::map<std::string, std::string> info = stats.to_info("sweep.stats.");
-  info["sweep.complete"] = "1";
+  info["sweep.complete"] = complete ? "1" : "0";
   info["sweep.placements"] = std::to_string(placements);
   info["sweep.decisions"] = std::to_string(decisions);
   for (int m = 0; m < kNumModules; ++m) {
@@ -347,6 +347,7 @@ void Sweep::run(const std::function<bool(const Sweep&)>& on_round) {
 
 SweepReport Sweep::report() const {
   SweepReport r = report_;
+  r.complete = done();
   const TransitionTable& t = agent_->table();
   for (int row = 0; row < model_.num_rows(); ++row) {
     SweepReport::ModuleRows& m = r.modules[static_cast<int>(t.row_module(row))];

@@ -83,6 +83,7 @@ struct SweepReport {
   };
   std::array<ModuleRows, kNumModules> modules{};
   std::vector<UnreachablePair> unreachable;  // by row
+  bool complete = false;  // every pair well learned or given up (not stopped early)
   std::int64_t placements = 0, decisions = 0;
   PlayStats stats;  // the sweep's play (transitions by module, sim time, goals)
 
