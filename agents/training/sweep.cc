@@ -18,7 +18,9 @@ SweepConfig SweepConfig::load(const std::filesystem::path& file, const TableConf
   c.placements_per_reach = n.integer("placements_per_reach", 1, 1000000);
   c.choice_attempts = n.integer("choice_attempts", 1, 1000000);
   c.choices_per_count = n.integer("choices_per_count", 1, 1000000);
+  c.follow_seconds = n.positive("follow_seconds");
   c.episode_seconds = n.positive("episode_seconds");
+  if (c.follow_seconds > c.episode_seconds) n.fail("follow_seconds", "must not exceed episode_seconds");
   c.max_sim_hours = n.positive("max_sim_hours");
   doc.finish();
   return c;
@@ -115,6 +117,7 @@ Sweep::Sweep(const MdpEnvConfig& env, const AdpConfig& adp, const SweepConfig& c
   given_up_.assign(static_cast<std::size_t>(model_.num_rows()), 0);
   reason_.assign(static_cast<std::size_t>(model_.num_rows()), "");
   chosen_.assign(static_cast<std::size_t>(model_.num_rows()), 0);
+  cut_off_.assign(static_cast<std::size_t>(model_.num_rows()), 0);
   missed_into_.assign(static_cast<std::size_t>(kNumMdpStates * kNumMdpStates), 0);
   // start states no placement can start (a region outside its rod's reach)
   // are known before any play
@@ -308,6 +311,13 @@ void Sweep::play_round() {
       count(r.info.transitions);
       report_.stats.add_step(r);
       --report_.stats.decisions;  // counted in report_.decisions
+      if (r.truncated) {
+        // the sweep's own cut-off: not the action's failure, unless it keeps happening
+        --chosen_[static_cast<std::size_t>(s.row)];
+        if (++cut_off_[static_cast<std::size_t>(s.row)] >= config_.choice_attempts)
+          give_up_row(s.row, "cut off by the sweep's episode_seconds " +
+                                 std::to_string(cut_off_[static_cast<std::size_t>(s.row)]) + " times");
+      }
       review_row(s.row);
       s.state = r.observation;
       s.info = std::move(r.info);
@@ -318,8 +328,8 @@ void Sweep::play_round() {
     }
     if (!next_place) {
       ++reached_[s.state];
-      // play on while this decision still has pairs to learn
-      if (!state_open(MdpState{s.state})) {
+      // play on while this decision still has pairs to learn, and time to learn them
+      if (!state_open(MdpState{s.state}) || s.info.sim_seconds >= config_.follow_seconds) {
         report_.stats.add_episode(s.info, false);
         next_place = true;
       }

@@ -54,8 +54,12 @@ struct SweepConfig {
   // fewer than 1 of every choices_per_count choices
   int choice_attempts = 8;
   int choices_per_count = 5;
-  // an episode from a placement is cut off (truncated) after this much
-  // simulated time (s): a ball the opponent keeps teaches little
+  // an episode from a placement plays on from a decision only while it has
+  // played less than follow_seconds, and is cut off (truncated) after
+  // episode_seconds (s): a ball the opponent keeps teaches little. A choice
+  // cut off is not held against its pair, unless it is cut off
+  // choice_attempts times
+  double follow_seconds = 10;
   double episode_seconds = 20;
   double max_sim_hours = 20;  // the sweep stops here whatever is left (h)
 
@@ -147,6 +151,7 @@ class Sweep {
   std::vector<std::uint8_t> given_up_;           // by row
   std::vector<std::string> reason_;              // by row
   std::vector<std::int64_t> chosen_;             // by row
+  std::vector<std::int64_t> cut_off_;            // by row: choices truncated by episode_seconds
   std::array<std::int64_t, kNumMdpStates> placed_{}, reached_{};
   std::vector<int> missed_into_;                 // [target × kNumMdpStates + first decision]
   int cursor_ = 0;                               // round robin over the start states
