@@ -305,7 +305,6 @@ void Sweep::play_round() {
       if (!hit) ++missed_into_[static_cast<std::size_t>(target.id * kNumMdpStates + obs)];
       s.state = obs;
       s.info = std::move(info);
-      review_state(target);
     } else {
       MdpStepResult& r = s.result;
       count(r.info.transitions);
@@ -334,6 +333,8 @@ void Sweep::play_round() {
         next_place = true;
       }
     }
+    // a placement's start state, once this one is counted
+    if (s.place) review_state(*s.target);
     s.place = next_place;
   }
   if (report_.stats.hours() + 0 >= config_.max_sim_hours) {
