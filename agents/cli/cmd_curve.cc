@@ -13,6 +13,7 @@
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/agents/training/curve.h"
 #include "kicker/agents/training/intervals.h"
+#include "kicker/agents/training/sweep.h"
 #include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
@@ -55,6 +56,8 @@ int cmd_curve(int argc, char** argv) {
                 {"train-seed", "S", "the pretraining's seed", "1"},
                 {"envs", "E", "envs of the pretraining", "8"},
                 {"threads", "K", "threads", "2"},
+                {"sweep", "", "before the pretraining, the sweep (kicker train --sweep): every reachable pair well learned", ""},
+                {"sweep-config", "FILE", "the sweep's config", "configs/sweep.json"},
                 {"no-baselines", "", "leave out the untrained table and the decision tree", ""},
                 {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"},
                 {"adp", "FILE", "ADP agent config", "configs/adp.json"},
@@ -78,6 +81,25 @@ int cmd_curve(int argc, char** argv) {
   if (o.eval.games < 1) throw UsageError("kicker curve: --eval-games must be at least 1");
   if (o.train.envs < 1 || o.train.threads < 1) throw UsageError("kicker curve: --envs and --threads must be at least 1");
   const AdpConfig adp = AdpConfig::load(data_path(args.str("adp")));
+
+  std::optional<SweepReport> swept;
+  if (args.flag("sweep"))
+    o.before_training = [&](Trainer& trainer) {
+      SweepOptions so;
+      so.envs = o.train.envs;
+      so.threads = o.train.threads;
+      so.seed = o.train.seed;
+      Sweep sweep(env, adp, SweepConfig::load(data_path(args.str("sweep-config")), env.sim.table), so);
+      Progress sbar("sweep vs " + env.opponent, sweep.reachable_rows(), "pairs");
+      sweep.run([&](const Sweep& sw) {
+        sbar.set_total(sw.reachable_rows());
+        sbar.update(sw.well_learned_rows());
+        return true;
+      });
+      sbar.finish();
+      trainer.resume(sweep.table(trainer.options()));
+      swept = sweep.report();
+    };
 
   std::string current;
   std::unique_ptr<Progress> bar;
@@ -108,6 +130,13 @@ int cmd_curve(int argc, char** argv) {
     j["seed"] = o.eval.seed;
     j["train_seed"] = o.train.seed;
     j["envs"] = o.train.envs;
+    if (swept) {
+      j["sweep"] = {{"sim_hours", swept->stats.hours()},
+                    {"transitions", swept->stats.total_transitions()},
+                    {"reachable_pairs", swept->reachable()},
+                    {"well_learned_pairs", swept->well_learned()},
+                    {"complete", swept->complete}};
+    }
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -126,6 +155,10 @@ int cmd_curve(int argc, char** argv) {
                 100 * goal_share(s), 100 * sh.lo, 100 * sh.hi, s.goals_for_per_hour(), gf.lo, gf.hi,
                 s.goals_against_per_hour(), ga.lo, ga.hi, s.longest_possession, static_cast<long long>(s.possession_lost));
   };
+  if (swept)
+    std::printf("  the sweep first: %.2f simulated hours, %lld transitions, %d of %d reachable pairs well learned (hours below: full games after it)\n",
+                swept->stats.hours(), static_cast<long long>(swept->stats.total_transitions()), swept->well_learned(),
+                swept->reachable());
   for (const CurveResult::Point& p : r.points) row(p);
   if (r.untrained) row(*r.untrained);
   if (r.decision_tree) row(*r.decision_tree);

@@ -159,13 +159,13 @@ LineChart curve_chart(const CurveResult& r, const std::string& title) {
   }
   c.series.push_back(std::move(table));
   // a baseline: its share as a line across, its interval at the right end
-  auto baseline = [&](const CurveResult::Point& p) {
+  auto baseline = [&](const CurveResult::Point& p, double end) {
     const Interval ci = wilson_interval(p.stats.goals_for, p.stats.goals_for + p.stats.goals_against);
     const double y = goal_share(p.stats);
-    c.series.push_back({p.label, {0.25, n - 0.25}, {y, y}, {y, ci.lo}, {y, ci.hi}});
+    c.series.push_back({p.label, {0.25, end}, {y, y}, {y, ci.lo}, {y, ci.hi}});
   };
-  if (r.untrained) baseline(*r.untrained);
-  if (r.decision_tree) baseline(*r.decision_tree);
+  if (r.untrained) baseline(*r.untrained, n - 0.3);
+  if (r.decision_tree) baseline(*r.decision_tree, n - 0.15);
   c.series.push_back({"50%", {0.0, n}, {0.5, 0.5}, {}, {}});
   return c;
 }
