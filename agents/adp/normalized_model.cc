@@ -47,6 +47,7 @@ NormalizedModel::NormalizedModel(const TransitionTable& table) {
   std::map<std::tuple<int, int, int>, int> pools;
   pool_of_.assign(rows, 0);
   stamp_.assign(rows, 0);
+  pending_.reserve(static_cast<std::size_t>(rows));
   for (int row = 0; row < rows; ++row) {
     const Module m = table.row_module(row);
     const MdpState st = table.row_state(row);
@@ -271,14 +272,14 @@ void NormalizedModel::update_dirty(const TransitionTable& table, const AdpConfig
     return;
   }
   // a count changes the pool of its row: every row of it below its threshold
-  std::vector<int> rows;
+  pending_.clear();
   for (int row : table.dirty_rows())
     for (int r : pools_[static_cast<std::size_t>(pool_of_[row])])
       if (!stamp_[r] && (r == row || table.row_total(r) < config.threshold(table.row_module(r)))) {
         stamp_[r] = 1;
-        rows.push_back(r);
+        pending_.push_back(r);
       }
-  for (int r : rows) {
+  for (int r : pending_) {
     stamp_[r] = 0;
     update_row(table, config, r);
   }

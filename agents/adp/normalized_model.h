@@ -108,6 +108,7 @@ class NormalizedModel {
   std::vector<int> pool_of_;                // num_rows
   std::vector<std::vector<int>> pools_;     // their rows
   std::vector<std::uint8_t> stamp_;         // num_rows: update_dirty's rows this call
+  std::vector<int> pending_;                // update_dirty's rows (capacity num_rows: no allocation)
   std::vector<float> pf_;             // p_ in single precision: the planner's T
   // pattern groups: rows with the same possible next states
   struct Group {

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
+#include "sweep_progress.h"
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/agents/training/curve.h"
 #include "kicker/agents/training/intervals.h"
@@ -85,18 +86,8 @@ int cmd_curve(int argc, char** argv) {
   std::optional<SweepReport> swept;
   if (args.flag("sweep"))
     o.before_training = [&](Trainer& trainer) {
-      SweepOptions so;
-      so.envs = o.train.envs;
-      so.threads = o.train.threads;
-      so.seed = o.train.seed;
-      Sweep sweep(env, adp, SweepConfig::load(data_path(args.str("sweep-config")), env.sim.table), so);
-      Progress sbar("sweep vs " + env.opponent, sweep.reachable_rows(), "pairs");
-      sweep.run([&](const Sweep& sw) {
-        sbar.set_total(sw.reachable_rows());
-        sbar.update(sw.well_learned_rows());
-        return true;
-      });
-      sbar.finish();
+      Sweep sweep = make_sweep(env, adp, data_path(args.str("sweep-config")), o.train);
+      run_sweep_with_progress(sweep, env.opponent);
       trainer.resume(sweep.table(trainer.options()));
       swept = sweep.report();
     };

@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
+#include "kicker/agents/adp/fixed_policy.h"
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/agents/baselines/decision_tree.h"
 #include "kicker/agents/training/trainer.h"
@@ -60,9 +61,7 @@ int cmd_play(int argc, char** argv) {
   if (table) {
     policy = std::make_unique<AdpAgent>(model, table->config, table->rewards, 1);
     table->apply_to(*policy);
-    policy->iterate_offline();
-    policy->set_learning(false);
-    policy->set_plan_before_choose(false);
+    fix_policy(*policy);
   }
   const DecisionTreeSelector tree(model);
   std::int64_t games = args.integer("games");

@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
+#include "sweep_progress.h"
 #include "kicker/agents/training/sweep.h"
 #include "kicker/agents/training/trainer.h"
 #include "kicker/env/world/paths.h"
@@ -30,29 +31,8 @@ void on_signal(int) { g_stop = true; }
 // learned of those reachable; its table saved to `out` (what the Trainer
 // then resumes)
 SweepReport run_sweep(const CliArgs& args, const MdpEnvConfig& env, const TrainOptions& o, const std::string& out) {
-  SweepOptions so;
-  so.envs = o.envs;
-  so.threads = o.threads;
-  so.seed = o.seed;
-  Sweep sweep(env, AdpConfig::load(data_path(args.str("adp"))),
-              SweepConfig::load(data_path(args.str("sweep-config")), env.sim.table), so);
-  Progress bar("sweep vs " + env.opponent, sweep.reachable_rows(), "pairs");
-  auto report = [&](const Sweep& s) {
-    const PlayStats& st = s.stats();
-    char note[160];
-    std::snprintf(note, sizeof note, "%.2f sim h, %lld transitions", st.hours(),
-                  static_cast<long long>(st.total_transitions()));
-    bar.set_note(note);
-    bar.set_total(s.reachable_rows());
-    bar.update(s.well_learned_rows());
-  };
-  report(sweep);
-  sweep.run([&](const Sweep& s) {
-    report(s);
-    return !g_stop.load();
-  });
-  report(sweep);
-  bar.finish();
+  Sweep sweep = make_sweep(env, AdpConfig::load(data_path(args.str("adp"))), data_path(args.str("sweep-config")), o);
+  run_sweep_with_progress(sweep, env.opponent, [] { return !g_stop.load(); });
   save_table(out, sweep.table(o));
   return sweep.report();
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "kicker/agents/adp/fixed_policy.h"
 #include "kicker/agents/baselines/decision_tree.h"
 #include "kicker/agents/training/intervals.h"
 
@@ -20,9 +21,7 @@ std::string hours_label(double h) {
 PlayStats evaluate_table(const MdpEnvConfig& env, const AdpAgent& agent, const EvalOptions& eval,
                          const std::function<void(int)>& on_game) {
   AdpAgent frozen(agent);
-  frozen.iterate_offline();
-  frozen.set_learning(false);
-  frozen.set_plan_before_choose(false);
+  fix_policy(frozen);
   EvalOptions o = eval;
   o.shared = false;
   return evaluate(
@@ -97,9 +96,9 @@ CurveResult run_curve(const MdpEnvConfig& env, const AdpConfig& adp, const Curve
   r.table = trainer.table();
   if (!options.baselines) return r;
 
+  const MdpModel model(env.dribble);
   // the robot without pretraining: an untrained table that learns as it plays
   {
-    const MdpModel model(env.dribble);
     AdpAgent untrained(model, adp, rewards_of(env), options.eval.seed);
     EvalOptions o = options.eval;
     o.shared = true;
@@ -116,7 +115,6 @@ CurveResult run_curve(const MdpEnvConfig& env, const AdpConfig& adp, const Curve
     r.untrained = std::move(p);
   }
   {
-    const MdpModel model(env.dribble);
     EvalOptions o = options.eval;
     o.shared = false;
     CurveResult::Point p;

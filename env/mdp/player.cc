@@ -294,10 +294,10 @@ void Player::start_from(MdpState state) {
   awaiting_ = true;
   decision_ = state;
   decision_module_ = *m;
-  std::span<const std::uint64_t> words = model_.mask(state).words();
-  std::copy(words.begin(), words.end(), decision_mask_.begin());
+  const ActionMask applicable = model_.mask(state);
+  std::copy(applicable.words().begin(), applicable.words().end(), decision_mask_.begin());
   const MdpAction nothing = to_action(BasicAction::DoNothing);
-  if (model_.mask(state).test(nothing) && model_.mask(state).count() > 1 &&
+  if (applicable.test(nothing) && applicable.count() > 1 &&
       !may_hold(config_.possession, possession_, world_.time()))
     decision_mask_[static_cast<std::size_t>(nothing.id / 64)] &= ~(std::uint64_t{1} << (nothing.id % 64));
 }
