@@ -76,6 +76,9 @@ endif()
 if(KICKER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+# the Python module (python/, cmake/kicker_python.cmake): ON when pybind11
+# and Debian's interpreter with numpy are found
+include(cmake/kicker_python.cmake)
 
 # installation: headers under include/kicker/, data under share/kicker/,
 # and a CMake package so that find_package(kicker CONFIG) works
