@@ -8,7 +8,7 @@
 
 # --- the module itself
 pybind11_add_module(_kicker MODULE
-  src/module.cc src/envs.cc src/vector.cc src/adp.cc)
+  src/module.cc src/envs.cc src/vector.cc src/adp.cc src/bench.cc src/video.cc)
 target_compile_options(_kicker PRIVATE ${KICKER_WARNINGS})
 target_include_directories(_kicker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(_kicker PRIVATE kicker::env kicker_adp kicker_training)

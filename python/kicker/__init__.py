@@ -13,7 +13,7 @@ and gymnasium.make("Kicker/MdpEnv-v0") work.
 """
 
 from ._config import configs_dir, data_dir
-from ._kicker import ConfigError, Transition
+from ._kicker import ConfigError, Transition, VideoWriter
 from .adp import AdpAgent
 from .envs import MdpEnv, RodEnv
 from .vector import VectorEnv, derive_seed
@@ -25,6 +25,7 @@ __all__ = [
     "AdpAgent",
     "ConfigError",
     "Transition",
+    "VideoWriter",
     "derive_seed",
     "data_dir",
     "configs_dir",

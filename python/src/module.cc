@@ -30,4 +30,6 @@ PYBIND11_MODULE(_kicker, m) {
   kicker::python::bind_envs(m);
   kicker::python::bind_vector(m);
   kicker::python::bind_adp(m);
+  kicker::python::bind_bench(m);
+  kicker::python::bind_video(m);
 }

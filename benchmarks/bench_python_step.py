@@ -1,0 +1,127 @@
+#!/usr/bin/python3
+"""The cost of a step from Python, against the same step in C++, and the
+vector env's speed-up over one env. Everything in one run, alternating the
+loops round by round so that load from other processes hits both alike;
+the figures are the medians over the rounds.
+
+  PYTHONPATH=build/python /usr/bin/python3 benchmarks/bench_python_step.py [--rounds 5] [--quick]
+
+Prints, for RodEnv and MdpEnv, the time of a step in a C++ loop and in a
+Python loop (the same env, the same seeds, the same actions: reset with
+seed + episode, step until the episode ends) and the overhead
+(Python / C++ - 1; targets 15 % and 5 %); then env-steps per second of one
+env in a Python loop and of kicker.VectorEnv with 2 envs on 2 threads
+(target: 1.8x).
+"""
+
+import argparse
+import os
+import statistics
+import time
+
+import numpy as np
+
+import kicker
+from kicker import _kicker
+
+
+def python_rod_steps(env, action, steps, seed):
+    t0 = time.perf_counter()
+    episode = 0
+    env.reset(seed=seed)
+    for _ in range(steps):
+        _, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            episode += 1
+            env.reset(seed=seed + episode)
+    return time.perf_counter() - t0
+
+
+def python_mdp_steps(env, steps, seed):
+    t0 = time.perf_counter()
+    episode = 0
+    _, info = env.reset(seed=seed)
+    for _ in range(steps):
+        _, _, terminated, truncated, info = env.step(int(info["action_mask"].argmax()))
+        if terminated or truncated:
+            episode += 1
+            _, info = env.reset(seed=seed + episode)
+    return time.perf_counter() - t0
+
+
+def vector_steps(vec, steps, seed, actions_of):
+    _, infos = vec.reset(seed=seed)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        _, _, _, _, infos = vec.step(actions_of(infos))
+    return time.perf_counter() - t0
+
+
+def single_steps_for_vector(env, steps, seed, action_of):
+    _, info = env.reset(seed=seed)
+    episode = 0
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        _, _, terminated, truncated, info = env.step(action_of(info))
+        if terminated or truncated:
+            episode += 1
+            _, info = env.reset(seed=seed + episode)
+    return time.perf_counter() - t0
+
+
+def overhead(name, rounds, cpp, py, steps):
+    c, p = [], []
+    for _ in range(rounds):
+        c.append(cpp() / steps)
+        p.append(py() / steps)
+    ratios = [b / a for a, b in zip(c, p)]
+    tc, tp, r = statistics.median(c), statistics.median(p), statistics.median(ratios)
+    print(f"{name}: C++ step {tc * 1e6:9.1f} us   Python step {tp * 1e6:9.1f} us   "
+          f"overhead {100 * (r - 1):+5.1f} %  (per round: {', '.join(f'{100 * (x - 1):+.1f}' for x in ratios)})")
+    return r
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
+    a = ap.parse_args()
+    scale = 0.1 if a.quick else 1.0
+    rod_steps, mdp_steps = int(4000 * scale), int(300 * scale)
+    print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.2f} (shared machine: figures are noisy)")
+
+    rod = kicker.RodEnv()
+    action = np.zeros(16)
+    action[2::4] = 1.0  # full speed,
+    action[3::4] = 1.0  # full torque, rods to the centre and down
+    r_rod = overhead("RodEnv", a.rounds, lambda: _kicker.bench_rod_steps(rod._env, action, rod_steps, 1),
+                     lambda: python_rod_steps(rod, action, rod_steps, 1), rod_steps)
+
+    mdp = kicker.MdpEnv(opponent="blocked")
+    r_mdp = overhead("MdpEnv", a.rounds, lambda: _kicker.bench_mdp_steps(mdp._env, mdp_steps, 1),
+                     lambda: python_mdp_steps(mdp, mdp_steps, 1), mdp_steps)
+
+    # the vector env: 2 envs on 2 threads against one env, env-steps per second
+    for name, single, vec, steps, act_single, act_vec in (
+        ("RodEnv", kicker.RodEnv(), kicker.VectorEnv("RodEnv", 2, threads=2), rod_steps,
+         lambda info: action, lambda infos: np.stack([action, action])),
+        ("MdpEnv", kicker.MdpEnv(opponent="blocked"), kicker.VectorEnv("MdpEnv", 2, threads=2, opponent="blocked"),
+         mdp_steps, lambda info: int(info["action_mask"].argmax()),
+         lambda infos: infos["action_mask"].argmax(axis=1)),
+    ):
+        speedups, s1, s2 = [], [], []
+        for k in range(a.rounds):
+            one = steps / single_steps_for_vector(single, steps, 100 + k, act_single)
+            two = 2 * steps / vector_steps(vec, steps, 100 + k, act_vec)
+            s1.append(one)
+            s2.append(two)
+            speedups.append(two / one)
+        print(f"VectorEnv {name}: one env {statistics.median(s1):9.0f} steps/s   2 envs, 2 threads "
+              f"{statistics.median(s2):9.0f} env-steps/s   speed-up {statistics.median(speedups):.2f}x  "
+              f"(per round: {', '.join(f'{x:.2f}' for x in speedups)})")
+    print(f"targets: RodEnv overhead <= 15 % ({'met' if r_rod <= 1.15 else 'missed'}), "
+          f"MdpEnv <= 5 % ({'met' if r_mdp <= 1.05 else 'missed'}), vector speed-up >= 1.8x")
+
+
+if __name__ == "__main__":
+    main()
