@@ -2,7 +2,8 @@
 # kicker/ around it (Gymnasium's API, spaces, config overrides), laid out in
 # ${CMAKE_BINARY_DIR}/python/kicker so that
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import kicker"
-# works from the build tree; installed under lib/python3/dist-packages/kicker.
+# works from the build tree; installed under lib/python3.X/dist-packages/kicker
+# (on the default prefix /usr/local, a directory on Debian's sys.path).
 # Built for Debian's interpreter (/usr/bin/python3, with python3-numpy) by
 # default: another python3 earlier in PATH is not picked up silently.
 
@@ -29,7 +30,7 @@ endforeach()
 # build tree, share/kicker (relative to the package) once installed
 set(KICKER_PY_DATA_DIR "${KICKER_SOURCE_DATA_DIR}")
 configure_file(_data_dir.py.in ${KICKER_PYTHON_DIR}/kicker/_data_dir.py @ONLY)
-set(KICKER_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+set(KICKER_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages CACHE STRING
     "where cmake --install puts the kicker package (relative to the prefix)")
 file(RELATIVE_PATH KICKER_PY_DATA_REL
   ${CMAKE_INSTALL_PREFIX}/${KICKER_PYTHON_INSTALL_DIR}/kicker ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/kicker)
@@ -49,5 +50,5 @@ if(KICKER_BUILD_TESTS)
   set_tests_properties(python_pytest PROPERTIES
     LABELS python
     TIMEOUT 900
-    ENVIRONMENT "PYTHONPATH=${KICKER_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "PYTHONPATH=${KICKER_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;KICKER_BUILD_DIR=${CMAKE_BINARY_DIR};KICKER_PYTHON_INSTALL_DIR=${KICKER_PYTHON_INSTALL_DIR}")
 endif()

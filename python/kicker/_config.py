@@ -86,7 +86,7 @@ class _Writer:
 
     def _merge(self, doc, patch, base, key_prefix):
         # paths in the file are relative to its directory: make them absolute
-        out = {k: self._absolute(v, base) for k, v in doc.items()} if isinstance(doc, dict) else doc
+        out = self._absolute(doc, base)
         for key, value in patch.items():
             full = f"{key_prefix}{key}"
             old = doc.get(key) if isinstance(doc, dict) else None
@@ -100,10 +100,15 @@ class _Writer:
 
     @staticmethod
     def _absolute(v, base):
-        if isinstance(v, str) and v and (base / v).exists():
-            return str((base / v).resolve())
+        if isinstance(v, str) and v and len(v) < 256:
+            try:
+                if (base / v).exists():
+                    return str((base / v).resolve())
+            except OSError:
+                pass
         if isinstance(v, dict):
-            return {k: _Writer._absolute(x, base) for k, x in v.items()}
+            # keys starting with '_' are comments
+            return {k: x if k.startswith("_") else _Writer._absolute(x, base) for k, x in v.items()}
         return v
 
     def explain(self, message):

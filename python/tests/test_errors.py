@@ -58,7 +58,7 @@ def test_mdp_step_after_the_episode_ended_raises():
         if terminated or truncated:
             break
     assert terminated or truncated
-    with pytest.raises(RuntimeError, match="episode is over"):
+    with pytest.raises(RuntimeError, match="reset"):
         env.step(int(info["action_mask"].argmax()))
 
 
