@@ -52,6 +52,8 @@ class _KickerEnv(_Env):
     """What RodEnv and MdpEnv share: seeding, render mode, close()."""
 
     _name = ""
+    # render_fps is added per env from its control period (configs/sim.json)
+    metadata = {"render_modes": ["rgb_array"]}
 
     def _init_common(self, render_mode, control_period):
         if render_mode not in (None, "rgb_array"):

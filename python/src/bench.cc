@@ -4,6 +4,8 @@
 // ratio of the two is the Python step's overhead.
 #include <chrono>
 
+#include <pybind11/stl.h>
+
 #include "bindings.h"
 #include "envs.h"
 
