@@ -9,9 +9,11 @@ the figures are the medians over the rounds.
 Prints, for RodEnv and MdpEnv, the time of a step in a C++ loop and in a
 Python loop (the same env, the same seeds, the same actions: reset with
 seed + episode, step until the episode ends) and the overhead
-(Python / C++ - 1; targets 15 % and 5 %); then env-steps per second of one
-env in a Python loop and of kicker.VectorEnv with 2 envs on 2 threads
-(target: 1.8x).
+(Python / C++ - 1; targets 15 % and 5 %), on the stepping thread's CPU time
+(which other processes' load does not inflate) and on wall-clock time;
+then env-steps per second (wall-clock) of one env in a Python loop and of
+kicker.VectorEnv with 2 envs on 2 threads (target: 1.8x), which needs two
+idle cores to mean anything.
 """
 
 import argparse
@@ -25,8 +27,17 @@ import kicker
 from kicker import _kicker
 
 
+def clocks():
+    return time.perf_counter(), time.thread_time()
+
+
+def since(t0):
+    w, c = clocks()
+    return w - t0[0], c - t0[1]
+
+
 def python_rod_steps(env, action, steps, seed):
-    t0 = time.perf_counter()
+    t0 = clocks()
     episode = 0
     env.reset(seed=seed)
     for _ in range(steps):
@@ -34,11 +45,11 @@ def python_rod_steps(env, action, steps, seed):
         if terminated or truncated:
             episode += 1
             env.reset(seed=seed + episode)
-    return time.perf_counter() - t0
+    return since(t0)
 
 
 def python_mdp_steps(env, steps, seed):
-    t0 = time.perf_counter()
+    t0 = clocks()
     episode = 0
     _, info = env.reset(seed=seed)
     for _ in range(steps):
@@ -46,7 +57,7 @@ def python_mdp_steps(env, steps, seed):
         if terminated or truncated:
             episode += 1
             _, info = env.reset(seed=seed + episode)
-    return time.perf_counter() - t0
+    return since(t0)
 
 
 def vector_steps(vec, steps, seed, actions_of):
@@ -70,15 +81,16 @@ def single_steps_for_vector(env, steps, seed, action_of):
 
 
 def overhead(name, rounds, cpp, py, steps):
-    c, p = [], []
+    """medians over alternating rounds: per-step CPU and wall time, ratios"""
+    rows = []
     for _ in range(rounds):
-        c.append(cpp() / steps)
-        p.append(py() / steps)
-    ratios = [b / a for a, b in zip(c, p)]
-    tc, tp, r = statistics.median(c), statistics.median(p), statistics.median(ratios)
-    print(f"{name}: C++ step {tc * 1e6:9.1f} us   Python step {tp * 1e6:9.1f} us   "
-          f"overhead {100 * (r - 1):+5.1f} %  (per round: {', '.join(f'{100 * (x - 1):+.1f}' for x in ratios)})")
-    return r
+        (cw, cc), (pw, pc) = cpp(), py()
+        rows.append((cc / steps, pc / steps, pc / cc, pw / cw))
+    med = [statistics.median(r[k] for r in rows) for k in range(4)]
+    print(f"{name}: C++ step {med[0] * 1e6:8.1f} us CPU   Python step {med[1] * 1e6:8.1f} us CPU   "
+          f"overhead {100 * (med[2] - 1):+5.1f} % CPU, {100 * (med[3] - 1):+5.1f} % wall-clock  "
+          f"(CPU per round: {', '.join(f'{100 * (r[2] - 1):+.1f}' for r in rows)})")
+    return med[2]
 
 
 def main():
@@ -87,7 +99,7 @@ def main():
     ap.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
     a = ap.parse_args()
     scale = 0.1 if a.quick else 1.0
-    rod_steps, mdp_steps = int(4000 * scale), int(300 * scale)
+    rod_steps, mdp_steps = int(4000 * scale), int(100 * scale)
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.2f} (shared machine: figures are noisy)")
 
     rod = kicker.RodEnv()
@@ -119,8 +131,9 @@ def main():
         print(f"VectorEnv {name}: one env {statistics.median(s1):9.0f} steps/s   2 envs, 2 threads "
               f"{statistics.median(s2):9.0f} env-steps/s   speed-up {statistics.median(speedups):.2f}x  "
               f"(per round: {', '.join(f'{x:.2f}' for x in speedups)})")
-    print(f"targets: RodEnv overhead <= 15 % ({'met' if r_rod <= 1.15 else 'missed'}), "
-          f"MdpEnv <= 5 % ({'met' if r_mdp <= 1.05 else 'missed'}), vector speed-up >= 1.8x")
+    print(f"targets (CPU time): RodEnv overhead <= 15 % ({'met' if r_rod <= 1.15 else 'missed'}), "
+          f"MdpEnv <= 5 % ({'met' if r_mdp <= 1.05 else 'missed'}); vector speed-up >= 1.8x")
+    print(f"load average at the end: {os.getloadavg()[0]:.2f}")
 
 
 if __name__ == "__main__":

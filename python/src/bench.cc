@@ -1,7 +1,11 @@
 // The C++ side of benchmarks/bench_python_step.py: the same loop as the
 // benchmark's Python loop (reset with seed + episode, step until the episode
 // ends, again), run in C++ on the same env, timed with a steady clock. The
-// ratio of the two is the Python step's overhead.
+// ratio of the two is the Python step's overhead. Each loop returns its
+// wall-clock and its thread's CPU seconds (the CPU time does not count the
+// time other processes of a loaded machine take the core away).
+#include <time.h>
+
 #include <chrono>
 
 #include <pybind11/stl.h>
@@ -13,27 +17,37 @@ namespace kicker::python {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+// wall-clock and CPU time of the calling thread since construction
+struct Timer {
+  static double cpu_now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+  double cpu0 = cpu_now();
+  std::pair<double, double> elapsed() const {
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(), cpu_now() - cpu0};
+  }
+};
 
-// `steps` RodEnv steps with a constant action (the benchmark's), wall-clock seconds
-double rod_steps(PyRodEnv& e, const std::vector<double>& action, int steps, std::uint64_t seed) {
+// `steps` RodEnv steps with a constant action (the benchmark's): (wall, cpu) seconds
+std::pair<double, double> rod_steps(PyRodEnv& e, const std::vector<double>& action, int steps, std::uint64_t seed) {
   py::gil_scoped_release release;
-  auto t0 = std::chrono::steady_clock::now();
+  Timer timer;
   std::uint64_t episode = 0;
   e.env.reset(seed);
   for (int k = 0; k < steps; ++k) {
     StepResult r = e.env.step(action);
     if (r.terminated || r.truncated) e.env.reset(seed + ++episode);
   }
-  return seconds_since(t0);
+  return timer.elapsed();
 }
 
 // `steps` MdpEnv steps, each the lowest action id the mask allows
-double mdp_steps(PyMdpEnv& e, int steps, std::uint64_t seed) {
+std::pair<double, double> mdp_steps(PyMdpEnv& e, int steps, std::uint64_t seed) {
   py::gil_scoped_release release;
-  auto t0 = std::chrono::steady_clock::now();
+  Timer timer;
   std::uint64_t episode = 0;
   const int n = e.env.model().num_actions();
   auto first_allowed = [n](const ActionMask& m) {
@@ -52,16 +66,16 @@ double mdp_steps(PyMdpEnv& e, int steps, std::uint64_t seed) {
       action = first_allowed(r.info.action_mask);
     }
   }
-  return seconds_since(t0);
+  return timer.elapsed();
 }
 
 }  // namespace
 
 void bind_bench(py::module_& m) {
   m.def("bench_rod_steps", &rod_steps, py::arg("env"), py::arg("action"), py::arg("steps"), py::arg("seed"),
-        "seconds for `steps` RodEnv steps in a C++ loop (benchmarks/bench_python_step.py)");
+        "(wall, cpu) seconds for `steps` RodEnv steps in a C++ loop (benchmarks/bench_python_step.py)");
   m.def("bench_mdp_steps", &mdp_steps, py::arg("env"), py::arg("steps"), py::arg("seed"),
-        "seconds for `steps` MdpEnv steps in a C++ loop (benchmarks/bench_python_step.py)");
+        "(wall, cpu) seconds for `steps` MdpEnv steps in a C++ loop (benchmarks/bench_python_step.py)");
 }
 
 }  // namespace kicker::python
