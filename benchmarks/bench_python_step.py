@@ -4,7 +4,7 @@ vector env's speed-up over one env. Everything in one run, alternating the
 loops round by round so that load from other processes hits both alike;
 the figures are the medians over the rounds.
 
-  PYTHONPATH=build/python /usr/bin/python3 benchmarks/bench_python_step.py [--rounds 5] [--quick]
+  PYTHONPATH=build/python /usr/bin/python3 benchmarks/bench_python_step.py [--rounds 5] [--mdp-rounds 15] [--quick]
 
 Prints, for RodEnv and MdpEnv, the time of a step in a C++ loop and in a
 Python loop (the same env, the same seeds, the same actions: reset with
@@ -13,7 +13,8 @@ seed + episode, step until the episode ends) and the overhead
 (which other processes' load does not inflate) and on wall-clock time;
 then env-steps per second (wall-clock) of one env in a Python loop and of
 kicker.VectorEnv with 2 envs on 2 threads (target: 1.8x), which needs two
-idle cores to mean anything.
+idle cores to mean anything, and the cores the vector env got (its
+process's CPU time over the wall time: 2 when both threads ran throughout).
 """
 
 import argparse
@@ -61,11 +62,13 @@ def python_mdp_steps(env, steps, seed):
 
 
 def vector_steps(vec, steps, seed, actions_of):
+    """(wall seconds, cores used: the process's CPU time over the wall time)"""
     _, infos = vec.reset(seed=seed)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(steps):
         _, _, _, _, infos = vec.step(actions_of(infos))
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    return wall, (time.process_time() - c0) / wall
 
 
 def single_steps_for_vector(env, steps, seed, action_of):
@@ -95,11 +98,13 @@ def overhead(name, rounds, cpp, py, steps):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--rounds", type=int, default=5, help="rounds of RodEnv and of the vector env")
+    ap.add_argument("--mdp-rounds", type=int, default=15,
+                    help="rounds of MdpEnv (short loops, many rounds: a step costs ms and the load drifts)")
     ap.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
     a = ap.parse_args()
     scale = 0.1 if a.quick else 1.0
-    rod_steps, mdp_steps = int(4000 * scale), int(100 * scale)
+    rod_steps, mdp_steps = int(4000 * scale), max(3, int(30 * scale))
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.2f} (shared machine: figures are noisy)")
 
     rod = kicker.RodEnv()
@@ -110,7 +115,7 @@ def main():
                      lambda: python_rod_steps(rod, action, rod_steps, 1), rod_steps)
 
     mdp = kicker.MdpEnv(opponent="blocked")
-    r_mdp = overhead("MdpEnv", a.rounds, lambda: _kicker.bench_mdp_steps(mdp._env, mdp_steps, 1),
+    r_mdp = overhead("MdpEnv", a.mdp_rounds, lambda: _kicker.bench_mdp_steps(mdp._env, mdp_steps, 1),
                      lambda: python_mdp_steps(mdp, mdp_steps, 1), mdp_steps)
 
     # the vector env: 2 envs on 2 threads against one env, env-steps per second
@@ -121,15 +126,18 @@ def main():
          mdp_steps, lambda info: int(info["action_mask"].argmax()),
          lambda infos: infos["action_mask"].argmax(axis=1)),
     ):
-        speedups, s1, s2 = [], [], []
+        speedups, s1, s2, used = [], [], [], []
         for k in range(a.rounds):
             one = steps / single_steps_for_vector(single, steps, 100 + k, act_single)
-            two = 2 * steps / vector_steps(vec, steps, 100 + k, act_vec)
+            wall, cores = vector_steps(vec, steps, 100 + k, act_vec)
+            two = 2 * steps / wall
+            used.append(cores)
             s1.append(one)
             s2.append(two)
             speedups.append(two / one)
         print(f"VectorEnv {name}: one env {statistics.median(s1):9.0f} steps/s   2 envs, 2 threads "
-              f"{statistics.median(s2):9.0f} env-steps/s   speed-up {statistics.median(speedups):.2f}x  "
+              f"{statistics.median(s2):9.0f} env-steps/s   speed-up {statistics.median(speedups):.2f}x, "
+              f"{statistics.median(used):.2f} cores used  "
               f"(per round: {', '.join(f'{x:.2f}' for x in speedups)})")
     print(f"targets (CPU time): RodEnv overhead <= 15 % ({'met' if r_rod <= 1.15 else 'missed'}), "
           f"MdpEnv <= 5 % ({'met' if r_mdp <= 1.05 else 'missed'}); vector speed-up >= 1.8x")
