@@ -10,9 +10,10 @@ set_property(CACHE KICKER_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 set(kicker_python_why "")
 if(KICKER_BUILD_PYTHON STREQUAL "OFF")
   set(kicker_python_why "KICKER_BUILD_PYTHON=OFF")
-elseif(KICKER_BUILD_PYTHON STREQUAL "AUTO" AND "${CMAKE_CXX_FLAGS} ${CMAKE_EXE_LINKER_FLAGS}" MATCHES "-fsanitize")
+elseif(KICKER_BUILD_PYTHON STREQUAL "AUTO" AND ("${CMAKE_CXX_FLAGS} ${CMAKE_EXE_LINKER_FLAGS}" MATCHES "-fsanitize"
+        OR (DEFINED KICKER_SANITIZE AND NOT KICKER_SANITIZE STREQUAL "" AND NOT KICKER_SANITIZE STREQUAL "OFF")))
   # a sanitized module cannot be imported into an unsanitized interpreter
-  set(kicker_python_why "a sanitized build (-fsanitize): the module would need the sanitizer runtime preloaded")
+  set(kicker_python_why "a sanitized build (-fsanitize, KICKER_SANITIZE): the module would need the sanitizer runtime preloaded")
 else()
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python interpreter the module is built for (Debian's)")
