@@ -13,8 +13,9 @@ seed + episode, step until the episode ends) and the overhead
 (which other processes' load does not inflate) and on wall-clock time;
 then env-steps per second (wall-clock) of one env in a Python loop and of
 kicker.VectorEnv with 2 envs on 2 threads (target: 1.8x), which needs two
-idle cores to mean anything, and the cores the vector env got (its
-process's CPU time over the wall time: 2 when both threads ran throughout).
+idle cores to mean anything, the cores each loop got (its process's CPU
+time over the wall time: 2 when both threads ran throughout) and the CPU
+time per env-step of each (equal when the pool costs nothing).
 """
 
 import argparse
@@ -72,15 +73,17 @@ def vector_steps(vec, steps, seed, actions_of):
 
 
 def single_steps_for_vector(env, steps, seed, action_of):
+    """(wall seconds, cores used) of one env in a Python loop"""
     _, info = env.reset(seed=seed)
     episode = 0
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(steps):
         _, _, terminated, truncated, info = env.step(action_of(info))
         if terminated or truncated:
             episode += 1
             _, info = env.reset(seed=seed + episode)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    return wall, (time.process_time() - c0) / wall
 
 
 def overhead(name, rounds, cpp, py, steps):
@@ -102,22 +105,37 @@ def main():
     ap.add_argument("--mdp-rounds", type=int, default=15,
                     help="rounds of MdpEnv (short loops, many rounds: a step costs ms and the load drifts)")
     ap.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
+    ap.add_argument("--vector-only", action="store_true", help="only the vector env's speed-up")
     a = ap.parse_args()
     scale = 0.1 if a.quick else 1.0
     rod_steps, mdp_steps = int(4000 * scale), max(3, int(30 * scale))
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.2f} (shared machine: figures are noisy)")
 
-    rod = kicker.RodEnv()
     action = np.zeros(16)
     action[2::4] = 1.0  # full speed,
     action[3::4] = 1.0  # full torque, rods to the centre and down
+    r_rod = r_mdp = None
+    if not a.vector_only:
+        r_rod, r_mdp = overheads(a, action, rod_steps, mdp_steps)
+    vector(a, action, rod_steps, mdp_steps)
+    if r_rod is not None:
+        print(f"targets (CPU time): RodEnv overhead <= 15 % ({'met' if r_rod <= 1.15 else 'missed'}), "
+              f"MdpEnv <= 5 % ({'met' if r_mdp <= 1.05 else 'missed'}); vector speed-up >= 1.8x")
+    print(f"load average at the end: {os.getloadavg()[0]:.2f}")
+
+
+def overheads(a, action, rod_steps, mdp_steps):
+    rod = kicker.RodEnv()
     r_rod = overhead("RodEnv", a.rounds, lambda: _kicker.bench_rod_steps(rod._env, action, rod_steps, 1),
                      lambda: python_rod_steps(rod, action, rod_steps, 1), rod_steps)
 
     mdp = kicker.MdpEnv(opponent="blocked")
     r_mdp = overhead("MdpEnv", a.mdp_rounds, lambda: _kicker.bench_mdp_steps(mdp._env, mdp_steps, 1),
                      lambda: python_mdp_steps(mdp, mdp_steps, 1), mdp_steps)
+    return r_rod, r_mdp
 
+
+def vector(a, action, rod_steps, mdp_steps):
     # the vector env: 2 envs on 2 threads against one env, env-steps per second
     for name, single, vec, steps, act_single, act_vec in (
         ("RodEnv", kicker.RodEnv(), kicker.VectorEnv("RodEnv", 2, threads=2), rod_steps,
@@ -126,22 +144,24 @@ def main():
          mdp_steps, lambda info: int(info["action_mask"].argmax()),
          lambda infos: infos["action_mask"].argmax(axis=1)),
     ):
-        speedups, s1, s2, used = [], [], [], []
+        speedups, s1, s2, used1, used, cpu1, cpu2 = [], [], [], [], [], [], []
         for k in range(a.rounds):
-            one = steps / single_steps_for_vector(single, steps, 100 + k, act_single)
+            wall1, cores1 = single_steps_for_vector(single, steps, 100 + k, act_single)
+            one = steps / wall1
+            used1.append(cores1)
+            cpu1.append(wall1 * cores1 / steps)
             wall, cores = vector_steps(vec, steps, 100 + k, act_vec)
             two = 2 * steps / wall
             used.append(cores)
+            cpu2.append(wall * cores / (2 * steps))
             s1.append(one)
             s2.append(two)
             speedups.append(two / one)
         print(f"VectorEnv {name}: one env {statistics.median(s1):9.0f} steps/s   2 envs, 2 threads "
               f"{statistics.median(s2):9.0f} env-steps/s   speed-up {statistics.median(speedups):.2f}x, "
-              f"{statistics.median(used):.2f} cores used  "
-              f"(per round: {', '.join(f'{x:.2f}' for x in speedups)})")
-    print(f"targets (CPU time): RodEnv overhead <= 15 % ({'met' if r_rod <= 1.15 else 'missed'}), "
-          f"MdpEnv <= 5 % ({'met' if r_mdp <= 1.05 else 'missed'}); vector speed-up >= 1.8x")
-    print(f"load average at the end: {os.getloadavg()[0]:.2f}")
+              f"cores used {statistics.median(used1):.2f} (one env), {statistics.median(used):.2f} (vector)  "
+              f"(per round: {', '.join(f'{x:.2f}' for x in speedups)}); CPU per env-step "
+              f"{statistics.median(cpu1) * 1e6:.1f} us (one env), {statistics.median(cpu2) * 1e6:.1f} us (vector)")
 
 
 if __name__ == "__main__":
