@@ -64,24 +64,31 @@ def python_mdp_steps(env, steps, seed):
 
 def vector_steps(vec, steps, seed, actions_of):
     """(wall seconds, cores used: the process's CPU time over the wall time)"""
-    _, infos = vec.reset(seed=seed)
     t0, c0 = time.perf_counter(), time.process_time()
+    _, infos = vec.reset(seed=seed)
     for _ in range(steps):
         _, _, _, _, infos = vec.step(actions_of(infos))
     wall = time.perf_counter() - t0
     return wall, (time.process_time() - c0) / wall
 
 
-def single_steps_for_vector(env, steps, seed, action_of):
-    """(wall seconds, cores used) of one env in a Python loop"""
-    _, info = env.reset(seed=seed)
-    episode = 0
+def single_steps_for_vector(env, n, steps, seed, action_of):
+    """(wall seconds, cores used) of one env in a Python loop playing, one
+    after the other, what the vector env's n envs play (the same seeds,
+    next-step autoreset): the same work"""
     t0, c0 = time.perf_counter(), time.process_time()
-    for _ in range(steps):
-        _, _, terminated, truncated, info = env.step(action_of(info))
-        if terminated or truncated:
-            episode += 1
-            _, info = env.reset(seed=seed + episode)
+    for i in range(n):
+        episode = 0
+        _, info = env.reset(seed=kicker.derive_seed(seed, i))
+        done = False
+        for _ in range(steps):
+            if done:
+                episode += 1
+                _, info = env.reset(seed=kicker.derive_seed(seed, i, episode))
+                done = False
+            else:
+                _, _, terminated, truncated, info = env.step(action_of(info))
+                done = terminated or truncated
     wall = time.perf_counter() - t0
     return wall, (time.process_time() - c0) / wall
 
@@ -136,7 +143,8 @@ def overheads(a, action, rod_steps, mdp_steps):
 
 
 def vector(a, action, rod_steps, mdp_steps):
-    # the vector env: 2 envs on 2 threads against one env, env-steps per second
+    # the vector env: 2 envs on 2 threads against one env playing the same
+    # episodes one after the other, env-steps per second
     for name, single, vec, steps, act_single, act_vec in (
         ("RodEnv", kicker.RodEnv(), kicker.VectorEnv("RodEnv", 2, threads=2), rod_steps,
          lambda info: action, lambda infos: np.stack([action, action])),
@@ -146,10 +154,10 @@ def vector(a, action, rod_steps, mdp_steps):
     ):
         speedups, s1, s2, used1, used, cpu1, cpu2 = [], [], [], [], [], [], []
         for k in range(a.rounds):
-            wall1, cores1 = single_steps_for_vector(single, steps, 100 + k, act_single)
-            one = steps / wall1
+            wall1, cores1 = single_steps_for_vector(single, 2, steps, 100 + k, act_single)
+            one = 2 * steps / wall1
             used1.append(cores1)
-            cpu1.append(wall1 * cores1 / steps)
+            cpu1.append(wall1 * cores1 / (2 * steps))
             wall, cores = vector_steps(vec, steps, 100 + k, act_vec)
             two = 2 * steps / wall
             used.append(cores)
