@@ -1,7 +1,8 @@
 # agents/: action selection and learning (DESIGN.md): adp (the ADP agent),
 # baselines (KiRo's decision tree), training (pretraining and evaluation in
-# simulation), cli (the `kicker` command line).
-foreach(sub adp baselines training)
+# simulation), console (the operator's web page, docs/console.md), cli (the
+# `kicker` command line).
+foreach(sub adp baselines training console)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -35,9 +35,10 @@ if(TARGET kicker_camera)
   target_link_libraries(bench_detection PRIVATE kicker_camera kicker_sim benchmark::benchmark)
 endif()
 
-#   build/benchmarks/bench_runner_latency (about 25 s; frame available → RPDOs + SYNC sent in one runner cycle, by part)
-if(TARGET kicker_runner AND TARGET kicker_sim)
+#   build/benchmarks/bench_runner_latency (about 40 s; frame available → RPDOs + SYNC sent in one runner cycle, by part;
+#   the loop's work with three console clients beside it without)
+if(TARGET kicker_runner AND TARGET kicker_sim AND TARGET kicker_console)
   add_executable(bench_runner_latency bench_runner_latency.cc)
   target_compile_options(bench_runner_latency PRIVATE ${KICKER_WARNINGS})
-  target_link_libraries(bench_runner_latency PRIVATE kicker_runner kicker_sim)
+  target_link_libraries(bench_runner_latency PRIVATE kicker_console kicker_runner kicker_sim PkgConfig::CPP_HTTPLIB)
 endif()

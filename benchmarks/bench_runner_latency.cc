@@ -34,8 +34,15 @@
 //   after write      SYNC → cycle() returns (Dyna planning sweeps, log)
 //   supervisor       SafetySupervisor::supervise alone, replayed on a second
 //                    instance with the cycle's commands
+//   loop work        cycle() and, with the console, its publish and control
+//                    pick-up at the cycle boundary (RunnerConsole::after_cycle)
 //
-//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE]
+// A third run repeats the first with the operator console serving three
+// clients (docs/console.md): two pages' event streams (one reading slowly)
+// and one client polling the snapshot, the policy and a state's actions as
+// fast as it can. Its loop work p99 is set beside the first run's.
+//
+//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N]
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -60,7 +67,14 @@
 #include "kicker/hardware/drives/canopen.h"
 #include "kicker/hardware/drives/fake_cia402_drive.h"
 #include "kicker/hardware/drives/rod_axes.h"
+#include "kicker/agents/console/console_info.h"
+#include "kicker/agents/console/runner_console.h"
 #include "kicker/hardware/runner/runner.h"
+
+#include <httplib.h>
+
+#include <atomic>
+#include <thread>
 
 namespace {
 
@@ -271,10 +285,46 @@ struct Options {
   int frames = 400;
   double pixel_noise = 2.0;
   std::string log;
+  int clients = 3;  // console clients in the third run
 };
 
-void run(const char* title, bool learning, const RunnerConfig& base, const RenderedCamera& camera,
-         const Calibration& calibration, const Options& opt) {
+// console clients, each on its own thread until stop: even ones stream
+// /api/stream (the second of them reading slowly), odd ones poll
+struct ConsoleClients {
+  std::atomic<bool> stop{false};
+  std::atomic<std::int64_t> bytes{0}, requests{0};
+  std::vector<std::thread> threads;
+  ConsoleClients(int port, int n) {
+    for (int i = 0; i < n; ++i)
+      threads.emplace_back([this, port, i] {
+        httplib::Client c("127.0.0.1", port);
+        c.set_read_timeout(1, 0);
+        while (!stop) {
+          if (i % 2 == 0) {
+            c.Get("/api/stream", [&](const char*, std::size_t len) {
+              bytes += static_cast<std::int64_t>(len);
+              if (i == 2) std::this_thread::sleep_for(std::chrono::milliseconds(50));  // a slow reader
+              return !stop.load();
+            });
+          } else {
+            for (const char* path : {"/api/snapshot", "/api/policy", "/api/state?state=OpponentAttacker"})
+              if (auto r = c.Get(path)) bytes += static_cast<std::int64_t>(r->body.size()), ++requests;
+          }
+        }
+      });
+  }
+  ~ConsoleClients() {
+    stop = true;
+    for (std::thread& t : threads) t.join();
+  }
+};
+
+struct RunResult {
+  Summary work;  // loop work: cycle() + the console's boundary
+};
+
+RunResult run(const char* title, bool learning, const RunnerConfig& base, const RenderedCamera& camera,
+              const Calibration& calibration, const Options& opt, int console_clients = 0) {
   // the selector, as `kicker run --table T [--learn dynamic]` builds it
   const std::filesystem::path table_file = data_path("assets/tables/blocked_combined_30h.table");
   TableData data = load_table(table_file);
@@ -317,7 +367,23 @@ void run(const char* title, bool learning, const RunnerConfig& base, const Rende
 
   std::unique_ptr<RunLog> log;
   if (!opt.log.empty()) log = std::make_unique<RunLog>(opt.log);
-  Runner runner(config, model, master, sensor, clock, selector, &agent, log.get());
+  // the console, as `--console` starts it, with its clients
+  std::unique_ptr<ConsoleServer> server;
+  std::unique_ptr<DecisionWatch> watch;
+  if (console_clients > 0) {
+    ConsoleConfig cc = ConsoleConfig::load(data_path("configs/console.json"));
+    server = std::make_unique<ConsoleServer>(cc, ConsoleAddress{"127.0.0.1", 0}, model,
+                                             console_info(config.table, model, {"bench", "bench", {}, false}));
+    watch = std::make_unique<DecisionWatch>(selector);
+  }
+  Runner runner(config, model, master, sensor, clock, watch ? static_cast<Selector&>(*watch) : selector, &agent,
+                log.get());
+  std::unique_ptr<RunnerConsole> console;
+  if (server)
+    console = std::make_unique<RunnerConsole>(*server, runner, *watch, &agent, ConsoleHooks{},
+                                              ConsoleConfig::load(data_path("configs/console.json")).policy_every);
+  std::unique_ptr<ConsoleClients> clients;
+  if (server) clients = std::make_unique<ConsoleClients>(server->port(), console_clients);
   runner.start();
   while (!runner.playing()) {
     frames.offer();
@@ -333,7 +399,7 @@ void run(const char* title, bool learning, const RunnerConfig& base, const Rende
 
   SafetySupervisor replay(config.safety, config.drives);
   std::vector<double> read, detect, player, sel, write, latency, after, whole, supervise, latency_decision,
-      latency_other, latency_cpu;
+      latency_other, latency_cpu, work;
   int preempted = 0;  // cycles whose latency exceeds their CPU time by more than 200 µs
   const double load_before = load_average();
   int incomplete = 0, found = 0, replay_active = 0;
@@ -345,6 +411,8 @@ void run(const char* title, bool learning, const RunnerConfig& base, const Rende
     g_marks.start = now();
     runner.cycle();
     g_marks.end = now();
+    if (console) console->after_cycle();
+    work.push_back(us(g_marks.start, now()));
     const CycleMarks m = g_marks;
     if (!(m.taken && m.has_located && m.sent && m.synced)) {
       ++incomplete;
@@ -405,10 +473,19 @@ void run(const char* title, bool learning, const RunnerConfig& base, const Rende
   print_row("after the SYNC (planning sweeps, log)", after);
   print_row("whole cycle()", whole);
   print_row("supervisor alone (replayed)", supervise);
+  print_row(console ? "loop work (cycle + console boundary)" : "loop work (cycle)", work);
+  if (clients)
+    std::printf("  console: %d clients got %.1f MB in %lld polls and their streams; %llu publishes skipped (a reader held the snapshot)\n",
+                console_clients, static_cast<double>(clients->bytes.load()) / 1e6,
+                static_cast<long long>(clients->requests.load()),
+                static_cast<unsigned long long>(server->snapshots().skipped()));
   std::printf("  (the replayed supervisor was Active in %d of the %d cycles)\n", replay_active, opt.cycles);
   const Summary l = summarize(latency);
   std::printf("  latency p99 %.1f us against the target p99 <= 2000 us: %s (%zu decision cycles)\n", l.p99,
               l.p99 <= 2000 ? "met" : "NOT met", latency_decision.size());
+  clients.reset();
+  console.reset();
+  return {summarize(work)};
 }
 
 int parse_int(const char* flag, const char* value) {
@@ -431,8 +508,9 @@ int main(int argc, char** argv) {
     if (a == "--cycles") opt.cycles = parse_int("--cycles", v), ++i;
     else if (a == "--frames") opt.frames = parse_int("--frames", v), ++i;
     else if (a == "--log" && v) opt.log = v, ++i;
+    else if (a == "--clients") opt.clients = parse_int("--clients", v), ++i;
     else {
-      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE]\n");
+      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N]\n");
       return 2;
     }
   }
@@ -445,9 +523,15 @@ int main(int argc, char** argv) {
               "pixel noise sigma %.1f\n",
               opt.frames, camera.play.front().cols, camera.play.front().rows, 1e3 * calibration.rms,
               us(r0, now()) / 1e6, opt.pixel_noise);
-  run("learning on, Dynamic weighting (blocked_combined_30h.table; planning: sweeps per cycle and to convergence "
-      "at a decision)",
-      true, config, camera, calibration, opt);
+  const RunResult alone = run("learning on, Dynamic weighting (blocked_combined_30h.table; planning: sweeps per cycle "
+                              "and to convergence at a decision)",
+                              true, config, camera, calibration, opt);
   run("learning off (blocked_combined_30h.table, its converged policy)", false, config, camera, calibration, opt);
+  const std::string title = "learning on, as the first run, with the console serving " + std::to_string(opt.clients) +
+                            " clients";
+  const RunResult served = run(title.c_str(), true, config, camera, calibration, opt, opt.clients);
+  const double ratio = served.work.p99 / alone.work.p99;
+  std::printf("\nconsole: loop work p99 %.1f us with %d clients against %.1f us without: %+.1f %% (target within 10 %%: %s)\n",
+              served.work.p99, opt.clients, alone.work.p99, 100 * (ratio - 1), ratio <= 1.10 ? "met" : "NOT met");
   return 0;
 }

@@ -66,4 +66,11 @@ foreach(folder can drives camera runner virtual_table)
   endif()
 endforeach()
 
+# the operator console: its library's tests (label console), and the page in
+# a real browser (tests/console: node's test runner, Debian's chromium)
+if(TARGET kicker_console)
+  kicker_add_tests(agents/console console LIBS kicker_console PkgConfig::CPP_HTTPLIB kicker_adp ${KICKER_ENV_LIBS})
+  add_subdirectory(console)
+endif()
+
 add_subdirectory(install)

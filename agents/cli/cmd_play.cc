@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "console_args.h"
+#include "kicker/agents/console/sim_console.h"
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
@@ -41,7 +43,8 @@ int cmd_play(int argc, char** argv) {
                 {"seconds", "T", "time limit per game (s of play)", ""},
                 {"video", "FILE", "write the games, one after the other, as a video (.mp4 or .avi)", ""},
                 {"json", "", "print the results as JSON", ""},
-                {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"}});
+                {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"},
+                console_option()});
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
     return 0;
@@ -73,14 +76,20 @@ int cmd_play(int argc, char** argv) {
   MdpEnv env(config);
   std::unique_ptr<TopVideo> video;
   std::string video_path = args.has("video") ? args.str("video") : "";
-  if (!video_path.empty()) {
-    video = std::make_unique<TopVideo>(env.sim(), video_path);
+  if (!video_path.empty()) video = std::make_unique<TopVideo>(env.sim(), video_path);
+  // the console: the game live, the games' progress, the table's utilities
+  std::unique_ptr<ConsoleServer> server =
+      open_console(args, config.sim.table, model, {"play", table ? table_file : selector_name, {"stop"}, true});
+  std::unique_ptr<SimConsole> console;
+  if (server) console = std::make_unique<SimConsole>(*server, "play", 0);
+  if (video || console)
     env.set_cycle_observer([&](const SimTable& sim) {
       if (video) video->cycle(sim);
+      if (console) console->cycle(sim, env.player());
     });
-  }
 
   int goals_for = 0, goals_against = 0, decisions = 0, kicks = 0, truncated = 0, abandoned = 0;
+  std::int64_t transitions = 0;
   double seconds = 0;
   std::map<std::string, int> by_module;
   std::vector<int> visits(kNumMdpStates, 0);  // states entered (decision points and transition ends)
@@ -100,8 +109,11 @@ int cmd_play(int argc, char** argv) {
     ++visits[state];
     for (;;) {
       MdpAction a = selector.choose(MdpState{state}, info.action_mask);
+      if (console) console->decided(MdpState{state}, a, env.player().decision_module(), env.sim().time());
       MdpStepResult r = env.step(a.id);
       ++decisions;
+      transitions += static_cast<std::int64_t>(r.info.transitions.size());
+      if (console) console->serve(policy.get());  // a state's actions; "stop" ends after this game
       for (const Transition& t : r.info.transitions) {
         ++by_module[std::string(module_name(t.module)) + (t.credited ? " (credited)" : "")];
         if (!t.credited) ++visits[t.next.id];
@@ -119,6 +131,13 @@ int cmd_play(int argc, char** argv) {
       }
     }
     bar.update(static_cast<double>(g + 1));
+    if (console) {
+      console->progress(transitions, seconds, goals_for, goals_against, g + 1, policy.get());
+      if (!console->serve(policy.get())) {
+        games = g + 1;  // "stop" from the console: the games so far
+        break;
+      }
+    }
   }
   if (video) {
     video->close();

@@ -8,6 +8,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "robot_args.h"
+#include "robot_console.h"
 #include "run_report.h"
 #include "kicker/env/world/paths.h"
 #include "kicker/hardware/camera/ball_locator.h"
@@ -66,13 +67,15 @@ int cmd_run(int argc, char** argv) {
 
   std::unique_ptr<RunLog> log;
   if (std::string f = args.optional_str("log"); !f.empty()) log = std::make_unique<RunLog>(f);
-  Runner runner(config, *player.model, master, sensor, clock, player.selector(), player.agent.get(), log.get());
+  RobotConsole console(args, config, player, "run", {}, false);
+  Runner runner(config, *player.model, master, sensor, clock, console.selector(), player.agent.get(), log.get());
+  console.attach(runner, {});
   StopOnSignal stop;
   runner.start();
   std::cerr << "kicker run: " << player.what << " on the table; Ctrl-C stops\n";
   const double seconds = args.optional_str("seconds").empty() ? -1 : args.number("seconds");
   try {
-    runner.run(stop.flag(), seconds);
+    runner.run(stop.flag(), seconds, [&] { console.after_cycle(); });
   } catch (const std::exception& e) {
     std::cerr << "kicker run: " << e.what() << "\n";
     runner.stop_rods();

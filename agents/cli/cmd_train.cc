@@ -11,8 +11,11 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "cli_args.h"
+#include "console_args.h"
+#include "kicker/agents/console/sim_console.h"
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
@@ -93,7 +96,8 @@ int cmd_train(int argc, char** argv) {
                 {"adp", "FILE", "ADP agent config (not with --resume: the checkpoint's own)", "configs/adp.json"},
                 {"sweep", "", "first place the ball in every start state until every reachable pair is well learned", ""},
                 {"sweep-config", "FILE", "the sweep's config", "configs/sweep.json"},
-                {"json", "", "print the final totals as JSON", ""}});
+                {"json", "", "print the final totals as JSON", ""},
+                console_option()});
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
     return 0;
@@ -119,6 +123,10 @@ int cmd_train(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   Trainer trainer(env, AdpConfig::load(data_path(args.str("adp"))), o);
+  // the console: progress and the table's utilities after every round
+  std::unique_ptr<ConsoleServer> server = open_console(args, env.sim.table, trainer.model(), {"train", out, {"stop"}, false});
+  std::unique_ptr<SimConsole> console;
+  if (server) console = std::make_unique<SimConsole>(*server, sweep ? "sweep" : "train", o.sim_hours * 3600, o.transitions);
   std::optional<SweepReport> swept;
   if (!resume.empty()) {
     TableData checkpoint = load_table(resume, env.dribble);
@@ -148,8 +156,10 @@ int cmd_train(int argc, char** argv) {
     const bool by_transitions = o.transitions > 0;
     Progress bar("train vs " + env.opponent, by_transitions ? static_cast<double>(o.transitions) : o.sim_hours,
                  by_transitions ? "transitions" : "sim h");
+    if (console) console->set_phase("train");
     auto report = [&](const Trainer& t) {
       const PlayStats& s = t.stats();
+      if (console) console->progress(s.total_transitions(), 3600 * s.hours(), s.goals_for, s.goals_against, t.rounds(), &t.agent());
       char note[160];
       std::snprintf(note, sizeof note, "%.2f sim h, %lld transitions, goals %lld:%lld", s.hours(),
                     static_cast<long long>(s.total_transitions()), static_cast<long long>(s.goals_for),
@@ -161,6 +171,7 @@ int cmd_train(int argc, char** argv) {
     trainer.run([&](const Trainer& t) {
       save_table(out, t.table());  // the checkpoint
       report(t);
+      if (console && !console->serve(&t.agent())) g_stop = true;  // "stop" from the console, as Ctrl-C
       return !g_stop.load();
     });
     bar.finish();

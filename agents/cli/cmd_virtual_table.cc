@@ -4,6 +4,7 @@
 // the scripted opponent (Blocked by default) plays the other side. The
 // runner calibrates the camera from rendered frames as `kicker calibrate`
 // would, boots the drives over CAN and plays from frames and CAN frames.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,10 +13,12 @@
 #include "commands.h"
 #include "progress.h"
 #include "robot_args.h"
+#include "robot_console.h"
 #include "run_report.h"
 #include "top_video.h"
 #include "kicker/env/world/paths.h"
 #include "kicker/hardware/camera/ball_locator.h"
+#include "kicker/env/opponents/registry.h"
 #include "kicker/hardware/runner/runner.h"
 #include "kicker/hardware/virtual_table/virtual_table.h"
 
@@ -63,7 +66,26 @@ int cmd_virtual_table(int argc, char** argv) {
   PolledBallSensor sensor(table.camera(), locator, clock);
   std::unique_ptr<RunLog> log;
   if (std::string f = args.optional_str("log"); !f.empty()) log = std::make_unique<RunLog>(f);
-  Runner runner(config, *player.model, master, sensor, clock, player.selector(), player.agent.get(), log.get());
+  RobotConsole console(args, config, player, "virtual-table", {"pause", "resume", "opponent"}, true);
+  Runner runner(config, *player.model, master, sensor, clock, console.selector(), player.agent.get(), log.get());
+  if (console.active()) {
+    ConsoleHooks hooks;
+    const auto& names = opponent_names();
+    hooks.opponent = static_cast<int>(std::find(names.begin(), names.end(), table_config.env.opponent) - names.begin());
+    hooks.can_pause = true;  // the simulated world waits with the loop
+    std::uint64_t reseed = args.seed("seed");
+    hooks.set_opponent = [&table, reseed](const std::string& name) mutable { table.set_opponent(name, ++reseed); };
+    hooks.truth = [&table](ConsoleSnapshot& s) {
+      const BallState b = table.sim().ball();
+      s.has_truth = true;
+      s.true_ball_x = b.position.x;
+      s.true_ball_y = b.position.y;
+      s.opponent_rods = table.sim().rods(Team::Opponent);
+      s.referee_for = table.stats().goals_for;
+      s.referee_against = table.stats().goals_against;
+    };
+    console.attach(runner, std::move(hooks));
+  }
 
   std::unique_ptr<TopVideo> video;
   if (std::string v = args.optional_str("video"); !v.empty()) {
@@ -78,8 +100,9 @@ int cmd_virtual_table(int argc, char** argv) {
     table.advance();
     const VirtualTableStats& s = table.stats();
     progress.set_note("goals " + std::to_string(s.goals_for) + ":" + std::to_string(s.goals_against) + " " +
-                      safety_state_name(runner.supervisor().state()));
+                      safety_state_name(runner.supervisor().state()) + " " + table.opponent());
     progress.update(runner.stats().played_seconds);
+    console.after_cycle();
   });
   progress.finish();
   runner.stop_rods(50, [&] { table.advance(); });
@@ -94,12 +117,12 @@ int cmd_virtual_table(int argc, char** argv) {
   report["referee"] = {{"goals_for", s.goals_for}, {"goals_against", s.goals_against}, {"serves", s.serves},
                        {"stalls", s.stalls}, {"sim_seconds", s.sim_seconds}};
   report["camera_frames"] = runner.body().camera().frames;
-  report["opponent"] = table_config.env.opponent;
+  report["opponent"] = table.opponent();
   report["player"] = player.what;
   if (args.flag("json")) {
     std::cout << report.dump(2) << "\n";
   } else {
-    std::printf("%s vs %s on the virtual table\n", player.what.c_str(), table_config.env.opponent.c_str());
+    std::printf("%s vs %s on the virtual table\n", player.what.c_str(), table.opponent().c_str());
     print_run_report(report);
     std::printf("referee: goals %d : %d, %d serves (%d after a stalled ball), %.1f s simulated\n", s.goals_for,
                 s.goals_against, s.serves, s.stalls, s.sim_seconds);

@@ -5,6 +5,7 @@
 
 #include "kicker/agents/baselines/clear_model.h"
 #include "kicker/agents/baselines/decision_tree.h"
+#include "console_args.h"
 
 namespace kicker::cli {
 
@@ -23,6 +24,7 @@ StopOnSignal::~StopOnSignal() {
   std::signal(SIGTERM, SIG_DFL);
 }
 const std::atomic<bool>& StopOnSignal::flag() const { return g_stop; }
+void StopOnSignal::request() { g_stop = true; }
 
 std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own) {
   std::vector<CliArgs::Option> shared = {{"table", "FILE", "a pretrained table (kicker train); it plays its converged policy", ""},
@@ -30,7 +32,8 @@ std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own) {
           {"learn", "blocked|dynamic", "the table goes on learning with this opponent weighting; saved at the end", ""},
           {"save", "FILE", "where a learning table is saved (default: the --table file itself)", ""},
           {"log", "FILE", "the run log, one JSON object per line (appended)", ""},
-          {"seed", "S", "random seed (exploration, the virtual table)", "1"}};
+          {"seed", "S", "random seed (exploration, the virtual table)", "1"},
+          console_option()};
   own.insert(own.end(), shared.begin(), shared.end());
   return own;
 }

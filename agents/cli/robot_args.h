@@ -21,7 +21,7 @@
 
 namespace kicker::cli {
 
-// the command's own options, then --table, --selector, --learn, --save, --log, --seed
+// the command's own options, then --table, --selector, --learn, --save, --log, --seed, --console
 std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own);
 
 struct RobotPlayer {
@@ -47,6 +47,8 @@ class StopOnSignal {
   StopOnSignal();
   ~StopOnSignal();
   const std::atomic<bool>& flag() const;
+  // sets the flag as a signal would (the console's "stop")
+  static void request();
 };
 
 }  // namespace kicker::cli

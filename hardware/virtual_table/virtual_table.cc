@@ -1,9 +1,11 @@
 #include "kicker/hardware/virtual_table/virtual_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
+#include "kicker/env/opponents/registry.h"
 #include "kicker/env/sim/mjcf_writer.h"
 #include "kicker/hardware/camera/calibrate.h"
 #include "kicker/hardware/camera/memory_frame_source.h"
@@ -81,6 +83,16 @@ VirtualTable::VirtualTable(const VirtualTableConfig& config, InProcessBus& bus, 
 }
 
 VirtualTable::~VirtualTable() = default;
+
+void VirtualTable::set_opponent(const std::string& name, std::uint64_t seed) {
+  const auto& names = opponent_names();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw std::invalid_argument("'" + name + "' is no opponent of env/opponents/registry.h");
+  config_.env.opponent = name;
+  impl_->opponent = default_opponent_factory()(config_.env);
+  impl_->opponent->reset(seed);
+  impl_->sim.set_opponent(impl_->opponent);
+}
 
 void VirtualTable::reset(std::uint64_t seed) {
   Impl& m = *impl_;

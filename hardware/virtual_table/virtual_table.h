@@ -34,6 +34,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "kicker/env/gym/mdp_env.h"
 #include "kicker/env/sim/sim_table.h"
@@ -100,6 +101,10 @@ class VirtualTable {
   SimTable& sim();
   FakeCia402Drive& drive(int axis);  // by axis_index(rod, kind)
   const VirtualTableConfig& config() const { return config_; }
+  // another scripted opponent (a name of opponent_names()) from the next
+  // period on, seeded from `seed`; throws std::invalid_argument for an unknown name
+  void set_opponent(const std::string& name, std::uint64_t seed);
+  const std::string& opponent() const { return config_.env.opponent; }
   // called after every period with the simulated table (videos)
   void set_frame_callback(std::function<void(const SimTable&)> f);
   // frames are rendered only while this is on (default); off, camera()

@@ -1,0 +1,23 @@
+// What the console shows of a learning table: the utilities and the policy
+// per state with the well-learned fraction per module (PolicySnapshot, copied
+// without allocating), and one state's actions with their Q values and
+// learned transitions (thesis Fig. 7.5, 7.6).
+#pragma once
+
+#include <cstdint>
+
+#include <nlohmann/json.hpp>
+
+#include "kicker/agents/adp/adp_agent.h"
+#include "kicker/agents/console/console_snapshot.h"
+
+namespace kicker {
+
+// fills `p` from the agent (no allocation)
+void fill_policy(PolicySnapshot& p, const AdpAgent& agent, std::uint64_t cycle);
+// the well-learned fraction of each module's state-action pairs
+std::array<float, kNumModules> well_learned_fractions(const AdpAgent& agent);
+// {"state", "utility", "policy", "actions": [{"action", "q", "count", "allowed", "well_learned", "next": [...]}]}
+nlohmann::json state_actions(const AdpAgent& agent, MdpState s);
+
+}  // namespace kicker
