@@ -132,7 +132,7 @@ test('Save table writes the table atomically and it loads', async () => {
   await page.click('#save');
   await page.waitForFunction(() => /save_table: .*"file"/.test(document.getElementById('answer').textContent));
   assert.ok(existsSync(path.join(root, SAVED)));
-  const described = JSON.parse(execFileSync(kicker, ['table', SAVED, '--json'], { cwd: root }).toString());
+  const described = JSON.parse(execFileSync(kicker, ['table', 'show', SAVED, '--json'], { cwd: root }).toString());
   assert.ok(described, 'kicker table reads the saved file');
 });
 

@@ -66,11 +66,11 @@ export class TableView {
     });
   }
 
-  ball(p, fill, stroke) {
+  ball(p, fill, stroke, size = 1) {
     if (!p) return;
     const { ctx, t } = this;
     ctx.beginPath();
-    ctx.arc(this.px(p[0]), this.py(p[1]), Math.max(t.ball_radius * this.scale, 4), 0, 2 * Math.PI);
+    ctx.arc(this.px(p[0]), this.py(p[1]), size * Math.max(t.ball_radius * this.scale, 4), 0, 2 * Math.PI);
     if (fill) { ctx.fillStyle = fill; ctx.fill(); }
     if (stroke) { ctx.strokeStyle = stroke; ctx.lineWidth = 2; ctx.stroke(); }
   }
@@ -87,8 +87,8 @@ export class TableView {
     this.field();
     this.rods(s.rods, false);
     this.rods(s.opponent_rods, true);
-    this.ball(s.true_ball, '#ffeb3b', '#795548');  // the true ball (virtual table)
-    this.ball(s.ball, null, '#ffffff');            // the ball the robot sees
+    this.ball(s.ball, null, '#ffffff', 1.6);       // the ball the robot sees: a ring round it
+    this.ball(s.true_ball, '#ffeb3b', '#795548');  // the true ball (virtual table), on top
     ctx.fillStyle = '#222';
     ctx.font = '13px system-ui';
     ctx.fillText(s.true_ball ? 'yellow: true ball · white ring: seen ball · blue: robot · red: opponent'
