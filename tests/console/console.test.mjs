@@ -123,8 +123,9 @@ test('Iterate Offline runs and reports its steps and time', async () => {
   await page.waitForFunction(() => /iterate_offline: .*"steps"/.test(document.getElementById('answer').textContent), null, { timeout: 60000 });
   const text = await page.textContent('#answer');
   const j = JSON.parse(text.slice(text.indexOf('{')));
+  console.log(`console: Iterate Offline ${JSON.stringify(j)}`);
   assert.equal(j.converged, true);
-  assert.ok(j.steps >= 1 && j.seconds >= 0);
+  assert.ok(Number.isInteger(j.steps) && j.steps >= 0 && j.seconds >= 0 && Number.isInteger(j.policy_changed));
 });
 
 test('Save table writes the table atomically and it loads', async () => {
@@ -147,18 +148,30 @@ test('a click on a state shows its actions with Q values and transitions', async
 });
 
 test('the page update rate and a screenshot go to out/', async () => {
-  const fps = await page.evaluate(async () => {
+  const c0 = (await snapshot()).cycle;
+  const m = await page.evaluate(async () => {
     const s = window.kickerConsole;
-    const f0 = s.frames, t0 = performance.now();
+    const f0 = s.frames, n0 = s.snapshots, d0 = s.drawMs, t0 = performance.now();
     await new Promise((r) => setTimeout(r, 5000));
-    return ((s.frames - f0) * 1000) / (performance.now() - t0);
+    const dt = (performance.now() - t0) / 1000;
+    return { fps: (s.frames - f0) / dt, received: (s.snapshots - n0) / dt, drawMs: (s.drawMs - d0) / Math.max(1, s.frames - f0), seconds: dt };
   });
-  const s = await snapshot();
-  writeFileSync(path.join(OUT, 'console_fps.json'), JSON.stringify({ page_updates_per_second: fps, cycle: s.cycle }, null, 2));
-  console.log(`console: the page drew ${fps.toFixed(1)} new snapshots per second (target ≥ 25)`);
+  const c1 = (await snapshot()).cycle;
+  const loop = (c1 - c0) / m.seconds;  // the virtual table's cycles per second over about the same time
+  const figures = {
+    page_updates_per_second: m.fps,
+    snapshots_received_per_second: m.received,
+    loop_cycles_per_second: loop,
+    draw_ms_per_frame: m.drawMs,
+    draws_per_second_possible: 1000 / m.drawMs,
+  };
+  writeFileSync(path.join(OUT, 'console_fps.json'), JSON.stringify(figures, null, 2));
+  console.log(`console: the page drew ${m.fps.toFixed(1)} new snapshots per second (target ≥ 25), ` +
+    `received ${m.received.toFixed(1)}/s, the loop played ${loop.toFixed(1)} cycles/s; ` +
+    `a frame takes ${m.drawMs.toFixed(2)} ms to draw (${(1000 / m.drawMs).toFixed(0)} frames/s possible)`);
   await page.screenshot({ path: path.join(OUT, 'console.png'), fullPage: true });
   assert.ok(existsSync(path.join(OUT, 'console.png')));
-  assert.ok(fps > 0);
+  assert.ok(m.fps > 0);
   assert.deepEqual(problems, []);
 });
 

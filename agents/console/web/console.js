@@ -10,7 +10,7 @@ const $ = (id) => document.getElementById(id);
 const token = new URLSearchParams(location.hash.slice(1)).get('token') || '';
 
 // what the page has drawn, for the browser test and the header
-const stats = { snapshots: 0, frames: 0, fps: 0, lastCycle: -1, ball: null, trueBall: null, policies: 0 };
+const stats = { snapshots: 0, frames: 0, fps: 0, drawMs: 0, lastCycle: -1, ball: null, trueBall: null, policies: 0 };
 window.kickerConsole = stats;
 
 let info = null, latest = null, drawn = null, policy = null, tableView = null, policyView = null;
@@ -86,8 +86,10 @@ function frame(now) {
   if (latest && latest !== drawn) {
     counted++;
     drawn = latest;
+    const t0 = performance.now();
     tableView.draw(drawn);
     showFacts(drawn);
+    stats.drawMs += performance.now() - t0;  // the time spent drawing, summed
     stats.frames++;
     stats.lastCycle = drawn.cycle;
     stats.ball = drawn.ball;
