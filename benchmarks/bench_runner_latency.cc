@@ -320,7 +320,8 @@ struct ConsoleClients {
 };
 
 struct RunResult {
-  Summary work;  // loop work: cycle() + the console's boundary
+  Summary work;      // loop work: cycle() + the console's boundary (steady clock)
+  Summary work_cpu;  // the same, the thread's CPU time
 };
 
 RunResult run(const char* title, bool learning, const RunnerConfig& base, const RenderedCamera& camera,
@@ -399,7 +400,7 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
 
   SafetySupervisor replay(config.safety, config.drives);
   std::vector<double> read, detect, player, sel, write, latency, after, whole, supervise, latency_decision,
-      latency_other, latency_cpu, work;
+      latency_other, latency_cpu, work, work_cpu;
   int preempted = 0;  // cycles whose latency exceeds their CPU time by more than 200 µs
   const double load_before = load_average();
   int incomplete = 0, found = 0, replay_active = 0;
@@ -413,6 +414,7 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
     g_marks.end = now();
     if (console) console->after_cycle();
     work.push_back(us(g_marks.start, now()));
+    work_cpu.push_back(thread_cpu_us() - g_marks.cpu_start);
     const CycleMarks m = g_marks;
     if (!(m.taken && m.has_located && m.sent && m.synced)) {
       ++incomplete;
@@ -474,6 +476,7 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
   print_row("whole cycle()", whole);
   print_row("supervisor alone (replayed)", supervise);
   print_row(console ? "loop work (cycle + console boundary)" : "loop work (cycle)", work);
+  print_row("  its thread CPU time", work_cpu);
   if (clients)
     std::printf("  console: %d clients got %.1f MB in %lld polls and their streams; %llu publishes skipped (a reader held the snapshot)\n",
                 console_clients, static_cast<double>(clients->bytes.load()) / 1e6,
@@ -485,7 +488,7 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
               l.p99 <= 2000 ? "met" : "NOT met", latency_decision.size());
   clients.reset();
   console.reset();
-  return {summarize(work)};
+  return {summarize(work), summarize(work_cpu)};
 }
 
 int parse_int(const char* flag, const char* value) {
@@ -533,5 +536,9 @@ int main(int argc, char** argv) {
   const double ratio = served.work.p99 / alone.work.p99;
   std::printf("\nconsole: loop work p99 %.1f us with %d clients against %.1f us without: %+.1f %% (target within 10 %%: %s)\n",
               served.work.p99, opt.clients, alone.work.p99, 100 * (ratio - 1), ratio <= 1.10 ? "met" : "NOT met");
+  const double cpu_ratio = served.work_cpu.p99 / alone.work_cpu.p99;
+  std::printf("console: its thread CPU time p99 %.1f us with %d clients against %.1f us without: %+.1f %% (%s)\n",
+              served.work_cpu.p99, opt.clients, alone.work_cpu.p99, 100 * (cpu_ratio - 1),
+              cpu_ratio <= 1.10 ? "within 10 %" : "NOT within 10 %");
   return 0;
 }
