@@ -132,14 +132,22 @@ void ConsoleServer::routes() {
     if (!req.has_param("state")) return error_reply(res, 400, "missing ?state=NAME");
     const std::optional<MdpState> st = state_from_name(req.get_param_value("state"));
     if (!st) return error_reply(res, 400, "no state named '" + req.get_param_value("state") + "' (kicker mdp describe)");
-    ConsoleRequest r;
-    r.kind = ConsoleRequest::Kind::Inspect;
-    r.state = st->id;
-    const std::optional<std::uint64_t> id = controls_.push(r);
-    if (!id) return error_reply(res, 503, "the loop has requests waiting; try again");
-    const std::optional<ConsoleAnswer> a = controls_.wait(*id, config_.answer_timeout);
-    if (!a) return error_reply(res, 504, "the loop did not answer in time");
-    json_reply(res, a->status, a->body);
+    // the loop copies the numbers (no JSON in the loop); another page's
+    // request may overwrite them before they are read: then ask again
+    auto inspection = std::make_unique<StateInspection>();
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      ConsoleRequest r;
+      r.kind = ConsoleRequest::Kind::Inspect;
+      r.state = st->id;
+      const std::optional<std::uint64_t> id = controls_.push(r);
+      if (!id) return error_reply(res, 503, "the loop has requests waiting; try again");
+      const std::optional<ConsoleAnswer> a = controls_.wait(*id, config_.answer_timeout);
+      if (!a) return error_reply(res, 504, "the loop did not answer in time");
+      if (a->status != 200 || !a->body.empty()) return json_reply(res, a->status, a->body);
+      inspections_.read(*inspection);
+      if (inspection->state == st->id) return json_reply(res, 200, to_json(*inspection, model_).dump());
+    }
+    error_reply(res, 503, "other pages asked for states at the same time; try again");
   });
 
   // the live stream: the newest snapshot at stream_rate, the policy and the

@@ -58,6 +58,8 @@ class ConsoleServer {
   Latest<ConsoleSnapshot>& snapshots() { return snapshots_; }
   Latest<PolicySnapshot>& policies() { return policies_; }
   Latest<TrainingSnapshot>& training() { return training_; }
+  // the loop answers GET /api/state by publishing here, then answering the request with an empty body
+  Latest<StateInspection>& inspections() { return inspections_; }
   ControlQueue& controls() { return controls_; }
 
   // requests refused for a missing or wrong token (tests, the report)
@@ -76,6 +78,7 @@ class ConsoleServer {
   Latest<ConsoleSnapshot> snapshots_;
   Latest<PolicySnapshot> policies_;
   Latest<TrainingSnapshot> training_;
+  Latest<StateInspection> inspections_;
   ControlQueue controls_;
   std::atomic<int> streams_{0};
   std::atomic<std::int64_t> refused_{0};

@@ -105,4 +105,35 @@ nlohmann::json to_json(const PolicySnapshot& p, const MdpModel& model) {
   return j;
 }
 
+nlohmann::json to_json(const StateInspection& s, const MdpModel& model) {
+  nlohmann::json j = {{"state", state_json(s.state)}};
+  if (!s.has_table) {
+    j["actions"] = nlohmann::json::array();
+    j["note"] = "no learned table here (a baseline plays)";
+    return j;
+  }
+  j["utility"] = s.utility;
+  j["policy"] = action_json(s.policy, model);
+  j["truncated"] = s.truncated;
+  nlohmann::json actions = nlohmann::json::array();
+  for (int i = 0; i < s.rows; ++i) {
+    const StateInspection::Row& r = s.row[static_cast<std::size_t>(i)];
+    nlohmann::json next = nlohmann::json::array();
+    for (int k = 0; k < r.ends; ++k) {
+      const std::int64_t n = r.count[static_cast<std::size_t>(k)];
+      next.push_back({{"state", state_json(r.next[static_cast<std::size_t>(k)])},
+                      {"count", n},
+                      {"p", r.total > 0 ? static_cast<double>(n) / static_cast<double>(r.total) : 0.0}});
+    }
+    actions.push_back({{"action", action_json(r.action, model)},
+                       {"q", r.q},
+                       {"count", r.total},
+                       {"allowed", r.allowed},
+                       {"well_learned", r.well_learned},
+                       {"next", std::move(next)}});
+  }
+  j["actions"] = std::move(actions);
+  return j;
+}
+
 }  // namespace kicker

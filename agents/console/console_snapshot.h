@@ -76,3 +76,31 @@ nlohmann::json to_json(const ConsoleSnapshot& s, const MdpModel& model);
 nlohmann::json to_json(const PolicySnapshot& p, const MdpModel& model);
 
 }  // namespace kicker
+
+namespace kicker {
+
+// one state's actions as the loop copies them for the page (GET /api/state):
+// numbers only, no allocation; the server thread names them (state_json)
+struct StateInspection {
+  static constexpr int kMaxRows = 64, kMaxEnds = 64;
+  struct Row {
+    int action = -1;
+    double q = 0;
+    std::int64_t total = 0;
+    bool allowed = false, well_learned = false;
+    int ends = 0;                                 // entries of next/count used
+    std::array<std::int16_t, kMaxEnds> next{};    // end states with a count
+    std::array<std::int64_t, kMaxEnds> count{};
+  };
+  int state = -1;
+  bool has_table = false;
+  double utility = 0;
+  int policy = -1;  // action id (−1: none)
+  int rows = 0;
+  bool truncated = false;  // more rows or ends than fit
+  std::array<Row, kMaxRows> row{};
+};
+
+nlohmann::json to_json(const StateInspection& s, const MdpModel& model);
+
+}  // namespace kicker

@@ -29,33 +29,43 @@ void fill_policy(PolicySnapshot& p, const AdpAgent& agent, std::uint64_t cycle) 
   p.well_learned = well_learned_fractions(agent);
 }
 
-nlohmann::json state_actions(const AdpAgent& agent, MdpState s) {
-  const TransitionTable& t = agent.table();
-  const MdpModel& model = agent.model();
-  nlohmann::json j = {{"state", std::string(state_name(s))}, {"utility", agent.utility(s)}};
-  const std::optional<MdpAction> best = agent.policy(s);
-  j["policy"] = best ? nlohmann::json(std::string(model.action_name(*best))) : nlohmann::json(nullptr);
-  nlohmann::json actions = nlohmann::json::array();
+void fill_inspection(StateInspection& out, const AdpAgent* agent, MdpState s) {
+  out.state = s.id;
+  out.has_table = agent != nullptr;
+  out.rows = 0;
+  out.truncated = false;
+  if (!agent) return;
+  const TransitionTable& t = agent->table();
+  const MdpModel& model = agent->model();
+  out.utility = agent->utility(s);
+  const std::optional<MdpAction> best = agent->policy(s);
+  out.policy = best ? best->id : -1;
   for (int row = t.first_row(s); row < t.first_row(s) + t.row_count(s); ++row) {
+    if (out.rows == StateInspection::kMaxRows) {
+      out.truncated = true;
+      break;
+    }
+    StateInspection::Row& r = out.row[static_cast<std::size_t>(out.rows++)];
     const MdpAction a = t.row_action(row);
-    const std::int64_t total = t.row_total(row);
-    nlohmann::json next = nlohmann::json::array();
+    r.action = a.id;
+    r.q = agent->q(s, a);
+    r.total = t.row_total(row);
+    r.allowed = agent->allowed(row);
+    r.well_learned = r.total >= agent->config().threshold(t.row_module(row));
+    r.ends = 0;
     const std::span<const MdpState> ends = model.row_end_states(row);
     const std::span<const std::int64_t> counts = t.row_counts(row);
-    for (std::size_t i = 0; i < ends.size() && i < counts.size(); ++i)
-      if (counts[i] > 0)
-        next.push_back({{"state", std::string(state_name(ends[i]))},
-                        {"count", counts[i]},
-                        {"p", static_cast<double>(counts[i]) / static_cast<double>(total)}});
-    actions.push_back({{"action", std::string(model.action_name(a))},
-                       {"q", agent.q(s, a)},
-                       {"count", total},
-                       {"allowed", agent.allowed(row)},
-                       {"well_learned", total >= agent.config().threshold(t.row_module(row))},
-                       {"next", std::move(next)}});
+    for (std::size_t i = 0; i < ends.size() && i < counts.size(); ++i) {
+      if (counts[i] <= 0) continue;
+      if (r.ends == StateInspection::kMaxEnds) {
+        out.truncated = true;
+        break;
+      }
+      r.next[static_cast<std::size_t>(r.ends)] = static_cast<std::int16_t>(ends[i].id);
+      r.count[static_cast<std::size_t>(r.ends)] = counts[i];
+      ++r.ends;
+    }
   }
-  j["actions"] = std::move(actions);
-  return j;
 }
 
 }  // namespace kicker

@@ -17,7 +17,7 @@ namespace kicker {
 void fill_policy(PolicySnapshot& p, const AdpAgent& agent, std::uint64_t cycle);
 // the well-learned fraction of each module's state-action pairs
 std::array<float, kNumModules> well_learned_fractions(const AdpAgent& agent);
-// {"state", "utility", "policy", "actions": [{"action", "q", "count", "allowed", "well_learned", "next": [...]}]}
-nlohmann::json state_actions(const AdpAgent& agent, MdpState s);
+// copies state `s`'s actions, Q values and learned transitions into `out` (no allocation)
+void fill_inspection(StateInspection& out, const AdpAgent* agent, MdpState s);
 
 }  // namespace kicker

@@ -104,7 +104,11 @@ void RunnerConsole::after_cycle() {
   if (runner_.stats().cycles % policy_every_ == 0) publish_policy();
   if (offline_done_.load()) finish_offline();
   // one request per boundary: no client can make one cycle long
-  if (std::optional<ConsoleRequest> r = server_.controls().try_pop()) handle(*r);
+  if (held_) {
+    if (inspect(*held_)) held_.reset();
+  } else if (std::optional<ConsoleRequest> r = server_.controls().try_pop()) {
+    handle(*r);
+  }
   // paused (the virtual table): the world waits with the loop
   while (paused_) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -115,12 +119,11 @@ void RunnerConsole::after_cycle() {
   }
 }
 
-ConsoleAnswer RunnerConsole::inspect(int state) const {
-  if (!agent_)
-    return {200, answer_json({{"state", std::string(state_name(MdpState{state}))},
-                              {"actions", nlohmann::json::array()},
-                              {"note", "a baseline plays: no learned table"}})};
-  return {200, answer_json(state_actions(*agent_, MdpState{state}))};
+bool RunnerConsole::inspect(const ConsoleRequest& r) {
+  fill_inspection(inspection_, agent_, MdpState{r.state});
+  if (!server_.inspections().publish(inspection_)) return false;
+  server_.controls().answer(r.id, {200, {}});
+  return true;
 }
 
 void RunnerConsole::handle(const ConsoleRequest& r) {
@@ -130,7 +133,7 @@ void RunnerConsole::handle(const ConsoleRequest& r) {
   try {
     switch (r.kind) {
       case ConsoleRequest::Kind::Inspect:
-        c.answer(r.id, inspect(r.state));
+        if (!inspect(r)) held_ = r;
         return;
       case ConsoleRequest::Kind::Opponent: {
         const std::string opponent = opponent_names()[static_cast<std::size_t>(r.opponent)];

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -90,7 +91,8 @@ class RunnerConsole {
   void publish_policy();
   void handle(const ConsoleRequest& r);
   void finish_offline();
-  ConsoleAnswer inspect(int state) const;
+  // true once published and answered (false: a reader held the slot, try next cycle)
+  bool inspect(const ConsoleRequest& r);
 
   ConsoleServer& server_;
   Runner& runner_;
@@ -100,6 +102,8 @@ class RunnerConsole {
   int policy_every_;
   ConsoleSnapshot snap_{};
   PolicySnapshot policy_{};
+  StateInspection inspection_{};
+  std::optional<ConsoleRequest> held_;  // an Inspect waiting for the slot
   std::int64_t last_decisions_ = 0, last_goals_for_ = 0, last_goals_against_ = 0;
   int last_safety_ = 0;
   bool paused_ = false;

@@ -1,6 +1,7 @@
 #include "kicker/agents/console/sim_console.h"
 
 #include <cstring>
+#include <thread>
 
 #include "kicker/agents/console/policy_view.h"
 
@@ -71,11 +72,10 @@ bool SimConsole::serve(const AdpAgent* agent) {
   ControlQueue& c = server_.controls();
   while (std::optional<ConsoleRequest> r = c.try_pop()) {
     if (r->kind == ConsoleRequest::Kind::Inspect) {
-      nlohmann::json j = agent ? state_actions(*agent, MdpState{r->state})
-                               : nlohmann::json{{"state", std::string(state_name(MdpState{r->state}))},
-                                                {"actions", nlohmann::json::array()},
-                                                {"note", "no learned table here"}};
-      c.answer(r->id, {200, j.dump()});
+      // this thread waits for the slot: simulated play has no period to keep
+      fill_inspection(*inspection_, agent, MdpState{r->state});
+      while (!server_.inspections().publish(*inspection_)) std::this_thread::yield();
+      c.answer(r->id, {200, {}});
     } else if (r->kind == ConsoleRequest::Kind::Stop) {
       stop_ = true;
       c.answer(r->id, {200, R"({"stopping":true})"});

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
 #include <string>
 
 #include "kicker/agents/adp/adp_agent.h"
@@ -37,6 +38,7 @@ class SimConsole {
   ConsoleSnapshot snap_{};
   TrainingSnapshot training_{};
   PolicySnapshot policy_{};
+  std::unique_ptr<StateInspection> inspection_ = std::make_unique<StateInspection>();
   std::chrono::steady_clock::time_point start_;
   bool stop_ = false;
 };
