@@ -400,7 +400,7 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
 
   SafetySupervisor replay(config.safety, config.drives);
   std::vector<double> read, detect, player, sel, write, latency, after, whole, supervise, latency_decision,
-      latency_other, latency_cpu, work, work_cpu;
+      latency_other, latency_cpu, work, work_cpu, boundary;
   int preempted = 0;  // cycles whose latency exceeds their CPU time by more than 200 µs
   const double load_before = load_average();
   int incomplete = 0, found = 0, replay_active = 0;
@@ -412,7 +412,11 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
     g_marks.start = now();
     runner.cycle();
     g_marks.end = now();
-    if (console) console->after_cycle();
+    if (console) {
+      const SteadyTime b0 = now();
+      console->after_cycle();
+      boundary.push_back(us(b0, now()));
+    }
     work.push_back(us(g_marks.start, now()));
     work_cpu.push_back(thread_cpu_us() - g_marks.cpu_start);
     const CycleMarks m = g_marks;
@@ -477,6 +481,7 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
   print_row("supervisor alone (replayed)", supervise);
   print_row(console ? "loop work (cycle + console boundary)" : "loop work (cycle)", work);
   print_row("  its thread CPU time", work_cpu);
+  if (console) print_row("  of which the console boundary", boundary);
   if (clients)
     std::printf("  console: %d clients got %.1f MB in %lld polls and their streams; %llu publishes skipped (a reader held the snapshot)\n",
                 console_clients, static_cast<double>(clients->bytes.load()) / 1e6,
