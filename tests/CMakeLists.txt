@@ -35,7 +35,7 @@ endforeach()
 
 # agents/ and hardware/: each subfolder's tests link its library (added by
 # the subfolder's own CMakeLists when it exists)
-foreach(folder adp baselines training)
+foreach(folder adp baselines planning training)
   if(TARGET kicker_${folder})
     kicker_add_tests(agents/${folder} agents LIBS kicker_${folder} ${KICKER_ENV_LIBS})
   endif()

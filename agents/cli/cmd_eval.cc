@@ -8,10 +8,12 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "env_args.h"
+#include "planner_args.h"
 #include "progress.h"
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/agents/baselines/clear_model.h"
 #include "kicker/agents/baselines/decision_tree.h"
+#include "kicker/agents/planning/planner_setup.h"
 #include "kicker/agents/training/evaluator.h"
 #include "kicker/agents/training/trainer.h"
 #include "kicker/env/world/paths.h"
@@ -19,11 +21,9 @@
 namespace kicker::cli {
 
 int cmd_eval(int argc, char** argv) {
-  CliArgs args("eval",
-               "Evaluate a table or a baseline: N games (serve to goal or time limit) against a scripted\n"
-               "opponent. A table plays its converged policy without learning unless --learn is given.",
-               {{"table", "FILE", "a table written by kicker train", ""},
-                {"selector", "decision-tree|clear-model|random|untrained", "a baseline instead of a table", ""},
+  std::vector<CliArgs::Option> options = {
+                {"table", "FILE", "a table written by kicker train", ""},
+                {"selector", "decision-tree|clear-model|random|untrained|planner", "a baseline instead of a table", ""},
                 {"opponent", "clear|centered|blocked|dynamic", "the scripted opponent", "blocked"},
                 {"dribble", "combined|single|targetlist", "the Dribble form (a table has its own)", "combined"},
                 {"games", "N", "games to play", "10"},
@@ -35,7 +35,12 @@ int cmd_eval(int argc, char** argv) {
                 {"seed", "S", "random seed", "1"},
                 {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"},
                 {"adp", "FILE", "ADP config for --selector untrained", "configs/adp.json"},
-                {"json", "", "print the results as JSON", ""}});
+                {"json", "", "print the results as JSON", ""}};
+  for (CliArgs::Option& o : planner_options()) options.push_back(o);
+  CliArgs args("eval",
+               "Evaluate a table or a baseline: N games (serve to goal or time limit) against a scripted\n"
+               "opponent. A table plays its converged policy without learning unless --learn is given.",
+               std::move(options));
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
     return 0;
@@ -78,9 +83,12 @@ int cmd_eval(int argc, char** argv) {
     trained->iterate_offline();
     trained->set_learning(o.shared);
     trained->set_plan_before_choose(o.shared);
-  } else if (selector != "decision-tree" && selector != "clear-model" && selector != "random") {
-    throw UsageError("kicker eval: --selector must be decision-tree, clear-model, random or untrained");
+  } else if (selector != "decision-tree" && selector != "clear-model" && selector != "random" && selector != "planner") {
+    throw UsageError("kicker eval: --selector must be decision-tree, clear-model, random, untrained or planner");
   }
+  // the planning tree plans on the evaluation's own simulator (mismatched by --model-error)
+  std::optional<PlannerSetup> planner;
+  if (selector == "planner") planner = planner_setup(planner_config_from_args(args, "eval"), env, planner_scratch_dir());
   if (o.shared && !trained) throw UsageError("kicker eval: --learn needs --table or --selector untrained");
   SelectorFactory make = [&](int, std::uint64_t seed) -> std::unique_ptr<Selector> {
     if (trained) {
@@ -89,6 +97,7 @@ int cmd_eval(int argc, char** argv) {
       return a;
     }
     if (selector == "decision-tree") return std::make_unique<DecisionTreeSelector>(model);
+    if (planner) return make_planning_tree(*planner, model);
     if (selector == "clear-model") return std::make_unique<ClearModelSelector>(model);
     return std::make_unique<RandomSelector>(seed);
   };
@@ -107,6 +116,10 @@ int cmd_eval(int argc, char** argv) {
     j["opponent"] = env.opponent;
     j["dribble"] = dribble_form_name(env.dribble);
     j["seed"] = o.seed;
+    if (planner) {
+      j["planner"] = {{"depth", planner->config.depth}, {"model_error", planner->config.model_error},
+                      {"leaf", leaf_heuristic_name(planner->config.leaf)}, {"deadline", planner->config.deadline}};
+    }
     std::cout << j.dump(2) << "\n";
     return 0;
   }

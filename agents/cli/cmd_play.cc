@@ -17,6 +17,8 @@
 #include "kicker/agents/adp/fixed_policy.h"
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/agents/baselines/decision_tree.h"
+#include "kicker/agents/planning/planner_setup.h"
+#include "planner_args.h"
 #include "kicker/agents/training/trainer.h"
 #include "kicker/env/gym/mdp_env.h"
 #include "kicker/env/mdp/selector.h"
@@ -28,11 +30,8 @@
 namespace kicker::cli {
 
 int cmd_play(int argc, char** argv) {
-  CliArgs args("play",
-               "Play full games of the MDP (MdpEnv) against a scripted opponent. Each game lasts\n"
-               "until a goal or the time limit; decisions come from the selector.",
-               {{"opponent", "clear|centered|blocked|dynamic", "the scripted opponent", "centered"},
-                {"selector", "random|decision-tree", "who decides at the robot's decision points (without --table)", "random"},
+  std::vector<CliArgs::Option> options = {{"opponent", "clear|centered|blocked|dynamic", "the scripted opponent", "centered"},
+                {"selector", "random|decision-tree|planner", "who decides at the robot's decision points (without --table)", "random"},
                 {"table", "FILE", "a table written by kicker train: its converged policy decides (not learning)", ""},
                 {"dribble", "combined|single|targetlist", "the Dribble form", "combined"},
                 {"games", "N", "games to play", "1"},
@@ -41,15 +40,20 @@ int cmd_play(int argc, char** argv) {
                 {"seconds", "T", "time limit per game (s of play)", ""},
                 {"video", "FILE", "write the games, one after the other, as a video (.mp4 or .avi)", ""},
                 {"json", "", "print the results as JSON", ""},
-                {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"}});
+                {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"}};
+  for (CliArgs::Option& o : planner_options()) options.push_back(o);
+  CliArgs args("play",
+               "Play full games of the MDP (MdpEnv) against a scripted opponent. Each game lasts\n"
+               "until a goal or the time limit; decisions come from the selector.",
+               std::move(options));
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
     return 0;
   }
   MdpEnvConfig config = mdp_env_from_args(args, "play", true);
   const std::string selector_name = args.str("selector"), table_file = args.optional_str("table");
-  if (selector_name != "random" && selector_name != "decision-tree")
-    throw UsageError("kicker play: --selector must be random or decision-tree");
+  if (selector_name != "random" && selector_name != "decision-tree" && selector_name != "planner")
+    throw UsageError("kicker play: --selector must be random, decision-tree or planner");
   std::optional<TableData> table;
   if (!table_file.empty()) {
     table = load_table(table_file);
@@ -64,6 +68,9 @@ int cmd_play(int argc, char** argv) {
     fix_policy(*policy);
   }
   const DecisionTreeSelector tree(model);
+  std::optional<PlannerSetup> planner;
+  if (selector_name == "planner" && !table)
+    planner = planner_setup(planner_config_from_args(args, "play"), config, planner_scratch_dir());
   std::int64_t games = args.integer("games");
   if (games < 1) throw UsageError("kicker play: --games must be at least 1");
   const std::uint64_t seed = args.seed("seed");
@@ -88,9 +95,11 @@ int cmd_play(int argc, char** argv) {
   for (std::int64_t g = 0; g < games; ++g) {
     RandomSelector random(seed * 1000003ULL + static_cast<std::uint64_t>(g));
     DecisionTreeSelector decision_tree = tree;
-    Selector& selector = policy ? static_cast<Selector&>(*policy)
-                                : selector_name == "decision-tree" ? static_cast<Selector&>(decision_tree)
-                                                                   : static_cast<Selector&>(random);
+    std::unique_ptr<PlanningTree> planning = planner ? make_planning_tree(*planner, model) : nullptr;
+    Selector& selector = policy     ? static_cast<Selector&>(*policy)
+                         : planning ? static_cast<Selector&>(*planning)
+                         : selector_name == "decision-tree" ? static_cast<Selector&>(decision_tree)
+                                                            : static_cast<Selector&>(random);
     if (players > 0) {
       auto* scripted = dynamic_cast<ScriptedOpponent*>(&env.opponent());
       if (!scripted) throw UsageError("kicker play: --players needs a scripted opponent");
@@ -99,10 +108,12 @@ int cmd_play(int argc, char** argv) {
     auto [state, info] = env.reset(seed + static_cast<std::uint64_t>(g));
     ++visits[state];
     for (;;) {
+      selector.perceive(decision_context(env.player().world()));
       MdpAction a = selector.choose(MdpState{state}, info.action_mask);
       MdpStepResult r = env.step(a.id);
       ++decisions;
       for (const Transition& t : r.info.transitions) {
+        selector.observe(t);
         ++by_module[std::string(module_name(t.module)) + (t.credited ? " (credited)" : "")];
         if (!t.credited) ++visits[t.next.id];
       }

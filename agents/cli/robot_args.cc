@@ -5,6 +5,9 @@
 
 #include "kicker/agents/baselines/clear_model.h"
 #include "kicker/agents/baselines/decision_tree.h"
+#include "kicker/agents/planning/planner_setup.h"
+#include "kicker/env/world/paths.h"
+#include "planner_args.h"
 
 namespace kicker::cli {
 
@@ -26,12 +29,13 @@ const std::atomic<bool>& StopOnSignal::flag() const { return g_stop; }
 
 std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own) {
   std::vector<CliArgs::Option> shared = {{"table", "FILE", "a pretrained table (kicker train); it plays its converged policy", ""},
-          {"selector", "decision-tree|clear-model|random", "a baseline instead of a table", ""},
+          {"selector", "decision-tree|clear-model|random|planner", "a baseline instead of a table", ""},
           {"learn", "blocked|dynamic", "the table goes on learning with this opponent weighting; saved at the end", ""},
           {"save", "FILE", "where a learning table is saved (default: the --table file itself)", ""},
           {"log", "FILE", "the run log, one JSON object per line (appended)", ""},
           {"seed", "S", "random seed (exploration, the virtual table)", "1"}};
   own.insert(own.end(), shared.begin(), shared.end());
+  for (CliArgs::Option& o : planner_options()) own.push_back(o);
   return own;
 }
 
@@ -64,7 +68,16 @@ RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, co
     if (selector == "decision-tree") p.baseline = std::make_unique<DecisionTreeSelector>(*p.model);
     else if (selector == "clear-model") p.baseline = std::make_unique<ClearModelSelector>(*p.model);
     else if (selector == "random") p.baseline = std::make_unique<RandomSelector>(seed);
-    else throw UsageError("kicker " + command + ": --selector must be decision-tree, clear-model or random");
+    else if (selector == "planner") {
+      // the planner's simulator from its config; the robot's own world
+      // model, actions and transient rules from the runner's
+      const PlannerConfig pc = planner_config_from_args(args, command);
+      MdpEnvConfig env = MdpEnvConfig::load(pc.simulator);
+      env.world = config.world;
+      env.actions = config.actions;
+      env.player = config.player;
+      p.baseline = make_planning_tree(planner_setup(pc, env, planner_scratch_dir()), *p.model);
+    } else throw UsageError("kicker " + command + ": --selector must be decision-tree, clear-model, random or planner");
     p.what = selector;
   }
   return p;

@@ -13,6 +13,7 @@ void play_game(MdpEnv& env, Selector& selector, std::uint64_t seed, int player, 
   auto [state, info] = env.reset(seed);
   ++stats.visits[static_cast<std::size_t>(state)];
   for (;;) {
+    selector.perceive(decision_context(env.player().world()));
     MdpAction a = selector.choose(MdpState{state}, info.action_mask);
     MdpStepResult r = env.step(a.id);
     for (const Transition& t : r.info.transitions) selector.observe(t);

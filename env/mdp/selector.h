@@ -1,12 +1,16 @@
 // Selector: who chooses the action at a decision point of the Player
 // (DESIGN.md): the ADP agent, a baseline, or the caller of MdpEnv::step().
 // observe() sees every transition the Player emits, including the Opponent
-// module's (which has no choice) and the credited ones.
+// module's (which has no choice) and the credited ones. perceive() gives a
+// selector that plans what the robot knows at the decision point (its ball
+// estimate and encoders); the caller calls it just before choose(), and
+// selectors that only need the state ignore it.
 #pragma once
 
 #include <cstdint>
 #include <random>
 
+#include "kicker/env/mdp/decision_context.h"
 #include "kicker/env/mdp/mdp_action.h"
 #include "kicker/env/mdp/mdp_state.h"
 #include "kicker/env/mdp/transition.h"
@@ -18,6 +22,7 @@ class Selector {
   virtual ~Selector() = default;
   virtual MdpAction choose(MdpState state, const ActionMask& mask) = 0;
   virtual void observe(const Transition&) {}
+  virtual void perceive(const DecisionContext&) {}
 };
 
 // uniformly random among the applicable actions (seeded)

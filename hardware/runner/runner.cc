@@ -65,6 +65,7 @@ bool Runner::update(const Observation& obs) {
   try {
     if (player_.tick(obs, commands_)) {
       const MdpState s = player_.decision_state();
+      selector_.perceive(decision_context(player_.world()));
       const MdpAction a = selector_.choose(s, player_.mask());
       player_.decide(a);
       ++stats_.decisions;

@@ -1,0 +1,212 @@
+#include "kicker/agents/planning/planning_tree.h"
+
+#include <algorithm>
+#include <limits>
+#include <mutex>
+#include <numeric>
+#include <utility>
+
+namespace kicker {
+
+PlanningTree::PlanningTree(const PlanningModel& model, const MdpModel& mdp, const PlannerConfig& config,
+                           std::vector<double> utilities)
+    : config_(config), model_(model), mdp_(mdp), fallback_(mdp),
+      leaf_(config_, model.sim.table.field.length, std::move(utilities)),
+      counts_(static_cast<int>(config.reactions.size()), config.prior_count) {
+  for (int i = 0; i < config_.threads; ++i) workers_.push_back(std::make_unique<PlayoutWorker>(model_, mdp_, config_));
+  if (config_.threads > 1) pool_ = std::make_unique<ThreadPool>(config_.threads);
+}
+
+PlanningTree::~PlanningTree() = default;
+
+bool PlanningTree::past_deadline() const {
+  if (config_.deadline <= 0) return false;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >= config_.deadline;
+}
+
+// the decision tree's choice first, then the others by action id
+std::vector<MdpAction> PlanningTree::candidates(MdpState state, const ActionMask& mask, int layer) {
+  std::vector<MdpAction> out;
+  const MdpAction first = fallback_.choose(state, mask);
+  if (mask.test(first)) out.push_back(first);
+  for (MdpAction a : mdp_.actions(state))
+    if (mask.test(a) && a != first) out.push_back(a);
+  const std::size_t keep = static_cast<std::size_t>(config_.actions_per_layer[static_cast<std::size_t>(layer)]);
+  if (out.size() > keep) out.resize(keep);
+  return out;
+}
+
+// the most probable reactions in the state's situation
+std::vector<int> PlanningTree::reactions_for(MdpState state, int layer) const {
+  const int s = ReactionCounts::situation(state);
+  std::vector<int> h(static_cast<std::size_t>(counts_.hypotheses()));
+  std::iota(h.begin(), h.end(), 0);
+  std::stable_sort(h.begin(), h.end(), [&](int a, int b) { return counts_.probability(s, a) > counts_.probability(s, b); });
+  const std::size_t keep = static_cast<std::size_t>(config_.reactions_per_layer[static_cast<std::size_t>(layer)]);
+  if (h.size() > keep) h.resize(keep);
+  return h;
+}
+
+bool PlanningTree::expand(const std::vector<int>& frontier) {
+  // every (node, action, reaction) of the layer is one job
+  struct Job {
+    int node;
+    std::size_t edge;
+  };
+  std::vector<Job> jobs;
+  for (int n : frontier) {
+    Node& node = tree_[static_cast<std::size_t>(n)];
+    const std::vector<int> reactions = reactions_for(node.start.state, node.layer);
+    const int s = ReactionCounts::situation(node.start.state);
+    double mass = 0;
+    for (int h : reactions) mass += counts_.probability(s, h);
+    for (MdpAction a : candidates(node.start.state, node.mask.view(), node.layer))
+      for (int h : reactions) {
+        node.edges.push_back(Edge{a, h, counts_.probability(s, h) / mass, PlayoutResult{}, -1});
+        jobs.push_back(Job{n, node.edges.size() - 1});
+      }
+  }
+  std::vector<char> done(jobs.size(), 0);
+  auto run = [&](int j, PlayoutWorker& w) {
+    if (past_deadline()) return;
+    const Job& job = jobs[static_cast<std::size_t>(j)];
+    Node& node = tree_[static_cast<std::size_t>(job.node)];
+    Edge& e = node.edges[job.edge];
+    const std::uint64_t seed = derive_seed(config_.seed, static_cast<std::uint64_t>(job.node) * 4096 + job.edge);
+    e.result = w.play(node.start, e.action, e.reaction, seed);
+    done[static_cast<std::size_t>(j)] = 1;
+  };
+  const std::int64_t cycles_before = [&] {
+    std::int64_t c = 0;
+    for (auto& w : workers_) c += w->cycles();
+    return c;
+  }();
+  if (!pool_) {
+    for (std::size_t j = 0; j < jobs.size(); ++j) run(static_cast<int>(j), *workers_[0]);
+  } else {
+    std::mutex mutex;
+    std::vector<PlayoutWorker*> free;
+    for (auto& w : workers_) free.push_back(w.get());
+    pool_->run(static_cast<int>(jobs.size()), [&](int j) {
+      PlayoutWorker* w;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        w = free.back();
+        free.pop_back();
+      }
+      run(j, *w);
+      std::lock_guard<std::mutex> lock(mutex);
+      free.push_back(w);
+    });
+  }
+  for (auto& w : workers_) stats_.cycles += w->cycles();
+  stats_.cycles -= cycles_before;
+  const std::int64_t finished = std::count(done.begin(), done.end(), 1);
+  stats_.playouts += finished;
+  stats_.last_playouts += finished;
+  if (finished < static_cast<std::int64_t>(jobs.size())) {
+    // the deadline cut the layer: its nodes stay leaves
+    for (int n : frontier) tree_[static_cast<std::size_t>(n)].edges.clear();
+    return false;
+  }
+  for (int n : frontier) {
+    Node& node = tree_[static_cast<std::size_t>(n)];
+    node.expanded = true;
+    ++stats_.nodes;
+    ++stats_.last_nodes;
+    for (Edge& e : node.edges) {
+      if (!e.result.played) ++stats_.unplayed;
+      if (!e.result.next) continue;
+      Node child;
+      child.start = *e.result.next;
+      child.mask = e.result.next_mask;
+      child.layer = node.layer + 1;
+      child.leaf = leaf_.of_state(child.start.state, e.result.ball_x, e.result.controller);
+      e.result.next.reset();  // the child holds the state now
+      e.child = static_cast<int>(tree_.size());
+      tree_.push_back(std::move(child));
+    }
+  }
+  return true;
+}
+
+double PlanningTree::q(const Edge& e) const {
+  if (e.child >= 0 && tree_[static_cast<std::size_t>(e.child)].expanded)
+    return config_.step_reward + config_.gamma * value(e.child);
+  if (e.child >= 0) return tree_[static_cast<std::size_t>(e.child)].leaf;
+  return leaf_(e.result);
+}
+
+double PlanningTree::value(int n) const {
+  const Node& node = tree_[static_cast<std::size_t>(n)];
+  if (!node.expanded) return node.leaf;
+  // max over actions of the reaction-weighted mean
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < node.edges.size();) {
+    const MdpAction a = node.edges[i].action;
+    double v = 0;
+    for (; i < node.edges.size() && node.edges[i].action == a; ++i) v += node.edges[i].p * q(node.edges[i]);
+    best = std::max(best, v);
+  }
+  return best;
+}
+
+MdpAction PlanningTree::choose(MdpState state, const ActionMask& mask) {
+  ++stats_.decisions;
+  pending_.reset();
+  const std::optional<DecisionContext> context = std::exchange(context_, std::nullopt);
+  if (mask.count() <= 1 || !context) return fallback_.choose(state, mask);
+  started_ = std::chrono::steady_clock::now();
+  stats_.last_playouts = stats_.last_nodes = 0;
+  stats_.last_depth = 0;
+  std::optional<PlanningNode> root = workers_[0]->root(*context, state);
+  if (!root) return fallback_.choose(state, mask);
+  tree_.clear();
+  tree_.push_back(Node{std::move(*root), OwnedMask(mask), 0, 0.0, false, {}});
+
+  // layer by layer, to the depth or the deadline
+  std::vector<int> frontier{0};
+  for (int layer = 0; layer < config_.depth && !frontier.empty(); ++layer) {
+    if (layer > 0 && past_deadline()) break;
+    if (!expand(frontier)) break;
+    stats_.last_depth = layer + 1;
+    std::vector<int> next;
+    for (int n : frontier)
+      for (const Edge& e : tree_[static_cast<std::size_t>(n)].edges)
+        if (e.child >= 0) next.push_back(e.child);
+    frontier = std::move(next);
+  }
+  stats_.last_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  const Node& r = tree_[0];
+  if (!r.expanded) return fallback_.choose(state, mask);
+  ++stats_.planned;
+
+  // the root's best action; ties go to the earlier candidate (the decision tree's)
+  last_values_.clear();
+  std::optional<MdpAction> best;
+  double best_value = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < r.edges.size();) {
+    const MdpAction a = r.edges[i].action;
+    double v = 0;
+    for (; i < r.edges.size() && r.edges[i].action == a; ++i) v += r.edges[i].p * q(r.edges[i]);
+    last_values_.push_back({a, v});
+    if (v > best_value) {
+      best_value = v;
+      best = a;
+    }
+  }
+  // what each reaction predicted for the chosen action, to count once it ended
+  Pending p{state, *best, std::vector<Outcome>(static_cast<std::size_t>(counts_.hypotheses()), Outcome::Undecided)};
+  for (const Edge& e : r.edges)
+    if (e.action == *best) p.predicted[static_cast<std::size_t>(e.reaction)] = e.result.outcome;
+  pending_ = std::move(p);
+  return *best;
+}
+
+void PlanningTree::observe(const Transition& t) {
+  if (!pending_ || t.credited || t.state != pending_->state || t.action != pending_->action) return;
+  counts_.count(ReactionCounts::situation(t.state), pending_->predicted, outcome_of(t.next));
+  pending_.reset();
+}
+
+}  // namespace kicker

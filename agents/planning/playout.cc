@@ -1,0 +1,118 @@
+#include "kicker/agents/planning/playout.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "kicker/env/opponents/registry.h"
+
+namespace kicker {
+
+std::shared_ptr<OpponentPolicy> make_reaction(const std::string& name, const PlanningModel& model) {
+  if (name == "hold") return std::make_shared<HoldCentered>();
+  OpponentProfile profile;
+  if (is_scripted_opponent(name)) profile = OpponentProfile::load(model.opponents_dir / (name + ".json"));
+  try {
+    return make_opponent(name, profile, model.sim.table, model.world, model.actions);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("planner: reaction '" + name + "' is neither hold nor an opponent of the registry");
+  }
+}
+
+PlayoutWorker::PlayoutWorker(const PlanningModel& model, const MdpModel& mdp, const PlannerConfig& config)
+    : model_(model), config_(config), sim_(model.sim),
+      player_(sim_.table(), model.world, model.actions, model.player, mdp) {
+  for (const std::string& name : config.reactions) reactions_.push_back(make_reaction(name, model));
+}
+
+std::optional<PlanningNode> PlayoutWorker::root(const DecisionContext& c, MdpState state) {
+  if (!c.ball_known) return std::nullopt;
+  const TableConfig& t = sim_.table();
+  sim_.reset(config_.seed);
+  PlanningNode n;
+  n.state = state;
+  for (int i = 0; i < kRodsPerTeam; ++i) {
+    const RodRole role = static_cast<RodRole>(i);
+    sim_.place_rod(Team::Robot, role, c.rods[i].slide, c.rods[i].angle);
+    n.hold[i].slide = c.rods[i].slide;
+    n.hold[i].angle = c.rods[i].angle;
+  }
+  // the ball where the robot estimates it, rolling (no slip) as estimated
+  const double wall_x = 0.5 * t.field.length - t.ball.radius, wall_y = 0.5 * t.field.width - t.ball.radius;
+  const double x = std::clamp(c.ball.x, -wall_x, wall_x), y = std::clamp(c.ball.y, -wall_y, wall_y);
+  const double r = t.ball.radius, vx = c.ball_velocity.x, vy = c.ball_velocity.y;
+  sim_.place_ball({x, y, t.rest_height(x, y)}, {vx, vy, 0}, {-vy / r, vx / r, 0});
+  n.sim = sim_.save();
+  return n;
+}
+
+void PlayoutWorker::cycle(const RodCommands& commands) {
+  sim_.write(commands);
+  ++cycles_;
+}
+
+void PlayoutWorker::leaf_facts(PlayoutResult& r) const {
+  r.ball_x = sim_.ball().position.x;
+  r.controller = player_.world().situation().controller;
+}
+
+PlayoutResult PlayoutWorker::play(const PlanningNode& node, MdpAction action, int reaction, std::uint64_t seed) {
+  if (reaction < 0 || reaction >= reactions()) throw std::out_of_range("PlayoutWorker::play: no such reaction");
+  PlayoutResult r;
+  sim_.restore(node.sim);
+  sim_.set_opponent(reactions_[static_cast<std::size_t>(reaction)]);
+  reactions_[static_cast<std::size_t>(reaction)]->reset(seed);
+
+  // the Player watches the ball with the rods held, then reaches its decision
+  player_.reset();
+  for (int i = 0; i < config_.watch_cycles; ++i) {
+    player_.watch(sim_.read());
+    cycle(node.hold);
+  }
+  if (std::optional<Module> m = module_of(node.state)) player_.start_in(module_start_set(*m));
+  bool waiting = false;
+  for (int i = 0; i < config_.settle_cycles && !waiting; ++i) {
+    waiting = player_.tick(sim_.read(), commands_);
+    if (!waiting) cycle(commands_);
+    if (player_.terminal() || sim_.goal() != GoalEvent::None) break;
+  }
+  if (!waiting || !player_.mask().test(action)) {
+    leaf_facts(r);
+    return r;
+  }
+  r.played = true;
+  player_.decide(action);
+  player_.clear_transitions();
+  const double t0 = sim_.time();
+  for (;;) {
+    const bool decision = player_.tick(sim_.read(), commands_);
+    // the robot's action ended: in the opponent's control or a goal
+    for (const Transition& t : player_.transitions()) {
+      if (t.credited) continue;
+      const Outcome o = outcome_of(t.next);
+      if (o == Outcome::RobotControl) continue;
+      r.outcome = o;
+      r.end_state = t.next;
+      break;
+    }
+    if (r.outcome != Outcome::Undecided) break;
+    if (decision) {
+      r.outcome = Outcome::RobotControl;
+      r.end_state = player_.decision_state();
+      r.next = PlanningNode{sim_.save(), commands_, player_.decision_state()};
+      r.next_mask = OwnedMask(player_.mask());
+      break;
+    }
+    cycle(commands_);
+    if (sim_.goal() != GoalEvent::None) {
+      r.outcome = sim_.goal() == GoalEvent::RobotScored ? Outcome::GoalFor : Outcome::GoalAgainst;
+      r.end_state = r.outcome == Outcome::GoalFor ? kOpponentGoal : kOwnGoal;
+      break;
+    }
+    if (sim_.ball_out_of_play() || sim_.time() - t0 >= config_.horizon) break;
+  }
+  r.seconds = sim_.time() - t0;
+  leaf_facts(r);
+  return r;
+}
+
+}  // namespace kicker

@@ -1,0 +1,138 @@
+// bench_planning_tree: what the planning tree costs per decision — playouts
+// per second, nodes and playouts per decision, and decision latency
+// (median, p99, and the share within one 20 ms cycle) for depths 1, 2, 3
+// on one core, then depth 3 with a deadline (the deepest complete layer
+// decides) and with playouts spread over worker threads. The decisions are
+// real ones: the robot's knowledge (DecisionContext) at the decision points
+// of games the decision tree plays against a scripted opponent, fixed seeds.
+//
+//   build/benchmarks/bench_planning_tree [--opponent NAME] [--decisions N] [--threads K]
+//                                        [--deadline S] [--planner FILE]
+//
+// Thesis §2.2: on a 2.6 GHz PC of 2005, two layers within one 20 ms cycle.
+// The machine here is shared (2 cores, other jobs): latencies are noisy,
+// compare the rows of one run.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "kicker/agents/baselines/decision_tree.h"
+#include "kicker/agents/planning/planner_setup.h"
+#include "kicker/env/world/paths.h"
+
+using namespace kicker;
+
+namespace {
+
+struct Decision {
+  MdpState state;
+  OwnedMask mask;
+  DecisionContext context;
+};
+
+// the decision points (with a choice) of decision-tree games
+std::vector<Decision> record(const MdpEnvConfig& c, int n) {
+  std::vector<Decision> out;
+  MdpEnv env(c);
+  DecisionTreeSelector tree(env.model());
+  for (std::uint64_t seed = 1; static_cast<int>(out.size()) < n; ++seed) {
+    auto [state, info] = env.reset(seed);
+    for (;;) {
+      if (info.action_mask.count() > 1 && static_cast<int>(out.size()) < n)
+        out.push_back({MdpState{state}, OwnedMask(info.action_mask), decision_context(env.player().world())});
+      MdpStepResult r = env.step(tree.choose(MdpState{state}, info.action_mask).id);
+      state = r.observation;
+      info = std::move(r.info);
+      if (r.terminated || r.truncated || static_cast<int>(out.size()) >= n) break;
+    }
+  }
+  return out;
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+void row(const char* label, const PlannerSetup& setup, const MdpModel& model, const std::vector<Decision>& ds) {
+  PlanningTree tree(setup.model, model, setup.config);
+  std::vector<double> latency;
+  std::vector<int> depth;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    tree.perceive(ds[i].context);
+    const auto a = std::chrono::steady_clock::now();
+    tree.choose(ds[i].state, ds[i].mask.view());
+    latency.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+    depth.push_back(tree.stats().last_depth);
+    std::fprintf(stderr, "\r  %s: %zu/%zu decisions", label, i + 1, ds.size());
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "\r%60s\r", "");
+  const PlanningTree::Stats& s = tree.stats();
+  const double n = static_cast<double>(ds.size());
+  const double within = static_cast<double>(std::count_if(latency.begin(), latency.end(), [](double l) { return l <= 0.02; })) / n;
+  std::vector<int> at(kMaxPlanningDepth + 1, 0);
+  for (int d : depth) ++at[static_cast<std::size_t>(d)];
+  std::string reached;
+  for (int d = 0; d <= kMaxPlanningDepth; ++d)
+    if (at[static_cast<std::size_t>(d)] > 0) reached += " d" + std::to_string(d) + ":" + std::to_string(at[static_cast<std::size_t>(d)]);
+  std::printf("%-22s %9.0f %8.1f %9.1f %8.2f %8.2f %7.0f%%  %s\n", label, static_cast<double>(s.playouts) / wall,
+              static_cast<double>(s.nodes) / n, static_cast<double>(s.playouts) / n, 1e3 * quantile(latency, 0.5),
+              1e3 * quantile(latency, 0.99), 100 * within, reached.c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string opponent = "blocked", planner = "configs/planner.json";
+  int decisions = 40, threads = 2;
+  double deadline = 0.018;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--opponent")) opponent = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--decisions")) decisions = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--deadline")) deadline = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--planner")) planner = argv[i + 1];
+    else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  MdpEnvConfig c = MdpEnvConfig::load(data_path("configs/mdp_env.json"));
+  c.opponent = opponent;
+  const MdpModel model(c.dribble);
+  PlannerConfig pc = PlannerConfig::load(data_path(planner));
+  pc.deadline = 0;
+  pc.threads = 1;
+  const std::vector<Decision> ds = record(c, decisions);
+  std::printf("planning tree: %d decisions of decision-tree games vs %s; horizon %.2f s, reactions %zu\n",
+              decisions, opponent.c_str(), pc.horizon, pc.reactions.size());
+  std::printf("  actions per layer %d/%d/%d, reactions per layer %d/%d/%d (thesis: depth 2 within 20 ms on a 2.6 GHz PC)\n",
+              pc.actions_per_layer[0], pc.actions_per_layer[1], pc.actions_per_layer[2], pc.reactions_per_layer[0],
+              pc.reactions_per_layer[1], pc.reactions_per_layer[2]);
+  std::printf("%-22s %9s %8s %9s %8s %8s %8s  %s\n", "", "playouts/s", "nodes/d", "playouts/d", "p50 ms", "p99 ms",
+              "<=20ms", "depth reached");
+  const std::string scratch = "/tmp/kicker-bench-planner";
+  for (int depth = 1; depth <= 3; ++depth) {
+    PlannerConfig p = pc;
+    p.depth = depth;
+    row(("depth " + std::to_string(depth) + ", 1 core").c_str(), planner_setup(p, c, scratch), model, ds);
+  }
+  char label[64];
+  PlannerConfig p = pc;
+  p.depth = 3;
+  p.deadline = deadline;
+  std::snprintf(label, sizeof label, "depth 3, %.0f ms deadline", 1e3 * deadline);
+  row(label, planner_setup(p, c, scratch), model, ds);
+  p.deadline = 0;
+  p.threads = threads;
+  std::snprintf(label, sizeof label, "depth 3, %d threads", threads);
+  row(label, planner_setup(p, c, scratch), model, ds);
+  return 0;
+}
