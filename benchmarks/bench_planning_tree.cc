@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,14 @@ std::vector<Decision> record(const MdpEnvConfig& c, int n) {
   return out;
 }
 
+// the CPU seconds this process got (every thread): the machine is shared,
+// and CPU time is what one core would need without the other jobs
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
@@ -60,30 +69,39 @@ double quantile(std::vector<double> v, double q) {
 
 void row(const char* label, const PlannerSetup& setup, const MdpModel& model, const std::vector<Decision>& ds) {
   PlanningTree tree(setup.model, model, setup.config);
-  std::vector<double> latency;
+  std::vector<double> latency, cpu;
   std::vector<int> depth;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < ds.size(); ++i) {
     tree.perceive(ds[i].context);
     const auto a = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     tree.choose(ds[i].state, ds[i].mask.view());
     latency.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+    cpu.push_back(cpu_seconds() - c0);
     depth.push_back(tree.stats().last_depth);
-    std::fprintf(stderr, "\r  %s: %zu/%zu decisions", label, i + 1, ds.size());
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "\r  %s: %zu/%zu decisions, %.1f/s, ETA %.0f s   ", label, i + 1, ds.size(),
+                 static_cast<double>(i + 1) / el, el / static_cast<double>(i + 1) * static_cast<double>(ds.size() - i - 1));
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double cpu_total = 0;
+  for (double c : cpu) cpu_total += c;
   std::fprintf(stderr, "\r%60s\r", "");
   const PlanningTree::Stats& s = tree.stats();
   const double n = static_cast<double>(ds.size());
-  const double within = static_cast<double>(std::count_if(latency.begin(), latency.end(), [](double l) { return l <= 0.02; })) / n;
+  const double within = static_cast<double>(std::count_if(cpu.begin(), cpu.end(), [](double l) { return l <= 0.02; })) / n;
   std::vector<int> at(kMaxPlanningDepth + 1, 0);
   for (int d : depth) ++at[static_cast<std::size_t>(d)];
   std::string reached;
   for (int d = 0; d <= kMaxPlanningDepth; ++d)
     if (at[static_cast<std::size_t>(d)] > 0) reached += " d" + std::to_string(d) + ":" + std::to_string(at[static_cast<std::size_t>(d)]);
-  std::printf("%-22s %9.0f %8.1f %9.1f %8.2f %8.2f %7.0f%%  %s\n", label, static_cast<double>(s.playouts) / wall,
+  std::printf("%-26s %8.0f %8.0f %7.1f %8.1f %7.1f %7.1f %7.1f %7.1f %6.0f%% %6.1f%%  %s\n", label,
+              static_cast<double>(s.playouts) / wall, static_cast<double>(s.playouts) / std::max(cpu_total, 1e-9),
               static_cast<double>(s.nodes) / n, static_cast<double>(s.playouts) / n, 1e3 * quantile(latency, 0.5),
-              1e3 * quantile(latency, 0.99), 100 * within, reached.c_str());
+              1e3 * quantile(latency, 0.99), 1e3 * quantile(cpu, 0.5), 1e3 * quantile(cpu, 0.99), 100 * within,
+              s.playouts > 0 ? 100.0 * static_cast<double>(s.unplayed) / static_cast<double>(s.playouts) : 0.0,
+              reached.c_str());
   std::fflush(stdout);
 }
 
@@ -116,8 +134,10 @@ int main(int argc, char** argv) {
   std::printf("  actions per layer %d/%d/%d, reactions per layer %d/%d/%d (thesis: depth 2 within 20 ms on a 2.6 GHz PC)\n",
               pc.actions_per_layer[0], pc.actions_per_layer[1], pc.actions_per_layer[2], pc.reactions_per_layer[0],
               pc.reactions_per_layer[1], pc.reactions_per_layer[2]);
-  std::printf("%-22s %9s %8s %9s %8s %8s %8s  %s\n", "", "playouts/s", "nodes/d", "playouts/d", "p50 ms", "p99 ms",
-              "<=20ms", "depth reached");
+  std::printf("%-26s %8s %8s %7s %8s %7s %7s %7s %7s %7s %7s  %s\n", "", "pl/s", "pl/cpu-s", "nodes/d", "pl/d",
+              "p50 ms", "p99 ms", "cpu p50", "cpu p99", "cpu<=20", "unplay", "depth reached");
+  std::printf("  (pl: playouts; /d: per decision; latency in wall ms, then in CPU ms of this process; cpu<=20: decisions\n"
+              "   within 20 ms of CPU; unplay: playouts whose Player did not reach a decision allowing the action)\n");
   const std::string scratch = "/tmp/kicker-bench-planner";
   for (int depth = 1; depth <= 3; ++depth) {
     PlannerConfig p = pc;

@@ -16,6 +16,7 @@ int cmd_eval(int argc, char** argv);
 int cmd_table(int argc, char** argv);
 int cmd_iterate(int argc, char** argv);
 int cmd_compare(int argc, char** argv);
+int cmd_model_error(int argc, char** argv);
 int cmd_calibrate(int argc, char** argv);
 int cmd_smallgame(int argc, char** argv);
 int cmd_curve(int argc, char** argv);

@@ -28,6 +28,7 @@ constexpr Subcommand kCommands[] = {
     {"table", kicker::cli::cmd_table, "show a table: counts, well-learned pairs, policy and utilities"},
     {"iterate", kicker::cli::cmd_iterate, "policy iteration on a table to convergence (Iterate Offline)"},
     {"compare", kicker::cli::cmd_compare, "eval results side by side: a table and a bar chart of goals per hour"},
+    {"model-error", kicker::cli::cmd_model_error, "the planning tree's goal share against its model error (PNG)"},
     {"calibrate", kicker::cli::cmd_calibrate, "camera-to-table homography from frames of the ball on known marks"},
     {"smallgame", kicker::cli::cmd_smallgame, "the thesis's small game (attacker only): success over episodes, Fig. 7.8"},
     {"players", kicker::cli::cmd_players, "Dynamic vs Blocked weighting after a change of player: goal share per game after it"},

@@ -17,7 +17,25 @@ PlanningTree::PlanningTree(const PlanningModel& model, const MdpModel& mdp, cons
   if (config_.threads > 1) pool_ = std::make_unique<ThreadPool>(config_.threads);
 }
 
-PlanningTree::~PlanningTree() = default;
+PlanningTree::~PlanningTree() {
+  if (running_.valid()) running_.wait();
+}
+
+std::optional<MdpAction> PlanningTree::poll(MdpState state, const ActionMask& mask) {
+  if (!running_.valid()) {
+    running_mask_ = OwnedMask(mask);
+    std::optional<DecisionContext> context = std::exchange(context_, std::nullopt);
+    running_ = std::async(std::launch::async,
+                          [this, state, context] { return plan(state, running_mask_.view(), context); });
+  }
+  if (running_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    context_.reset();  // the plan runs from the context it started with
+    return std::nullopt;
+  }
+  const MdpAction a = running_.get();
+  for (const Transition& t : std::exchange(deferred_, {})) observe(t);
+  return a;
+}
 
 bool PlanningTree::past_deadline() const {
   if (config_.deadline <= 0) return false;
@@ -152,9 +170,12 @@ double PlanningTree::value(int n) const {
 }
 
 MdpAction PlanningTree::choose(MdpState state, const ActionMask& mask) {
+  return plan(state, mask, std::exchange(context_, std::nullopt));
+}
+
+MdpAction PlanningTree::plan(MdpState state, const ActionMask& mask, std::optional<DecisionContext> context) {
   ++stats_.decisions;
   pending_.reset();
-  const std::optional<DecisionContext> context = std::exchange(context_, std::nullopt);
   if (mask.count() <= 1 || !context) return fallback_.choose(state, mask);
   started_ = std::chrono::steady_clock::now();
   stats_.last_playouts = stats_.last_nodes = 0;
@@ -204,6 +225,10 @@ MdpAction PlanningTree::choose(MdpState state, const ActionMask& mask) {
 }
 
 void PlanningTree::observe(const Transition& t) {
+  if (running_.valid()) {
+    deferred_.push_back(t);
+    return;
+  }
   if (!pending_ || t.credited || t.state != pending_->state || t.action != pending_->action) return;
   counts_.count(ReactionCounts::situation(t.state), pending_->predicted, outcome_of(t.next));
   pending_.reset();

@@ -17,11 +17,14 @@
 //
 // Budget: with a deadline (PlannerConfig::deadline) the tree grows layer by
 // layer and the deepest complete layer decides; playouts of a layer are
-// spread over `threads` workers.
+// spread over `threads` workers. As an AsyncSelector (the hardware runner)
+// it plans on a thread of its own across cycles while the rods hold; the
+// deadline bounds that wait.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -32,11 +35,12 @@
 #include "kicker/agents/planning/playout.h"
 #include "kicker/agents/planning/reaction_counts.h"
 #include "kicker/env/gym/vector_env.h"
+#include "kicker/env/mdp/async_selector.h"
 #include "kicker/env/mdp/selector.h"
 
 namespace kicker {
 
-class PlanningTree final : public Selector {
+class PlanningTree final : public Selector, public AsyncSelector {
  public:
   // `utilities` (one per MDP state): the table's, for leaf "table"
   PlanningTree(const PlanningModel& model, const MdpModel& mdp, const PlannerConfig& config,
@@ -46,6 +50,7 @@ class PlanningTree final : public Selector {
   void perceive(const DecisionContext& context) override { context_ = context; }
   MdpAction choose(MdpState state, const ActionMask& mask) override;
   void observe(const Transition& t) override;
+  std::optional<MdpAction> poll(MdpState state, const ActionMask& mask) override;
 
   struct Stats {
     std::int64_t decisions = 0, planned = 0;  // decisions, of them planned (not the fallback)
@@ -81,6 +86,7 @@ class PlanningTree final : public Selector {
     bool expanded = false;
     std::vector<Edge> edges;
   };
+  MdpAction plan(MdpState state, const ActionMask& mask, std::optional<DecisionContext> context);
   std::vector<MdpAction> candidates(MdpState state, const ActionMask& mask, int layer);
   std::vector<int> reactions_for(MdpState state, int layer) const;
   // expands every node of `frontier`; false when the deadline passed first
@@ -109,6 +115,11 @@ class PlanningTree final : public Selector {
     std::vector<Outcome> predicted;
   };
   std::optional<Pending> pending_;
+  // poll(): the plan running on its own thread, its mask's bits, and the
+  // transitions observed meanwhile (counted once it is done)
+  std::future<MdpAction> running_;
+  OwnedMask running_mask_;
+  std::vector<Transition> deferred_;
 };
 
 }  // namespace kicker

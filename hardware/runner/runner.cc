@@ -1,5 +1,7 @@
 #include "kicker/hardware/runner/runner.h"
 
+#include "kicker/env/mdp/async_selector.h"
+
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -66,7 +68,12 @@ bool Runner::update(const Observation& obs) {
     if (player_.tick(obs, commands_)) {
       const MdpState s = player_.decision_state();
       selector_.perceive(decision_context(player_.world()));
-      const MdpAction a = selector_.choose(s, player_.mask());
+      // a selector that decides across cycles: the rods hold until it answers
+      std::optional<MdpAction> answer;
+      if (auto* async = dynamic_cast<AsyncSelector*>(&selector_)) answer = async->poll(s, player_.mask());
+      else answer = selector_.choose(s, player_.mask());
+      if (!answer) return true;
+      const MdpAction a = *answer;
       player_.decide(a);
       ++stats_.decisions;
       if (log_)

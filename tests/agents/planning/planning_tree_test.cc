@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "kicker/agents/planning/planner_setup.h"
 #include "kicker/env/gym/ball_placement.h"
 
@@ -95,6 +98,29 @@ TEST(PlanningTree, PlansFromTheRobotsKnowledgeNeverTheTrueTable) {
   PlanningTree blind(setup.model, a.env.model(), setup.config);
   EXPECT_EQ(blind.choose(MdpState{a.state}, a.info.action_mask), to_action(BasicAction::KickFastForward));
   EXPECT_EQ(blind.stats().planned, 0);
+}
+
+TEST(PlanningTree, DecidesAcrossCyclesAsItDoesAtOnce) {
+  // the runner's way: asked every cycle until it answers, from the
+  // context it was given when it started
+  const MdpEnvConfig c = env_config("centered");
+  Placed g(c, "StillAttackerMiddle", 5);
+  PlannerSetup setup = planner_setup(planner_config("hold,clear", 1), c, ::testing::TempDir());
+  PlanningTree now(setup.model, g.env.model(), setup.config), across(setup.model, g.env.model(), setup.config);
+  const DecisionContext context = decision_context(g.env.player().world());
+  now.perceive(context);
+  const MdpAction a = now.choose(MdpState{g.state}, g.info.action_mask);
+  std::optional<MdpAction> b;
+  int cycles = 0;
+  for (; !b && cycles < 100000; ++cycles) {
+    across.perceive(context);
+    b = across.poll(MdpState{g.state}, g.info.action_mask);
+    if (!b) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(*b, a);
+  EXPECT_GT(cycles, 1);  // it did not block the first cycle
+  EXPECT_EQ(across.stats().planned, 1);
 }
 
 TEST(PlanningTree, CountsTheReactionThatExplainsWhatHappened) {
