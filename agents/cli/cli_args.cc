@@ -44,6 +44,7 @@ std::string CliArgs::help() const {
     if (!o.fallback.empty()) s << " (default: " << o.fallback << ")";
     s << "\n";
   }
+  s << "  --overlay FILE            changes to the configs (kicker fit writes one); repeatable\n";
   s << "  --help                    this text\n";
   return s.str();
 }

@@ -67,6 +67,8 @@ int cmd_run(int argc, char** argv) {
   std::unique_ptr<RunLog> log;
   if (std::string f = args.optional_str("log"); !f.empty()) log = std::make_unique<RunLog>(f);
   Runner runner(config, *player.model, master, sensor, clock, player.selector(), player.agent.get(), log.get());
+  std::unique_ptr<CycleRecorder> recorder = recorder_from_args(args, config);
+  runner.set_recorder(recorder.get());
   StopOnSignal stop;
   runner.start();
   std::cerr << "kicker run: " << player.what << " on the table; Ctrl-C stops\n";
@@ -77,10 +79,15 @@ int cmd_run(int argc, char** argv) {
     std::cerr << "kicker run: " << e.what() << "\n";
     runner.stop_rods();
     save_learned(player, std::cerr);
+    if (recorder) recorder->close();
     return 1;
   }
   runner.stop_rods();
   save_learned(player, std::cerr);
+  if (recorder) {
+    recorder->close();
+    std::cerr << "recorded " << recorder->recorded() << " cycles to " << recorder->dir().string() << "\n";
+  }
   nlohmann::ordered_json report = run_report(runner);
   if (args.flag("json")) std::cout << report.dump(2) << "\n";
   else print_run_report(report);

@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <random>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -19,6 +20,9 @@
 #include "sweep_progress.h"
 #include "kicker/agents/training/sweep.h"
 #include "kicker/agents/training/trainer.h"
+#include "kicker/agents/calibration/calibration_config.h"
+#include "kicker/agents/calibration/randomize.h"
+#include "kicker/env/world/config_overlay.h"
 #include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
@@ -93,6 +97,8 @@ int cmd_train(int argc, char** argv) {
                 {"adp", "FILE", "ADP agent config (not with --resume: the checkpoint's own)", "configs/adp.json"},
                 {"sweep", "", "first place the ball in every start state until every reachable pair is well learned", ""},
                 {"sweep-config", "FILE", "the sweep's config", "configs/sweep.json"},
+                {"randomize", "FILE", "an overlay of kicker fit: each env plays its own table drawn from the fitted values' uncertainty (the Trainer's rounds; not the sweep)", ""},
+                {"calibration", "FILE", "the calibration config (the draws' cut)", "configs/calibration.json"},
                 {"json", "", "print the final totals as JSON", ""}});
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
@@ -112,6 +118,21 @@ int cmd_train(int argc, char** argv) {
   o.players = static_cast<int>(args.integer("players"));
   o.seed = args.seed("seed");
   if (o.threads < 1 || o.envs < 1) throw UsageError("kicker train: --threads and --envs must be at least 1");
+  if (std::string f = args.optional_str("randomize"); !f.empty()) {
+    // one table per env, drawn once, loaded here (the overlays are global)
+    const ConfigOverlay fit = ConfigOverlay::load(f);
+    const std::vector<RandomizedParam> params = randomized_params(fit);
+    const CalibrationConfig calibration = CalibrationConfig::load(data_path(args.str("calibration")));
+    std::mt19937_64 rng(o.seed);
+    for (int k = 0; k < o.envs; ++k) {
+      std::vector<ConfigOverlay> layers = active_overlays();
+      layers.push_back(draw_overlay(fit, params, rng, calibration.randomize.cut_sigmas, calibration.randomize.floor));
+      ScopedOverlays scope(layers);
+      o.env_configs.push_back(mdp_env_from_args(args, "train", false));
+    }
+    std::cerr << "kicker train: " << o.envs << " envs, each its own table drawn from " << params.size()
+              << " fitted values of " << f << "\n";
+  }
   std::string out = args.optional_str("out"), resume = args.optional_str("resume");
   if (out.empty()) out = resume;
   if (out.empty()) throw UsageError("kicker train: --out FILE is required");

@@ -14,6 +14,7 @@
 #include "robot_args.h"
 #include "run_report.h"
 #include "top_video.h"
+#include "kicker/env/world/config_overlay.h"
 #include "kicker/env/world/paths.h"
 #include "kicker/hardware/camera/ball_locator.h"
 #include "kicker/hardware/runner/runner.h"
@@ -27,6 +28,7 @@ int cmd_virtual_table(int argc, char** argv) {
       {"opponent", "clear|centered|blocked|dynamic", "the scripted opponent (default: virtual_table.opponent)", ""},
       {"minutes", "M", "simulated minutes of play", "2"},
       {"video", "FILE", "a video of the table from above (.mp4 or .avi), 25 frames/s", ""},
+      {"world-overlay", "FILE", "changes to the simulated table only (a foreign table the robot's configs do not know)", ""},
       {"json", "", "print the report as JSON", ""}});
   CliArgs args("virtual-table",
                "Play the hardware runner through the simulated table: rendered camera frames in, CAN frames\n"
@@ -38,12 +40,22 @@ int cmd_virtual_table(int argc, char** argv) {
   }
   const std::filesystem::path config_file = data_path(args.str("config"));
   RunnerConfig config = RunnerConfig::load(config_file);
-  VirtualTableConfig table_config = VirtualTableConfig::load(config_file);
-  if (std::string o = args.optional_str("opponent"); !o.empty()) table_config.env.opponent = o;
   RobotPlayer player = robot_player_from_args(args, config, "virtual-table");
-  // the virtual camera's latency is known exactly: its frames show the
-  // table latency_cycles periods before they arrive
-  config.camera_latency = table_config.env.sim.camera.latency_cycles * config.period;
+  // the virtual camera's latency is what the robot's sim.json says: its
+  // frames show the table latency_cycles periods before they arrive (on a
+  // foreign table the world's own latency may differ)
+  config.camera_latency = VirtualTableConfig::load(config_file).env.sim.camera.latency_cycles * config.period;
+  // the recording keeps the configs read so far: the robot's side only
+  std::unique_ptr<CycleRecorder> recorder = recorder_from_args(args, config);
+  VirtualTableConfig table_config = [&] {
+    const std::string world = args.optional_str("world-overlay");
+    if (world.empty()) return VirtualTableConfig::load(config_file);
+    std::vector<ConfigOverlay> overlays = active_overlays();
+    overlays.push_back(ConfigOverlay::load(world));
+    ScopedOverlays scope(std::move(overlays));
+    return VirtualTableConfig::load(config_file);
+  }();
+  if (std::string o = args.optional_str("opponent"); !o.empty()) table_config.env.opponent = o;
   const double minutes = args.number("minutes");
   if (!(minutes > 0)) throw UsageError("kicker virtual-table: --minutes must be positive");
 
@@ -64,6 +76,7 @@ int cmd_virtual_table(int argc, char** argv) {
   std::unique_ptr<RunLog> log;
   if (std::string f = args.optional_str("log"); !f.empty()) log = std::make_unique<RunLog>(f);
   Runner runner(config, *player.model, master, sensor, clock, player.selector(), player.agent.get(), log.get());
+  runner.set_recorder(recorder.get());
 
   std::unique_ptr<TopVideo> video;
   if (std::string v = args.optional_str("video"); !v.empty()) {
@@ -84,6 +97,11 @@ int cmd_virtual_table(int argc, char** argv) {
   progress.finish();
   runner.stop_rods(50, [&] { table.advance(); });
   save_learned(player, std::cerr);
+  if (recorder) {
+    recorder->close();
+    std::fprintf(stderr, "recorded %lld cycles to %s\n", static_cast<long long>(recorder->recorded()),
+                 recorder->dir().c_str());
+  }
   if (video) {
     video->close();
     std::fprintf(stderr, "wrote %s\n", args.str("video").c_str());

@@ -23,5 +23,6 @@ int cmd_players(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_virtual_table(int argc, char** argv);
 int cmd_drives_emulator(int argc, char** argv);
+int cmd_fit(int argc, char** argv);
 
 }  // namespace kicker::cli

@@ -3,10 +3,12 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "kicker/env/world/config_error.h"
+#include "kicker/env/world/config_overlay.h"
 
 namespace {
 
@@ -36,13 +38,15 @@ constexpr Subcommand kCommands[] = {
     {"drives-emulator", kicker::cli::cmd_drives_emulator, "the eight CiA 402 drives emulated over UDP, for kicker run --can udp"},
     {"game", kicker::cli::cmd_game, "play an action game of thesis 6.2.2 and count its outcomes"},
     {"fidelity", kicker::cli::cmd_fidelity, "how closely the simulated table plays like the real one: targets met or missed"},
+    {"fit", kicker::cli::cmd_fit, "fit the simulator to a table's recordings; write an overlay of configs"},
     {"mdp", kicker::cli::cmd_mdp, "describe the MDP: states, actions, modules, transition counts"},
 };
 
 void usage(FILE* out) {
   std::fprintf(out, "usage: kicker <command> [options]\n\ncommands:\n");
   for (const Subcommand& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
-  std::fprintf(out, "\n`kicker <command> --help` for the options of one command.\n");
+  std::fprintf(out, "\n`kicker <command> --help` for the options of one command. Every command takes\n"
+                    "--overlay FILE (repeatable): changes to the configs, as `kicker fit` writes them.\n");
 }
 
 }  // namespace
@@ -55,7 +59,21 @@ int main(int argc, char** argv) {
   for (const Subcommand& c : kCommands) {
     if (std::strcmp(argv[1], c.name) != 0) continue;
     try {
-      return c.run(argc - 2, argv + 2);
+      // --overlay FILE, taken by every command: applied to each config it loads
+      std::vector<char*> rest;
+      std::vector<kicker::ConfigOverlay> overlays;
+      for (int i = 2; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--overlay")) {
+          if (i + 1 >= argc) throw kicker::cli::UsageError(std::string("kicker ") + c.name + ": --overlay needs a value");
+          overlays.push_back(kicker::ConfigOverlay::load(argv[++i]));
+        } else if (!std::strncmp(argv[i], "--overlay=", 10)) {
+          overlays.push_back(kicker::ConfigOverlay::load(argv[i] + 10));
+        } else {
+          rest.push_back(argv[i]);
+        }
+      }
+      kicker::set_active_overlays(std::move(overlays));
+      return c.run(static_cast<int>(rest.size()), rest.data());
     } catch (const kicker::cli::UsageError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return 2;

@@ -30,6 +30,7 @@ std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own) {
           {"learn", "blocked|dynamic", "the table goes on learning with this opponent weighting; saved at the end", ""},
           {"save", "FILE", "where a learning table is saved (default: the --table file itself)", ""},
           {"log", "FILE", "the run log, one JSON object per line (appended)", ""},
+          {"record", "DIR", "keep every cycle's camera, encoders and commands and the configs used, for kicker fit", ""},
           {"seed", "S", "random seed (exploration, the virtual table)", "1"}};
   own.insert(own.end(), shared.begin(), shared.end());
   return own;
@@ -68,6 +69,12 @@ RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, co
     p.what = selector;
   }
   return p;
+}
+
+std::unique_ptr<CycleRecorder> recorder_from_args(const CliArgs& args, const RunnerConfig& config) {
+  const std::string dir = args.optional_str("record");
+  if (dir.empty()) return nullptr;
+  return std::make_unique<CycleRecorder>(dir, config.period, config.camera_latency);
 }
 
 void save_learned(const RobotPlayer& p, std::ostream& out) {

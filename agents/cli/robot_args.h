@@ -17,11 +17,12 @@
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/env/mdp/mdp_model.h"
 #include "kicker/env/mdp/selector.h"
+#include "kicker/hardware/runner/cycle_recording.h"
 #include "kicker/hardware/runner/runner_config.h"
 
 namespace kicker::cli {
 
-// the command's own options, then --table, --selector, --learn, --save, --log, --seed
+// the command's own options, then --table, --selector, --learn, --save, --log, --record, --seed
 std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own);
 
 struct RobotPlayer {
@@ -38,6 +39,9 @@ struct RobotPlayer {
 // builds the player from the options; a table's own transient rules
 // replace config.player (what was pretrained is what plays)
 RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, const std::string& command);
+// the recorder of --record DIR (null without it), for kicker fit; call it
+// after every config is loaded that the robot's side uses (it keeps them)
+std::unique_ptr<CycleRecorder> recorder_from_args(const CliArgs& args, const RunnerConfig& config);
 // saves the learning table (if any) and says so on `out`
 void save_learned(const RobotPlayer& p, std::ostream& out);
 

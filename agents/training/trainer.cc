@@ -64,7 +64,11 @@ void Trainer::play_round() {
   agent_->reseed(derive_seed(round_seed, 0, 2));
   // fresh envs: an opponent remembers across episodes (Dynamic, and what
   // it perceives at a reset), so a round must not depend on earlier ones
-  pool_->run(n, [&](int k) { envs_[static_cast<std::size_t>(k)] = std::make_unique<MdpEnv>(env_config_); });
+  pool_->run(n, [&](int k) {
+    const std::vector<MdpEnvConfig>& own = options_.env_configs;
+    envs_[static_cast<std::size_t>(k)] =
+        std::make_unique<MdpEnv>(own.empty() ? env_config_ : own[static_cast<std::size_t>(k) % own.size()]);
+  });
 
   struct Slot {
     int state = 0;

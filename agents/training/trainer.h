@@ -39,6 +39,9 @@ struct TrainOptions {
   std::uint64_t seed = 1;
   double round_seconds = 120;    // simulated seconds per env per round
   int players = 0;               // scripted opponent: a new player per env and round (0: nominal)
+  // domain randomization (kicker train --randomize): env k plays the table
+  // env_configs[k % size] (empty: every env plays the Trainer's env)
+  std::vector<MdpEnvConfig> env_configs;
 };
 
 // the rewards the agent plans with: the env's

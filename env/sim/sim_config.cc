@@ -1,7 +1,11 @@
 #include "kicker/env/sim/sim_config.h"
 
 #include <cmath>
+#include <functional>
 
+#include "kicker/env/sim/mjcf_writer.h"
+#include "kicker/env/world/atomic_file.h"
+#include "kicker/env/world/config_overlay.h"
 #include "kicker/env/world/json_config.h"
 
 namespace kicker {
@@ -16,6 +20,19 @@ SimConfig SimConfig::load(const std::filesystem::path& file) {
   SimConfig c;
   c.table = TableConfig::load(root.file_path("table"));
   c.model_file = root.file_path("model");
+  // an overlay that changes the table (contacts, drives, ...) changes its
+  // model too: the MJCF is generated from the overlaid table into a file
+  // named by its content, beside the other generated models
+  bool changed = false;
+  for (const ConfigOverlay& o : active_overlays()) changed = changed || o.entry_for(root.file_path("table"));
+  if (changed) {
+    const std::string xml = table_mjcf(c.table);
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kicker-mjcf";
+    std::filesystem::create_directories(dir);
+    c.model_file = dir / ("table-" + std::to_string(std::hash<std::string>{}(xml)) + ".xml");
+    std::error_code ec;
+    if (!std::filesystem::exists(c.model_file, ec)) write_file_atomic(c.model_file, xml);
+  }
   c.control_period = root.number("control_period", 1e-3, 1.0);
   double ratio = c.control_period / c.table.physics.timestep;
   if (std::abs(ratio - std::round(ratio)) > 1e-6)

@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "kicker/env/world/config_overlay.h"
+
 namespace kicker {
 
 namespace {
@@ -46,7 +48,11 @@ JsonConfig JsonConfig::load(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ConfigError(file.string() + ": read error");
-  return parse(text.str(), file);
+  JsonConfig doc = parse(text.str(), file);
+  // the overlays of --overlay, in order; then the file is remembered as read
+  for (const ConfigOverlay& o : active_overlays()) o.apply(file, *doc.json_);
+  note_loaded_config(file, *doc.json_);
+  return doc;
 }
 
 JsonConfig JsonConfig::parse(const std::string& text, const std::filesystem::path& file) {

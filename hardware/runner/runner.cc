@@ -1,6 +1,7 @@
 #include "kicker/hardware/runner/runner.h"
 
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -173,7 +174,30 @@ void Runner::cycle() {
   body_.write(last_decision_.commands);
   plan();
   log_observation(obs);
+  if (recorder_) record(obs);
   stats_.played_seconds += config_.period;
+}
+
+void Runner::record(const Observation& obs) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  CycleRecord r;
+  r.time = obs.time;
+  r.frame_time = obs.ball ? obs.ball_time + config_.camera_latency : kNone;
+  r.ball[0] = obs.ball ? obs.ball->x : kNone;
+  r.ball[1] = obs.ball ? obs.ball->y : kNone;
+  for (std::size_t i = 0; i < kRodsPerTeam; ++i) {
+    const RodState& s = obs.rods[i];
+    r.rods[i][0] = s.slide;
+    r.rods[i][1] = s.angle;
+    r.rods[i][2] = s.slide_velocity;
+    r.rods[i][3] = s.angle_velocity;
+    const RodCommand& c = last_decision_.commands[i];
+    const double cmd[8] = {c.slide, c.angle, c.slide_speed, c.slide_accel, c.angle_speed, c.angle_accel,
+                           c.force_limit, c.torque_limit};
+    for (int k = 0; k < 8; ++k) r.commands[i][k] = cmd[k];
+  }
+  r.flags = last_decision_.enable && !last_decision_.quick_stop ? CycleRecord::kPlaying : 0;
+  recorder_->record(r);
 }
 
 void Runner::run(const std::atomic<bool>& stop, double seconds, const std::function<void()>& between) {

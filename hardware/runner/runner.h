@@ -30,6 +30,7 @@
 #include "kicker/env/mdp/selector.h"
 #include "kicker/hardware/drives/drive_master.h"
 #include "kicker/hardware/runner/ball_sensor.h"
+#include "kicker/hardware/runner/cycle_recording.h"
 #include "kicker/hardware/runner/hardware_body.h"
 #include "kicker/hardware/runner/run_log.h"
 #include "kicker/hardware/runner/runner_config.h"
@@ -76,6 +77,9 @@ class Runner {
   // end of a run); runs cycles until the drives report it or `max_cycles`
   void stop_rods(int max_cycles = 50, const std::function<void()>& between = {});
 
+  // every played cycle is also given to `recorder` (may be null), for kicker fit
+  void set_recorder(CycleRecorder* recorder) { recorder_ = recorder; }
+
   bool playing() const { return playing_; }
   const RunnerStats& stats() const { return stats_; }
   const SafetySupervisor& supervisor() const { return supervisor_; }
@@ -90,6 +94,7 @@ class Runner {
   bool update(const Observation& obs);  // the Player's cycle; false when it threw
   void plan();
   void log_observation(const Observation& obs);
+  void record(const Observation& obs);
   bool all_disabled() const;  // every drive reports a state without power to the motor
 
   RunnerConfig config_;
@@ -101,6 +106,7 @@ class Runner {
   Selector& selector_;
   AdpAgent* agent_;
   RunLog* log_;
+  CycleRecorder* recorder_ = nullptr;
   SafetySupervisor supervisor_;
   SafetyDecision last_decision_{};
   RodCommands commands_{};

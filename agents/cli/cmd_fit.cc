@@ -1,0 +1,156 @@
+// kicker fit: the simulator fitted to a table's own recordings (kicker run
+// --record, kicker virtual-table --record). Ball-only free rolls give the
+// rolling deceleration (→ the table's rolling friction) and the camera's
+// noise; commanded vs encoder trajectories give the slide drives' speed and
+// acceleration limits and the rotary drives' speed. Each value comes with
+// its uncertainty and the data it came from; the result is an overlay of
+// configs (--out) that every command takes with --overlay.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "kicker/agents/calibration/ball_fit.h"
+#include "kicker/agents/calibration/drive_fit.h"
+#include "kicker/agents/calibration/fit_overlay.h"
+#include "kicker/agents/calibration/roll_reference.h"
+#include "kicker/env/sim/sim_config.h"
+#include "kicker/env/world/atomic_file.h"
+#include "kicker/env/world/paths.h"
+
+namespace kicker::cli {
+
+namespace {
+
+std::vector<std::string> list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string p; std::getline(in, p, ',');)
+    if (!p.empty()) out.push_back(p);
+  return out;
+}
+
+std::string pm(double v, double s, const char* unit) {
+  char b[128];
+  std::snprintf(b, sizeof b, "%.4g ± %.2g %s", v, s, unit);
+  return b;
+}
+
+}  // namespace
+
+int cmd_fit(int argc, char** argv) {
+  CliArgs args("fit",
+               "Fit the simulator to a table's recordings; write the fitted values as an overlay of configs\n"
+               "(--out), with each value's uncertainty and the data it came from.\n"
+               "PARAMS: rolling (rolling deceleration → table.json rolling friction), noise (camera noise →\n"
+               "sim.json), slide (each slide drive's speed and acceleration), hinge (the rotary drives' speed).",
+               {{"record", "DIR[,DIR...]", "recordings of kicker run --record / kicker virtual-table --record", ""},
+                {"params", "LIST", "what to fit, comma-separated", "rolling,noise,slide,hinge"},
+                {"out", "FILE", "the overlay written (atomically)", ""},
+                {"sim", "FILE", "the simulator config the fit starts from", "configs/sim.json"},
+                {"calibration", "FILE", "how recordings are cut into segments", "configs/calibration.json"},
+                {"json", "", "print the fitted values as JSON", ""}});
+  if (!args.parse(argc, argv)) {
+    std::cout << args.help();
+    return 0;
+  }
+  const std::vector<std::string> dirs = list(args.optional_str("record"));
+  if (dirs.empty()) throw UsageError("kicker fit: --record DIR is required");
+  const std::string out = args.optional_str("out");
+  if (out.empty()) throw UsageError("kicker fit: --out FILE is required");
+  bool rolling = false, noise = false, slide = false, hinge = false;
+  for (const std::string& p : list(args.str("params"))) {
+    if (p == "rolling") rolling = true;
+    else if (p == "noise") noise = true;
+    else if (p == "slide") slide = true;
+    else if (p == "hinge") hinge = true;
+    else throw UsageError("kicker fit: unknown parameter '" + p + "' (rolling, noise, slide, hinge)");
+  }
+  const std::filesystem::path sim_file = data_path(args.str("sim"));
+  const SimConfig sim = SimConfig::load(sim_file);
+  const CalibrationConfig calibration = CalibrationConfig::load(data_path(args.str("calibration")));
+  std::vector<Recording> recs;
+  std::size_t cycles = 0;
+  for (const std::string& d : dirs) {
+    recs.push_back(Recording::load(d));
+    cycles += recs.back().cycles.size();
+    if (recs.back().truncated_bytes)
+      std::fprintf(stderr, "kicker fit: %s: an incomplete last record (%zu bytes) left out\n", d.c_str(),
+                   recs.back().truncated_bytes);
+  }
+  std::fprintf(stderr, "kicker fit: %zu recordings, %zu cycles (%.1f min)\n", recs.size(), cycles,
+               static_cast<double>(cycles) * sim.control_period / 60.0);
+
+  std::vector<FittedParam> fitted;
+  nlohmann::ordered_json report = nlohmann::ordered_json::object();
+  std::vector<std::string> missing;
+  const std::filesystem::path config_dir = sim_file.parent_path();
+  const std::string table_name = "table.json";
+
+  if (rolling || noise) {
+    std::vector<RollWindow> windows;
+    for (const Recording& r : recs) {
+      std::vector<RollWindow> w = free_roll_windows(r, sim.table, calibration.ball);
+      windows.insert(windows.end(), w.begin(), w.end());
+    }
+    const BallFit ball = fit_ball_rolls(windows, calibration.ball);
+    if (rolling && ball.deceleration.ok()) {
+      const double d_sim = simulated_roll_deceleration(sim, calibration);
+      const double mu = sim.table.contacts.ball_field.friction[2];
+      fitted.push_back({"rolling deceleration", table_name, "contacts.ball_field.friction", 2, false,
+                        mu * ball.deceleration.value / d_sim, mu * ball.deceleration.sigma / d_sim, mu,
+                        pm(ball.deceleration.value, ball.deceleration.sigma, "m/s²") + " (the defaults roll at " +
+                            pm(d_sim, 0, "m/s²") + ")",
+                        ball.deceleration.data});
+    } else if (rolling) {
+      missing.push_back("rolling deceleration: no free rolls in the recordings");
+    }
+    if (noise && ball.noise.ok()) {
+      fitted.push_back({"camera noise", "sim.json", "camera.noise_sigma", -1, false, ball.noise.value, ball.noise.sigma,
+                        sim.camera.noise_sigma, pm(1e3 * ball.noise.value, 1e3 * ball.noise.sigma, "mm"),
+                        ball.noise.data});
+    } else if (noise) {
+      missing.push_back("camera noise: no free rolls in the recordings");
+    }
+  }
+  if (slide || hinge) {
+    const DriveFit drives = fit_drives(recs, sim.table, calibration);
+    auto add = [&](const std::string& name, const std::string& key, const Estimate& e, double def, const char* unit) {
+      if (!e.ok() || !std::isfinite(e.sigma)) {
+        missing.push_back(name + ": " + (e.ok() ? "not identified by the data (" + e.data + ")" : "no runs in the recordings"));
+        return;
+      }
+      fitted.push_back({name, table_name, key, -1, false, e.value, e.sigma, def, pm(e.value, e.sigma, unit), e.data});
+    };
+    if (slide) {
+      for (int r = 0; r < kRodsPerTeam; ++r) {
+        const std::string rod = rod_role_name(static_cast<RodRole>(r));
+        const RodTypeConfig& rt = sim.table.rods[static_cast<std::size_t>(r)];
+        add(rod + " slide speed", "rods." + rod + ".slide_speed", drives.slide[static_cast<std::size_t>(r)].speed,
+            rt.slide_speed, "m/s");
+        add(rod + " slide acceleration", "rods." + rod + ".slide_accel", drives.slide[static_cast<std::size_t>(r)].accel,
+            rt.slide_accel, "m/s²");
+      }
+    }
+    if (hinge) add("hinge speed", "rotary.speed", drives.hinge.speed, sim.table.rotary.speed, "rad/s");
+  }
+
+  const nlohmann::ordered_json overlay = fit_overlay(fitted, config_dir);
+  write_file_atomic(out, overlay.dump(2) + "\n");
+  if (args.flag("json")) {
+    nlohmann::ordered_json j = {{"overlay", out}, {"fitted", overlay["_fit"]}, {"not_fitted", missing}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    for (const FittedParam& p : fitted)
+      std::printf("%-28s %-14s %s %s%s = %.6g ± %.2g (default %.6g); %s\n", p.name.c_str(), p.measured.c_str(),
+                  p.file.c_str(), p.key.c_str(), p.index >= 0 ? ("[" + std::to_string(p.index) + "]").c_str() : "",
+                  p.value, p.sigma, p.default_value, p.data.c_str());
+    for (const std::string& m : missing) std::printf("not fitted: %s\n", m.c_str());
+    std::printf("wrote %s\n", out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace kicker::cli

@@ -1,0 +1,64 @@
+// A foreign table for the recovery tests: the virtual table run with
+// physics the test chooses (an overlay of the world's configs only), the
+// hardware runner playing it as the robot would, recorded with --record,
+// then `kicker fit` on the recording. Everything is the real command line:
+// kicker virtual-table --world-overlay F --record DIR, kicker fit.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+
+namespace kicker::test {
+
+namespace fs = std::filesystem;
+
+inline fs::path scratch(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("kicker_calibration_" + name + "_" + std::to_string(std::random_device{}()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// runs a kicker subcommand with `args` (argv after the subcommand's name)
+inline int run_command(int (*cmd)(int, char**), std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return cmd(static_cast<int>(argv.size()), argv.data());
+}
+
+inline void write_json(const fs::path& f, const nlohmann::json& j) { std::ofstream(f) << j.dump(2); }
+
+inline nlohmann::json read_json(const fs::path& f) {
+  std::ifstream in(f);
+  return nlohmann::json::parse(in);
+}
+
+// records `minutes` of the decision tree playing Blocked on the virtual
+// table changed by `world` (an overlay), into dir/recording
+inline fs::path record_foreign(const fs::path& dir, const nlohmann::json& world, double minutes, int seed) {
+  write_json(dir / "foreign.json", world);
+  const fs::path rec = dir / "recording";
+  const int rc = run_command(cli::cmd_virtual_table,
+                             {"--selector", "decision-tree", "--minutes", std::to_string(minutes), "--seed",
+                              std::to_string(seed), "--world-overlay", (dir / "foreign.json").string(), "--record",
+                              rec.string(), "--json"});
+  EXPECT_EQ(rc, 0);
+  return rec;
+}
+
+// the value kicker fit put at `key` of `file` ("_fit" notes), or NaN
+inline double fitted(const nlohmann::json& overlay, const std::string& file, const std::string& key) {
+  if (!overlay.contains("_fit") || !overlay["_fit"].contains(file) || !overlay["_fit"][file].contains(key))
+    return std::nan("");
+  return overlay["_fit"][file][key]["value"].get<double>();
+}
+
+}  // namespace kicker::test

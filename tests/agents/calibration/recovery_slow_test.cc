@@ -1,0 +1,37 @@
+// kicker fit recovers a foreign table, the full version: three minutes of
+// the runner playing a foreign virtual table (foreign_tables.h) are
+// recorded; the fit, starting from the defaults, must find each changed
+// value within 10 %: the rolling deceleration (as the table's rolling
+// friction), each slide drive's speed and acceleration, the rotary drives'
+// speed.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "foreign_table.h"
+#include "foreign_tables.h"
+
+namespace kicker {
+namespace {
+
+TEST(RecoverySlow, ThreeMinutesOnAForeignTableGiveItsValuesWithinTenPercent) {
+  const auto dir = test::scratch("recovery_slow");
+  const auto rec = test::record_foreign(dir, test::kForeignTable, 3.0, 11);
+  ASSERT_EQ(test::run_command(cli::cmd_fit, {"--record", rec.string(), "--out", (dir / "fit.json").string()}), 0);
+  const nlohmann::json fit = test::read_json(dir / "fit.json");
+  const nlohmann::json& t = test::kForeignTable["table.json"];
+  auto expect_within = [&](const std::string& key, double truth) {
+    const double v = test::fitted(fit, "table.json", key);
+    EXPECT_NEAR(v, truth, 0.1 * truth) << key << " fitted " << v << ", the foreign table's " << truth;
+  };
+  expect_within("contacts.ball_field.friction[2]", t["contacts"]["ball_field"]["friction"][2].get<double>());
+  for (const char* rod : {"goalkeeper", "defender", "midfield", "attacker"}) {
+    expect_within(std::string("rods.") + rod + ".slide_speed", t["rods"][rod]["slide_speed"].get<double>());
+    expect_within(std::string("rods.") + rod + ".slide_accel", t["rods"][rod]["slide_accel"].get<double>());
+  }
+  expect_within("rotary.speed", t["rotary"]["speed"].get<double>());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kicker
