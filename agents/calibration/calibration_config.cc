@@ -11,6 +11,7 @@ CalibrationConfig::Axis axis(const JsonConfig::Node& n) {
   a.min_distance = n.positive("min_distance");
   a.brake_margin = n.number("brake_margin", 0, 10);
   a.loss_scale = n.positive("loss_scale");
+  a.target_tolerance = n.positive("target_tolerance");
   return a;
 }
 }  // namespace

@@ -22,6 +22,7 @@ struct CalibrationConfig {
     int min_cycles = 4;
     double min_distance = 0.04;    // m or rad from the target when the command is given
     double brake_margin = 0.01;    // m or rad beyond the braking distance
+    double target_tolerance = 0.002;  // m or rad: a target that moves more ends the run
     double loss_scale = 0.02;      // m/s or rad/s: the Huber loss's scale
   } slide, hinge;
   struct Randomize {

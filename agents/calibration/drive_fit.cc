@@ -35,24 +35,27 @@ std::vector<Run> full_runs(const Recording& rec, int rod, int k, double v_conf, 
     if (static_cast<int>(run.size()) >= c.min_cycles) runs.push_back(run);
     run.clear();
   };
-  double start_distance = 0;
+  double start_distance = 0, run_target = 0;
   for (const CycleRecord& r : rec.cycles) {
     const double pos = r.rods[rod][k], vel = r.rods[rod][k + 2];
     const double target = r.commands[rod][k];
     const double speed_limit = r.commands[rod][k == 0 ? 2 : 4], accel_limit = r.commands[rod][k == 0 ? 3 : 5];
     const double to_go = target - pos;
-    // the master's profile brakes by the configured limits, ahead of the
-    // rod (which lags its setpoints): only further than the braking
-    // distance from the configured speed is the drive surely still pushing
-    const double brake = v_conf * v_conf / (2 * a_conf) + c.brake_margin;
+    // still pushing: further from the target than the rod needs to brake
+    const double brake = vel * vel / (2 * a_conf) + c.brake_margin;
     const bool asked_all = (r.flags & CycleRecord::kPlaying) && speed_limit >= v_conf && accel_limit >= a_conf;
     const bool towards = vel * to_go >= 0;
     const bool pushing = asked_all && towards && std::abs(to_go) > brake;
-    if (!pushing) {
+    // a target that moves (a Block following the ball) leads the rod at its
+    // own speed, not the drive's: the run ends when the target moves
+    if (!pushing || (!run.empty() && std::abs(target - run_target) > c.target_tolerance)) {
       flush();
-      continue;
+      if (!pushing) continue;
     }
-    if (run.empty()) start_distance = std::abs(to_go);
+    if (run.empty()) {
+      start_distance = std::abs(to_go);
+      run_target = target;
+    }
     if (start_distance < c.min_distance) continue;
     run.push_back({r.time, std::abs(vel)});
   }

@@ -1,8 +1,8 @@
 // The drives' fit of `kicker fit`: from commanded vs encoder trajectories,
 // each axis's acceleration and speed limits. A cycle counts when the drive
 // is asked all it has: the command's own limits are at least the
-// configured ones and the rod is further from its target than it would
-// need to brake from the configured speed. In a run of such cycles the rod speeds up at its acceleration limit
+// configured ones and the rod is further from its target than it needs to
+// brake. In a run of such cycles the rod speeds up at its acceleration limit
 // until its speed limit: |v(t)| = min(v₀ + a (t − t₀), v_max), one offset
 // per run, (a, v_max) shared — one Ceres problem with a Huber loss (the
 // servo's lag at the corner), σ from its covariance.
