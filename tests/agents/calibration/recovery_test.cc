@@ -1,9 +1,10 @@
 // kicker fit recovers a foreign table, the short version: half a minute of
 // the runner playing a foreign virtual table (foreign_tables.h) is
-// recorded; the fit, starting from the defaults, finds the slide drives'
-// acceleration limits within 10 % on the rods that move far enough in that
-// time. The full recovery (three minutes, every value) is
-// recovery_slow_test.cc.
+// recorded; the fit, starting from the defaults, finds the goalkeeper's
+// slide acceleration within 10 % (in half a minute of the decision tree's
+// play only the goalkeeper makes enough long moves towards a target that
+// stays put; the other rods' values need longer recordings). The full
+// recovery (three minutes, every value) is recovery_slow_test.cc.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -14,18 +15,18 @@
 namespace kicker {
 namespace {
 
-TEST(Recovery, HalfAMinuteOnAForeignTableGivesItsSlideAccelerationsWithinTenPercent) {
+TEST(Recovery, HalfAMinuteOnAForeignTableGivesTheGoalkeepersSlideAccelerationWithinTenPercent) {
   const auto dir = test::scratch("recovery");
   const auto rec = test::record_foreign(dir, test::kForeignTable, 0.5, 11);
   ASSERT_EQ(test::run_command(cli::cmd_fit, {"--record", rec.string(), "--params", "slide", "--out",
                                              (dir / "fit.json").string()}),
             0);
   const nlohmann::json fit = test::read_json(dir / "fit.json");
-  for (const char* rod : {"goalkeeper", "defender", "attacker"}) {
-    const double truth = test::kForeignTable["table.json"]["rods"][rod]["slide_accel"].get<double>();
-    const double v = test::fitted(fit, "table.json", std::string("rods.") + rod + ".slide_accel");
-    EXPECT_NEAR(v, truth, 0.1 * truth) << rod << " slide acceleration fitted " << v << ", the foreign table's " << truth;
-  }
+  const double truth = test::kForeignTable["table.json"]["rods"]["goalkeeper"]["slide_accel"].get<double>();
+  const double v = test::fitted(fit, "table.json", "rods.goalkeeper.slide_accel");
+  EXPECT_NEAR(v, truth, 0.1 * truth) << "goalkeeper slide acceleration fitted " << v << ", the foreign table's " << truth;
+  // and it moved from the default (4.1 m/s²) towards the foreign value
+  EXPECT_LT(v, 3.8);
   std::filesystem::remove_all(dir);
 }
 
