@@ -11,6 +11,7 @@
 
 #include "foreign_table.h"
 #include "foreign_tables.h"
+#include "kicker/env/world/paths.h"
 
 namespace kicker {
 namespace {
@@ -18,6 +19,17 @@ namespace {
 TEST(Recovery, HalfAMinuteOnAForeignTableGivesTheGoalkeepersSlideAccelerationWithinTenPercent) {
   const auto dir = test::scratch("recovery");
   const auto rec = test::record_foreign(dir, test::kForeignTable, 0.5, 11);
+  // the recording keeps the robot's configs only: the defaults, not the foreign table
+  const nlohmann::json configs = test::read_json(rec / "configs.json");
+  const nlohmann::json defaults = test::read_json(data_path("configs/table.json"));
+  int tables = 0;
+  for (auto it = configs.begin(); it != configs.end(); ++it) {
+    if (it.key().size() < 10 || it.key().substr(it.key().size() - 10) != "table.json") continue;
+    ++tables;
+    EXPECT_EQ(it.value()["contacts"], defaults["contacts"]) << it.key();
+    EXPECT_EQ(it.value()["rods"], defaults["rods"]) << it.key();
+  }
+  EXPECT_GE(tables, 1);
   ASSERT_EQ(test::run_command(cli::cmd_fit, {"--record", rec.string(), "--params", "slide", "--out",
                                              (dir / "fit.json").string()}),
             0);
