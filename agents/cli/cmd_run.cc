@@ -70,6 +70,8 @@ int cmd_run(int argc, char** argv) {
   RobotConsole console(args, config, player, "run", {}, false);
   Runner runner(config, *player.model, master, sensor, clock, console.selector(), player.agent.get(), log.get());
   console.attach(runner, {});
+  std::unique_ptr<CycleRecorder> recorder = recorder_from_args(args, config);
+  runner.set_recorder(recorder.get());
   StopOnSignal stop;
   runner.start();
   std::cerr << "kicker run: " << player.what << " on the table; Ctrl-C stops\n";
@@ -80,10 +82,15 @@ int cmd_run(int argc, char** argv) {
     std::cerr << "kicker run: " << e.what() << "\n";
     runner.stop_rods();
     save_learned(player, std::cerr);
+    if (recorder) recorder->close();
     return 1;
   }
   runner.stop_rods();
   save_learned(player, std::cerr);
+  if (recorder) {
+    recorder->close();
+    std::cerr << "recorded " << recorder->recorded() << " cycles to " << recorder->dir().string() << "\n";
+  }
   nlohmann::ordered_json report = run_report(runner);
   if (args.flag("json")) std::cout << report.dump(2) << "\n";
   else print_run_report(report);
