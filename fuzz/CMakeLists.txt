@@ -1,0 +1,23 @@
+# libFuzzer targets, one per input boundary: one executable per
+# fuzz/<name>_fuzzer.cc, its seed corpus in fuzz/corpus/<name>/. Built with
+# -DKICKER_BUILD_FUZZERS=ON (clang) in the sanitized tree build-asan/;
+# scripts/fuzz [NAME] [--seconds S] runs them.
+set(KICKER_FUZZ_LIBS)
+foreach(lib kicker_cli_lib kicker_virtual_table kicker_runner kicker_camera kicker_drives kicker_can
+            kicker_training kicker_baselines kicker_adp
+            kicker_gym kicker_games kicker_opponents kicker_mdp kicker_actions kicker_sim kicker_world)
+  if(TARGET ${lib})
+    list(APPEND KICKER_FUZZ_LIBS ${lib})
+  endif()
+endforeach()
+
+file(GLOB fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzzer.cc)
+foreach(src ${fuzzers})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${KICKER_WARNINGS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE ${KICKER_FUZZ_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/agents/cli)
+  target_compile_definitions(${name} PRIVATE KICKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()
