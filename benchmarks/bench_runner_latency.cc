@@ -35,7 +35,12 @@
 //   supervisor       SafetySupervisor::supervise alone, replayed on a second
 //                    instance with the cycle's commands
 //
-//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE]
+// --realtime: the learning-off run once more with the loop's thread under
+// SCHED_FIFO, memory locked and pinned (runner.realtime, as `kicker run
+// --realtime`), right after the same run without, and both p99 side by side;
+// what could not be had is printed (and that run is then without it).
+//
+//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--realtime]
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -60,6 +65,7 @@
 #include "kicker/hardware/drives/canopen.h"
 #include "kicker/hardware/drives/fake_cia402_drive.h"
 #include "kicker/hardware/drives/rod_axes.h"
+#include "kicker/hardware/runner/realtime.h"
 #include "kicker/hardware/runner/runner.h"
 
 namespace {
@@ -271,9 +277,10 @@ struct Options {
   int frames = 400;
   double pixel_noise = 2.0;
   std::string log;
+  bool realtime = false;
 };
 
-void run(const char* title, bool learning, const RunnerConfig& base, const RenderedCamera& camera,
+Summary run(const char* title, bool learning, const RunnerConfig& base, const RenderedCamera& camera,
          const Calibration& calibration, const Options& opt) {
   // the selector, as `kicker run --table T [--learn dynamic]` builds it
   const std::filesystem::path table_file = data_path("assets/tables/blocked_combined_30h.table");
@@ -316,7 +323,7 @@ void run(const char* title, bool learning, const RunnerConfig& base, const Rende
   PolledBallSensor sensor(frames, locator, clock);
 
   std::unique_ptr<RunLog> log;
-  if (!opt.log.empty()) log = std::make_unique<RunLog>(opt.log);
+  if (!opt.log.empty()) log = std::make_unique<RunLog>(opt.log, static_cast<std::size_t>(config.log_queue));
   Runner runner(config, model, master, sensor, clock, selector, &agent, log.get());
   runner.start();
   while (!runner.playing()) {
@@ -409,6 +416,7 @@ void run(const char* title, bool learning, const RunnerConfig& base, const Rende
   const Summary l = summarize(latency);
   std::printf("  latency p99 %.1f us against the target p99 <= 2000 us: %s (%zu decision cycles)\n", l.p99,
               l.p99 <= 2000 ? "met" : "NOT met", latency_decision.size());
+  return l;
 }
 
 int parse_int(const char* flag, const char* value) {
@@ -431,8 +439,9 @@ int main(int argc, char** argv) {
     if (a == "--cycles") opt.cycles = parse_int("--cycles", v), ++i;
     else if (a == "--frames") opt.frames = parse_int("--frames", v), ++i;
     else if (a == "--log" && v) opt.log = v, ++i;
+    else if (a == "--realtime") opt.realtime = true;
     else {
-      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE]\n");
+      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--realtime]\n");
       return 2;
     }
   }
@@ -448,6 +457,15 @@ int main(int argc, char** argv) {
   run("learning on, Dynamic weighting (blocked_combined_30h.table; planning: sweeps per cycle and to convergence "
       "at a decision)",
       true, config, camera, calibration, opt);
-  run("learning off (blocked_combined_30h.table, its converged policy)", false, config, camera, calibration, opt);
+  const Summary plain =
+      run("learning off (blocked_combined_30h.table, its converged policy)", false, config, camera, calibration, opt);
+  if (opt.realtime) {
+    const RealtimeResult rt = enter_realtime({config.realtime.priority, config.realtime.cpu});
+    std::printf("\n--realtime (runner.realtime):\n%s", rt.report.c_str());
+    const Summary fast = run("learning off, --realtime", false, config, camera, calibration, opt);
+    leave_realtime();
+    std::printf("\nlatency p99 without --realtime %.1f us, with it %.1f us (ratio %.2f, same run%s)\n", plain.p99,
+                fast.p99, fast.p99 / plain.p99, rt.all() ? "" : "; not everything asked for was granted, see above");
+  }
   return 0;
 }

@@ -1,7 +1,10 @@
 # libFuzzer targets, one per input boundary: one executable per
-# fuzz/<name>_fuzzer.cc, its seed corpus in fuzz/corpus/<name>/. Built with
+# fuzz/<name>_fuzzer.cc, its seed corpus in fuzz/corpus/<name>/ and every
+# input that once crashed or hung it in fuzz/regressions/<name>/. Built with
 # -DKICKER_BUILD_FUZZERS=ON (clang) in the sanitized tree build-asan/;
-# scripts/fuzz [NAME] [--seconds S] runs them.
+# scripts/fuzz [NAME] [--seconds S] runs them. The corpus and the
+# regressions are also a CTest test per fuzzer (label `fuzz`): each input
+# run once, so that scripts/test --sanitize replays them.
 set(KICKER_FUZZ_LIBS)
 foreach(lib kicker_cli_lib kicker_virtual_table kicker_runner kicker_camera kicker_drives kicker_can
             kicker_training kicker_baselines kicker_adp
@@ -20,4 +23,11 @@ foreach(src ${fuzzers})
   target_link_libraries(${name} PRIVATE ${KICKER_FUZZ_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/agents/cli)
   target_compile_definitions(${name} PRIVATE KICKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  string(REGEX REPLACE "_fuzzer$" "" short ${name})
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${short})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${short})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${short})
+  endif()
+  add_test(NAME fuzz_${short} COMMAND ${name} -runs=0 ${inputs})
+  set_tests_properties(fuzz_${short} PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()

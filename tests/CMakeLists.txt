@@ -66,4 +66,15 @@ foreach(folder can drives camera runner virtual_table)
   endif()
 endforeach()
 
+# the drive master in a process of its own, for the test that kills it
+if(TARGET hardware_drives_master_killed_test)
+  add_executable(drive_master_process hardware/drives/master_process_main.cc)
+  target_compile_options(drive_master_process PRIVATE ${KICKER_WARNINGS})
+  target_link_libraries(drive_master_process PRIVATE kicker_drives)
+  target_compile_definitions(drive_master_process PRIVATE KICKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(hardware_drives_master_killed_test drive_master_process)
+  target_compile_definitions(hardware_drives_master_killed_test PRIVATE
+    KICKER_MASTER_PROCESS="$<TARGET_FILE:drive_master_process>")
+endif()
+
 add_subdirectory(install)

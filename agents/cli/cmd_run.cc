@@ -13,6 +13,7 @@
 #include "kicker/hardware/camera/ball_locator.h"
 #include "kicker/hardware/camera/open_frame_source.h"
 #include "kicker/hardware/can/can_config.h"
+#include "kicker/hardware/runner/realtime.h"
 #include "kicker/hardware/runner/runner.h"
 
 namespace kicker::cli {
@@ -25,6 +26,8 @@ int cmd_run(int argc, char** argv) {
       {"frames", "PATH", "camera frames from an image folder or pattern instead of the device", ""},
       {"video", "FILE", "camera frames from a video file instead of the device", ""},
       {"calibration", "FILE", "the camera calibration (default: camera.json's calibration.file)", ""},
+      {"realtime", "", "run the loop with SCHED_FIFO at runner.realtime.priority, memory locked and pinned to\n"
+                       "runner.realtime.cpu; says what it could not get", ""},
       {"json", "", "print the report as JSON", ""}});
   CliArgs args("run",
                "Play on the real table: camera in, CAN out, the same world model, Player and actions as in\n"
@@ -65,11 +68,17 @@ int cmd_run(int argc, char** argv) {
   DriveMaster master(config.drives, *can);
 
   std::unique_ptr<RunLog> log;
-  if (std::string f = args.optional_str("log"); !f.empty()) log = std::make_unique<RunLog>(f);
+  if (std::string f = args.optional_str("log"); !f.empty())
+    log = std::make_unique<RunLog>(f, static_cast<std::size_t>(config.log_queue));
   Runner runner(config, *player.model, master, sensor, clock, player.selector(), player.agent.get(), log.get());
   StopOnSignal stop;
   runner.start();
   std::cerr << "kicker run: " << player.what << " on the table; Ctrl-C stops\n";
+  if (args.flag("realtime")) {
+    const RealtimeResult rt = enter_realtime({config.realtime.priority, config.realtime.cpu});
+    std::cerr << "kicker run --realtime:\n" << rt.report;
+    if (!rt.all()) std::cerr << "kicker run --realtime: the loop runs without what it could not get\n";
+  }
   const double seconds = args.optional_str("seconds").empty() ? -1 : args.number("seconds");
   try {
     runner.run(stop.flag(), seconds);

@@ -62,7 +62,8 @@ int cmd_virtual_table(int argc, char** argv) {
   BallLocator locator(config.camera.detector, calibration);
   PolledBallSensor sensor(table.camera(), locator, clock);
   std::unique_ptr<RunLog> log;
-  if (std::string f = args.optional_str("log"); !f.empty()) log = std::make_unique<RunLog>(f);
+  if (std::string f = args.optional_str("log"); !f.empty())
+    log = std::make_unique<RunLog>(f, static_cast<std::size_t>(config.log_queue));
   Runner runner(config, *player.model, master, sensor, clock, player.selector(), player.agent.get(), log.get());
 
   std::unique_ptr<TopVideo> video;

@@ -16,8 +16,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kRobotObs = 5 + 4 * kRodsPerTeam;
-constexpr int kPrivilegedObs = 6 + 4 * kRodsPerTeam;
+[[maybe_unused]] constexpr int kRobotObs = 5 + 4 * kRodsPerTeam;
+[[maybe_unused]] constexpr int kPrivilegedObs = 6 + 4 * kRodsPerTeam;
 
 double wrap(double a) { return a - 2 * kPi * std::floor((a + kPi) / (2 * kPi)); }
 

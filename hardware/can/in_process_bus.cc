@@ -20,7 +20,8 @@ const char* fault_kind_name(FaultKind k) {
 // one attached node: its receive queue and the last bus state it reported
 class InProcessBus::Port final : public CanTransport {
  public:
-  Port(InProcessBus& bus, std::string name) : bus_(bus), name_(std::move(name)) {}
+  Port(InProcessBus& bus, std::string name) : bus_(bus), name_(std::move(name)) { rx_.reserve(kRxReserve); }
+  static constexpr std::size_t kRxReserve = 1024;  // frames; more grow the queue
   ~Port() override { bus_.detach(this); }
 
   SendStatus send(const CanFrame& frame, double deadline) override {
@@ -35,7 +36,31 @@ class InProcessBus::Port final : public CanTransport {
 
   InProcessBus& bus_;
   const std::string name_;
-  std::deque<Queued> rx_;  // sorted by (deliver_at, seq)
+  // the receive queue, sorted by (deliver_at, seq): rx_[rx_head_ ..) in a
+  // vector reserved at attach, so that sending and receiving allocate
+  // nothing (the runner's cycle is allocation-free over this bus too)
+  std::vector<Queued> rx_;
+  std::size_t rx_head_ = 0;
+  bool rx_empty() const { return rx_head_ == rx_.size(); }
+  const Queued& rx_front() const { return rx_[rx_head_]; }
+  void rx_pop() {
+    if (++rx_head_ == rx_.size()) rx_clear();
+  }
+  void rx_clear() {
+    rx_.clear();
+    rx_head_ = 0;
+  }
+  void rx_insert(const Queued& q) {
+    if (rx_.size() == rx_.capacity() && rx_head_ > 0) {  // room at the front: move down
+      rx_.erase(rx_.begin(), rx_.begin() + static_cast<std::ptrdiff_t>(rx_head_));
+      rx_head_ = 0;
+    }
+    auto pos = std::upper_bound(rx_.begin() + static_cast<std::ptrdiff_t>(rx_head_), rx_.end(), q,
+                                [](const Queued& a, const Queued& b) {
+                                  return a.deliver_at < b.deliver_at || (a.deliver_at == b.deliver_at && a.seq < b.seq);
+                                });
+    rx_.insert(pos, q);
+  }
   BusState reported_ = BusState::Active;
 };
 
@@ -101,10 +126,7 @@ void InProcessBus::deliver(const Port& from, const CanFrame& frame, double at) {
     if (state_of(*p, at) == BusState::BusOff) continue;  // a bus-off node hears nothing
     Queued q{frame, at, seq};
     q.frame.timestamp = at;
-    auto pos = std::upper_bound(p->rx_.begin(), p->rx_.end(), q, [](const Queued& a, const Queued& b) {
-      return a.deliver_at < b.deliver_at || (a.deliver_at == b.deliver_at && a.seq < b.seq);
-    });
-    p->rx_.insert(pos, q);
+    p->rx_insert(q);
     ++stats_.delivered;
   }
 }
@@ -197,22 +219,22 @@ CanEvent InProcessBus::receive_at(Port& port, double timeout) {
       e.state = s;
       return e;
     }
-    if (s == BusState::BusOff) port.rx_.clear();
+    if (s == BusState::BusOff) port.rx_clear();
     // (1 ns of slack: a clock advanced in float steps lands just short)
-    if (!port.rx_.empty() && port.rx_.front().deliver_at <= now + 1e-9) {
+    if (!port.rx_empty() && port.rx_front().deliver_at <= now + 1e-9) {
       CanEvent e;
       e.kind = CanEvent::Kind::Frame;
-      e.frame = port.rx_.front().frame;
-      port.rx_.pop_front();
+      e.frame = port.rx_front().frame;
+      port.rx_pop();
       return e;
     }
     if (!clock_.real_time() || timeout <= 0) return {};
     // sleep until a frame arrives, the next queued one is due, or the timeout
     auto wake = wall_deadline;
-    if (!port.rx_.empty())
+    if (!port.rx_empty())
       wake = std::min(wake, std::chrono::steady_clock::now() +
                                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(port.rx_.front().deliver_at - now)));
+                                    std::chrono::duration<double>(port.rx_front().deliver_at - now)));
     arrived_.wait_until(lock, wake);
     if (std::chrono::steady_clock::now() >= wall_deadline) timeout = 0;  // one last look
   }

@@ -95,6 +95,16 @@ SocketCanTransport::~SocketCanTransport() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+CanFrame frame_from_socketcan(std::uint32_t can_id, std::uint8_t len, const std::uint8_t (&data)[8]) {
+  CanFrame f;
+  f.extended = (can_id & CAN_EFF_FLAG) != 0;
+  f.rtr = (can_id & CAN_RTR_FLAG) != 0;
+  f.id = can_id & (f.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+  f.length = std::min<std::uint8_t>(len, 8);
+  if (!f.rtr) std::memcpy(f.data.data(), data, f.length);
+  return f;
+}
+
 SendStatus SocketCanTransport::send(const CanFrame& frame, double deadline) {
   if (!frame.valid()) return SendStatus::Invalid;
   if (state_ == BusState::BusOff) return SendStatus::BusOff;
@@ -146,11 +156,9 @@ CanEvent SocketCanTransport::receive(double timeout) {
     }
     CanEvent e;
     e.kind = CanEvent::Kind::Frame;
-    e.frame.extended = (k.can_id & CAN_EFF_FLAG) != 0;
-    e.frame.rtr = (k.can_id & CAN_RTR_FLAG) != 0;
-    e.frame.id = k.can_id & (e.frame.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
-    e.frame.length = std::min<std::uint8_t>(k.len, 8);
-    if (!e.frame.rtr) std::memcpy(e.frame.data.data(), k.data, e.frame.length);
+    std::uint8_t d[8];
+    std::memcpy(d, k.data, 8);
+    e.frame = frame_from_socketcan(k.can_id, k.len, d);
     e.frame.timestamp = clock_.now();
     return e;
   }

@@ -31,6 +31,10 @@ struct CanFilter {
 // data bytes of linux/can/error.h); `current` when the frame says nothing
 // about the controller state
 BusState bus_state_after_error_frame(BusState current, std::uint32_t can_id, const std::uint8_t (&data)[8]);
+// a data or remote frame as the kernel hands it over (struct can_frame's
+// can_id with its EFF/RTR flags, len, data): always a valid CanFrame (the id
+// masked to its format, the length clipped to 8, no data on a remote frame)
+CanFrame frame_from_socketcan(std::uint32_t can_id, std::uint8_t len, const std::uint8_t (&data)[8]);
 
 class SocketCanTransport final : public CanTransport {
  public:

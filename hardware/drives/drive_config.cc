@@ -56,7 +56,8 @@ DrivesConfig DrivesConfig::from(const JsonConfig::Node& d, const TableConfig& ta
   c.sdo_timeout = sdo.number("timeout", 0.001, 10.0);
   c.sdo_retries = sdo.integer("retries", 0, 10);
   c.boot_timeout = d.number("boot_timeout", 0.01, 60.0);
-  c.abort_connection_option = d.integer("abort_connection_option", 0, 3);
+  // 0 (no action) would leave a drive running on after its master died
+  c.abort_connection_option = d.integer("abort_connection_option", 1, 3);
 
   const KindScaling kinds[2] = {read_kind(d.at("slide")), read_kind(d.at("turn"))};
   JsonConfig::Node rods = d.at("rods");

@@ -51,7 +51,7 @@ struct DrivesConfig {
   double sdo_timeout = 0.05;               // s per SDO request
   int sdo_retries = 2;                     // repeats of a timed-out request
   double boot_timeout = 2.0;               // s from start() to Operational
-  int abort_connection_option = 1;         // 0x6007: 0 none, 1 fault, 2 disable voltage, 3 quick stop
+  int abort_connection_option = 3;         // 0x6007: 1 fault, 2 disable voltage, 3 quick stop (0, none, is refused)
   std::array<AxisConfig, kAxes> axes{};    // by axis_index()
 
   const AxisConfig& axis(RodRole rod, AxisKind kind) const { return axes[axis_index(rod, kind)]; }

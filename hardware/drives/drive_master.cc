@@ -64,11 +64,16 @@ DriveMaster::DriveMaster(const DrivesConfig& config, CanTransport& bus) : config
 
 void DriveMaster::build_configuration(Axis& a) const {
   const AxisConfig& c = a.config_;
-  auto add = [&](const ObjectId& o, std::uint32_t v) { a.configuration_.push_back({o, v}); };
-  // heartbeats: the drive produces, and watches the master's
+  auto add = [&](const ObjectId& o, std::uint32_t v, bool read_back = false) {
+    a.configuration_.push_back({o, v, read_back});
+  };
+  // heartbeats: the drive produces, and watches the master's; what it does
+  // without the master (0x1016, 0x6007) is read back: a drive that did not
+  // take it would run on after the master died
   add(od::kProducerHeartbeat, ms(config_.drive_heartbeat_period));
-  add(od::kConsumerHeartbeat, (std::uint32_t{config_.master_node_id} << 16) | ms(config_.drive_consumer_timeout));
-  add(od::kAbortConnectionOption, static_cast<std::uint32_t>(config_.abort_connection_option));
+  add(od::kConsumerHeartbeat, (std::uint32_t{config_.master_node_id} << 16) | ms(config_.drive_consumer_timeout),
+      true);
+  add(od::kAbortConnectionOption, static_cast<std::uint32_t>(config_.abort_connection_option), true);
   // limits: current (the thesis's peak motor current), travel, speed, acceleration
   add(od::kMotorRatedCurrent, rated_current_ma(c));
   add(od::kMaxCurrent, current_limit_permille(c, c.max_force));
@@ -126,6 +131,7 @@ void DriveMaster::start() {
     a.cycles_since_heartbeat_ = 0;
     a.next_sdo_ = 0;
     a.sdo_pending_ = false;
+    a.sdo_reading_ = false;
     a.sdo_attempts_ = 0;
     a.emcy_active_ = false;
     a.statusword_ = 0;
@@ -171,14 +177,31 @@ void DriveMaster::dispatch(const CanFrame& f) {
     if (!m || !a.sdo_pending_ || a.next_sdo_ >= a.configuration_.size()) return;
     const Axis::SdoWrite& w = a.configuration_[a.next_sdo_];
     if (m->index != w.object.index || m->subindex != w.object.subindex) return;
-    if (m->kind == SdoKind::DownloadResponse) {
+    const std::string what = "node " + hex(node, 2) + " (" + a.config_.name + "): SDO " +
+                             (a.sdo_reading_ ? "read of " : "write ") + hex(w.object.index, 4) + ":" +
+                             hex(w.object.subindex, 2).substr(2);
+    if (m->kind == SdoKind::DownloadResponse && !a.sdo_reading_) {
       a.sdo_pending_ = false;
       a.sdo_attempts_ = 0;
+      if (w.read_back) {
+        a.sdo_reading_ = true;  // the read follows in advance_boot()
+      } else {
+        ++a.next_sdo_;
+      }
+    } else if (m->kind == SdoKind::UploadResponse && a.sdo_reading_) {
+      a.sdo_pending_ = false;
+      a.sdo_attempts_ = 0;
+      a.sdo_reading_ = false;
+      const std::uint32_t mask = w.object.size >= 4 ? 0xFFFFFFFFu : (1u << (8 * w.object.size)) - 1;
+      if ((m->value & mask) != (w.value & mask)) {
+        fail(what + " gave " + std::to_string(m->value & mask) + " after writing " + std::to_string(w.value) +
+             ": the drive did not take what it must do without the master; no drive is enabled");
+        return;
+      }
       ++a.next_sdo_;
     } else if (m->kind == SdoKind::Abort) {
       a.sdo_pending_ = false;
-      fail("node " + hex(node, 2) + " (" + a.config_.name + "): SDO write " + hex(w.object.index, 4) + ":" +
-           hex(w.object.subindex, 2).substr(2) + " = " + std::to_string(w.value) + " aborted with " +
+      fail(what + (a.sdo_reading_ ? std::string() : " = " + std::to_string(w.value)) + " aborted with " +
            hex(m->abort_code, 8) + " (" + sdo_abort_text(m->abort_code) + ")");
     }
   } else if (auto t1 = decode_tpdo1(f, node)) {
@@ -195,7 +218,11 @@ void DriveMaster::dispatch(const CanFrame& f) {
 
 void DriveMaster::send_next_sdo(Axis& a, double now) {
   const Axis::SdoWrite& w = a.configuration_[a.next_sdo_];
-  send(sdo_download_request(a.config_.node_id, w.object.index, w.object.subindex, w.value, w.object.size), now);
+  if (a.sdo_reading_) {
+    send(sdo_upload_request(a.config_.node_id, w.object.index, w.object.subindex), now);
+  } else {
+    send(sdo_download_request(a.config_.node_id, w.object.index, w.object.subindex, w.value, w.object.size), now);
+  }
   a.sdo_pending_ = true;
   a.sdo_deadline_ = now + config_.sdo_timeout;
   ++a.sdo_attempts_;
@@ -212,8 +239,8 @@ void DriveMaster::advance_boot(double now) {
       if (a.sdo_pending_ && now > a.sdo_deadline_) {
         if (a.sdo_attempts_ > config_.sdo_retries) {
           const Axis::SdoWrite& w = a.configuration_[a.next_sdo_];
-          fail("node " + hex(a.config_.node_id, 2) + " (" + a.config_.name + "): no answer to SDO write " +
-               hex(w.object.index, 4) + ":" + hex(w.object.subindex, 2).substr(2) + " after " +
+          fail("node " + hex(a.config_.node_id, 2) + " (" + a.config_.name + "): no answer to SDO " +
+               (a.sdo_reading_ ? "read of " : "write ") + hex(w.object.index, 4) + ":" + hex(w.object.subindex, 2).substr(2) + " after " +
                std::to_string(a.sdo_attempts_) + " attempts");
           return;
         }

@@ -6,10 +6,14 @@
 // control cycle (one SYNC per 20 ms) turns SI setpoints into RPDOs and TPDOs
 // into SI feedback with a health status per axis.
 //
+// Drives that stop without the master: the boot writes each drive's
+// consumer heartbeat (0x1016:01, watching the master's heartbeat) and its
+// abort-connection option (0x6007, quick stop by default), reads both back
+// and fails the boot (no drive is enabled) when a drive did not take them.
 // When the boot fails or a drive reboots in operation, the master stops
 // commanding and stops its heartbeat: the drives then take their abort-
-// connection action (0x6007, configured to "fault") within their consumer
-// timeout. Nothing blocks and nothing allocates in cycle(): the time is the
+// connection action within their consumer timeout; so do they when the
+// master's process dies. Nothing blocks and nothing allocates in cycle(): the time is the
 // transport's clock, so tests run it on a ManualClock. Use:
 //   master.start();                       // once
 //   every cycle: master.cycle(setpoints); read master.axis(i).feedback()
@@ -82,6 +86,7 @@ class Axis {
   struct SdoWrite {
     canopen::ObjectId object;
     std::uint32_t value;
+    bool read_back = false;  // read after the write; another value fails the boot
   };
 
   AxisConfig config_;
@@ -89,6 +94,7 @@ class Axis {
   std::vector<SdoWrite> configuration_;  // the SDO writes of the boot, in order
   std::size_t next_sdo_ = 0;
   bool sdo_pending_ = false;
+  bool sdo_reading_ = false;             // the pending request reads back configuration_[next_sdo_]
   double sdo_deadline_ = 0;
   int sdo_attempts_ = 0;
   bool booted_ = false;

@@ -248,7 +248,11 @@ void FakeCia402Drive::handle_sdo(const CanFrame& f) {
           return abort(kSdoAbortRange);
       }
       if (m->index == od::kModesOfOperation.index && m->value != 1 && m->value != 8) return abort(kSdoAbortRange);
-      if (std::uint32_t code = od_.write(m->index, m->subindex, m->value, m->size)) return abort(code);
+      // a drive without the feature confirms the write and keeps its value
+      const bool ignored = ignored_write_ && ignored_write_->index == m->index &&
+                           ignored_write_->subindex == m->subindex;
+      if (!ignored)
+        if (std::uint32_t code = od_.write(m->index, m->subindex, m->value, m->size)) return abort(code);
       if (m->index == od::kModesOfOperation.index) od_.set(od::kModesOfOperationDisplay, m->value);
       send(sdo_download_response(n, m->index, m->subindex));
       if (m->index == od::kControlword.index) after_controlword();

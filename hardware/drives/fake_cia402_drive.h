@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "kicker/hardware/can/can_transport.h"
 #include "kicker/hardware/drives/canopen.h"
@@ -70,6 +71,9 @@ class FakeCia402Drive {
   void set_heartbeat_silent(bool silent) { heartbeat_silent_ = silent; }
   // the SYNC watchdog's window in interpolation periods (0 = off); see Params
   void set_sync_watchdog(double periods) { params_.sync_loss_periods = periods; }
+  // a drive that confirms SDO writes of this object but keeps its value (a
+  // firmware without the feature); nullopt: none
+  void ignore_writes_to(std::optional<canopen::ObjectId> object) { ignored_write_ = object; }
   // power-on reset: object dictionary to defaults, boot-up again
   void power_cycle();
 
@@ -109,6 +113,7 @@ class FakeCia402Drive {
   int emcy_sent() const { return emcy_sent_; }
   std::uint16_t last_emcy() const { return last_emcy_; }
   int heartbeat_timeouts() const { return heartbeat_timeouts_; }  // master heartbeats missed
+  double last_master_heartbeat() const { return master_heartbeat_time_; }  // s, when the last one arrived
   int syncs() const { return syncs_; }
   int sync_losses() const { return sync_losses_; }  // SYNC watchdog faults
 
@@ -151,6 +156,7 @@ class FakeCia402Drive {
   bool setpoint_ack_ = false;   // pp: statusword bit 12
   bool fault_condition_ = false;
   bool heartbeat_silent_ = false;
+  std::optional<canopen::ObjectId> ignored_write_;
   bool voltage_ = true;  // the power stage's supply (the emergency stop)
   double next_heartbeat_ = 0;
   bool master_seen_ = false;

@@ -1,5 +1,6 @@
 #include "kicker/hardware/runner/runner.h"
 
+#include <array>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -41,7 +42,7 @@ void Runner::start() {
   master_.set_enabled(true);
   master_.set_quick_stop(false);
   master_.start();
-  if (log_) log_->write(clock_.now(), "start", {{"drives", kAxes}, {"period", config_.period}});
+  if (log_) log_->push(LogLine(clock_.now(), "start").integer("drives", kAxes).number("period", config_.period));
 }
 
 SafetyInputs Runner::inputs(const Observation& obs) const {
@@ -69,24 +70,29 @@ bool Runner::update(const Observation& obs) {
       player_.decide(a);
       ++stats_.decisions;
       if (log_)
-        log_->write(obs.time, "decision",
-                    {{"state", std::string(state_name(s))}, {"action", std::string(model_.action_name(a))},
-                     {"module", module_name(player_.decision_module())}});
+        log_->push(LogLine(obs.time, "decision")
+                       .text("state", state_name(s))
+                       .text("action", model_.action_name(a))
+                       .text("module", module_name(player_.decision_module())));
     }
     for (const Transition& t : player_.transitions()) {
       selector_.observe(t);
       ++stats_.transitions;
       if (log_)
-        log_->write(obs.time, "transition",
-                    {{"module", module_name(t.module)}, {"state", std::string(state_name(t.state))},
-                     {"action", std::string(model_.action_name(t.action))}, {"next", std::string(state_name(t.next))},
-                     {"duration", t.duration}, {"kicks", t.kicks}, {"credited", t.credited}});
+        log_->push(LogLine(obs.time, "transition")
+                       .text("module", module_name(t.module))
+                       .text("state", state_name(t.state))
+                       .text("action", model_.action_name(t.action))
+                       .text("next", state_name(t.next))
+                       .number("duration", t.duration)
+                       .integer("kicks", t.kicks)
+                       .boolean("credited", t.credited));
     }
     player_.clear_transitions();
     if (std::optional<MdpState> goal = player_.terminal()) {
       const bool ours = *goal == kOpponentGoal;
       (ours ? stats_.goals_for : stats_.goals_against) += 1;
-      if (log_) log_->write(obs.time, "goal", {{"for", ours ? "robot" : "opponent"}});
+      if (log_) log_->push(LogLine(obs.time, "goal").text("for", ours ? "robot" : "opponent"));
       kicks_done_ += player_.kicks();
       player_.reset();  // the next episode starts when the ball is back
     }
@@ -94,7 +100,7 @@ bool Runner::update(const Observation& obs) {
     return true;
   } catch (const std::exception& e) {
     ++stats_.player_errors;
-    if (log_) log_->write(obs.time, "error", {{"what", e.what()}});
+    if (log_) log_->push(LogLine(obs.time, "error").text("what", e.what()));
     return false;
   }
 }
@@ -108,23 +114,31 @@ void Runner::plan() {
     if (now == policy_[s]) continue;
     ++stats_.policy_changes;
     if (log_)
-      log_->write(clock_.now(), "policy",
-                  {{"state", std::string(state_name(MdpState{s}))},
-                   {"from", policy_[s] ? std::string(model_.action_name(*policy_[s])) : "none"},
-                   {"to", now ? std::string(model_.action_name(*now)) : "none"},
-                   {"utility", agent_->utility(MdpState{s})}});
+      log_->push(LogLine(clock_.now(), "policy")
+                     .text("state", state_name(MdpState{s}))
+                     .text("from", policy_[s] ? model_.action_name(*policy_[s]) : "none")
+                     .text("to", now ? model_.action_name(*now) : "none")
+                     .number("utility", agent_->utility(MdpState{s})));
     policy_[s] = now;
   }
 }
 
 void Runner::log_observation(const Observation& obs) {
   if (!log_ || !config_.log_observations) return;
-  nlohmann::json rods = nlohmann::json::array();
-  for (const RodState& r : obs.rods) rods.push_back({r.slide, r.angle});
-  nlohmann::json ball = obs.ball ? nlohmann::json{obs.ball->x, obs.ball->y} : nlohmann::json(nullptr);
-  log_->write(obs.time, "obs",
-              {{"ball", ball}, {"rods", rods}, {"mode", player_.mode_name()},
-               {"safety", safety_state_name(last_decision_.state)}});
+  std::array<double, 2 * kRodsPerTeam> rods{};
+  for (int i = 0; i < kRodsPerTeam; ++i) {
+    rods[static_cast<std::size_t>(2 * i)] = obs.rods[i].slide;
+    rods[static_cast<std::size_t>(2 * i + 1)] = obs.rods[i].angle;
+  }
+  LogLine line(obs.time, "obs");
+  if (obs.ball) {
+    const double ball[2] = {obs.ball->x, obs.ball->y};
+    line.numbers("ball", ball);
+  } else {
+    line.null("ball");
+  }
+  line.numbers("rods", rods, 2).text("mode", player_.mode_name()).text("safety", safety_state_name(last_decision_.state));
+  log_->push(line);
 }
 
 void Runner::cycle() {
@@ -138,7 +152,7 @@ void Runner::cycle() {
     if (all_axes_ok(master_)) {
       playing_ = true;
       player_.reset();
-      if (log_) log_->write(obs.time, "playing", {{"boot_cycles", stats_.boot_cycles}});
+      if (log_) log_->push(LogLine(obs.time, "playing").integer("boot_cycles", stats_.boot_cycles));
     } else if (stats_.boot_cycles > config_.boot_cycles) {
       std::string why;
       for (int i = 0; i < kAxes; ++i)
@@ -160,9 +174,10 @@ void Runner::cycle() {
   if (last_decision_.state != before) {
     ++stats_.safety_events;
     if (log_)
-      log_->write(obs.time, "safety",
-                  {{"from", safety_state_name(before)}, {"to", safety_state_name(last_decision_.state)},
-                   {"cause", safety_cause_name(last_decision_.cause)}});
+      log_->push(LogLine(obs.time, "safety")
+                     .text("from", safety_state_name(before))
+                     .text("to", safety_state_name(last_decision_.state))
+                     .text("cause", safety_cause_name(last_decision_.cause)));
   }
   // the ball gone from view (a goal, a hand, a stalled camera): whatever
   // module ran is dropped without a transition
@@ -234,8 +249,10 @@ void Runner::stop_rods(int max_cycles, const std::function<void()>& between) {
   }
   playing_ = false;
   if (log_) {
-    log_->write(clock_.now(), "stopped", {{"cycles", stats_.cycles}, {"goals_for", stats_.goals_for},
-                                           {"goals_against", stats_.goals_against}});
+    log_->push(LogLine(clock_.now(), "stopped")
+                   .integer("cycles", stats_.cycles)
+                   .integer("goals_for", stats_.goals_for)
+                   .integer("goals_against", stats_.goals_against));
     log_->flush();
   }
 }

@@ -43,6 +43,10 @@ RunnerConfig RunnerConfig::load(const std::filesystem::path& hardware_json) {
   c.planning.sweeps_per_cycle = p.integer("sweeps_per_cycle", 0, 1000000);
   c.planning.converge_at_decision = p.boolean("converge_at_decision");
   c.log_observations = r.boolean("log_observations");
+  c.log_queue = r.integer("log_queue", 1, 1 << 20);
+  JsonConfig::Node rt = r.at("realtime");
+  c.realtime.priority = rt.integer("priority", 1, 99);
+  c.realtime.cpu = rt.integer("cpu", -1, 1023);
   doc.finish();
   c.drives = DrivesConfig::load(hardware_json);
   if (std::abs(c.drives.sync_period - c.period) > 1e-9)

@@ -50,6 +50,11 @@ struct RunnerConfig {
   SafetyConfig safety;
   RunnerPlanning planning;
   bool log_observations = true;      // one "obs" line per cycle in the log
+  int log_queue = 1024;              // lines the run log's queue holds (RunLog)
+  struct Realtime {
+    int priority = 80;               // SCHED_FIFO priority of the loop's thread, 1..99
+    int cpu = 1;                     // the core the loop is pinned to; −1: not pinned
+  } realtime;                        // kicker run --realtime (realtime.h)
 
   static RunnerConfig load(const std::filesystem::path& hardware_json);
 };

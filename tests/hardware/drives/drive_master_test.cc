@@ -2,12 +2,16 @@
 // ManualClock in 1 ms ticks with a 20 ms cycle: boot (NMT, SDO configuration
 // of limits incl. 0x6073, PDO mapping), enable, cyclic position following
 // within the limits, torque limit → max current, heartbeat loss (by the
-// master, in cycles), EMCY → fault, fault reset, bus-off, failed boots.
+// master, in cycles), EMCY → fault, fault reset, bus-off, failed boots, and
+// what the drives do without the master (0x1016 and 0x6007 read back).
 #include "kicker/hardware/drives/drive_master.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <memory>
+#include <string>
 
 #include "drives_test_util.h"
 #include "kicker/hardware/drives/axis_scaling.h"
@@ -50,7 +54,7 @@ TEST(DriveMasterBoot, WritesHeartbeatsLimitsIncludingMaxCurrentAndTheMode) {
     SCOPED_TRACE(a.name);
     EXPECT_EQ(od.raw(od::kProducerHeartbeat), 20u);
     EXPECT_EQ(od.raw(od::kConsumerHeartbeat), (1u << 16) | 150u);
-    EXPECT_EQ(od.raw(od::kAbortConnectionOption), 1u);
+    EXPECT_EQ(od.raw(od::kAbortConnectionOption), 3u);  // quick stop
     EXPECT_EQ(od.raw(od::kMotorRatedCurrent), static_cast<std::uint32_t>(a.rated_current * 1000));
     EXPECT_EQ(od.raw(od::kMaxCurrent), current_limit_permille(a, a.max_force));
     EXPECT_GT(od.raw(od::kMaxCurrent), 0u);
@@ -352,7 +356,7 @@ TEST(DriveMasterHealth, FaultResetRecoversOnceTheConditionIsGone) {
   EXPECT_EQ(r.master->axis(ai).feedback().error_code, 0);
 }
 
-TEST(DriveMasterHealth, DrivesFaultWhenTheMasterFallsSilentAndSayWhy) {
+TEST(DriveMasterHealth, DrivesQuickStopWhenTheMasterFallsSilentAndSayWhy) {
   Rig r;
   r.boot_and_enable();
   // the master stops (no cycles, no heartbeat) for 0.3 s: longer than the
@@ -363,7 +367,7 @@ TEST(DriveMasterHealth, DrivesFaultWhenTheMasterFallsSilentAndSayWhy) {
   }
   for (auto& d : r.drives) {
     EXPECT_EQ(d->heartbeat_timeouts(), 1);
-    EXPECT_EQ(d->state(), State::Fault);
+    EXPECT_EQ(d->state(), State::QuickStopActive);  // the abort-connection option, 0x6007 = 3
   }
   r.run_cycles(2);
   for (int i = 0; i < kAxes; ++i) {
@@ -420,8 +424,56 @@ TEST(DriveMasterHealth, RebootedDriveDuringOperationFailsTheMaster) {
   for (int i = 0; i < kAxes; ++i) {
     if (i == axis_index(kDef, AxisKind::Slide)) continue;  // rebooted: not watching yet
     EXPECT_EQ(r.drives[static_cast<std::size_t>(i)]->heartbeat_timeouts(), 1) << r.config.axes[static_cast<std::size_t>(i)].name;
-    EXPECT_EQ(r.drives[static_cast<std::size_t>(i)]->state(), State::Fault);
+    EXPECT_EQ(r.drives[static_cast<std::size_t>(i)]->state(), State::QuickStopActive);
   }
+}
+
+TEST(DriveMasterBoot, ReadsBackTheHeartbeatConsumerAndAbortConnectionOptionOfEveryDrive) {
+  Rig r;
+  std::unique_ptr<CanTransport> listener = r.bus->attach("listener");
+  std::map<std::pair<int, std::uint16_t>, int> reads;  // (node, index) → upload requests seen
+  auto listen = [&] {
+    for (CanEvent e = listener->receive(0); e.kind != CanEvent::Kind::None; e = listener->receive(0)) {
+      const CanFrame& f = e.frame;
+      if ((f.id & 0x780) != canopen::kSdoRxBase || f.length != 8 || f.data[0] != 0x40) continue;
+      ++reads[{static_cast<int>(f.id & 0x7F), static_cast<std::uint16_t>(f.data[1] | (f.data[2] << 8))}];
+    }
+    return r.master->phase() == Phase::Operational;
+  };
+  r.master->start();
+  ASSERT_TRUE(r.run_until(listen, 50)) << r.master->failure();
+  for (const AxisConfig& a : r.config.axes) {
+    SCOPED_TRACE(a.name);
+    EXPECT_EQ((reads[{a.node_id, 0x1016}]), 1);
+    EXPECT_EQ((reads[{a.node_id, 0x6007}]), 1);
+  }
+  EXPECT_EQ(reads.size(), 2u * kAxes);  // nothing else is read
+}
+
+// a drive that confirms the writes of 0x6007 (or 0x1016) but keeps its old
+// value would run on without the master: the boot fails, naming it, and no
+// drive is enabled
+void expect_refused(const canopen::ObjectId& ignored, const std::string& object_text) {
+  Rig r;
+  FakeCia402Drive& bad = r.drive(kDef, AxisKind::Turn);
+  bad.ignore_writes_to(ignored);
+  r.master->start();
+  r.master->set_enabled(true);
+  r.run_cycles(60);
+  ASSERT_EQ(r.master->phase(), Phase::Failed);
+  EXPECT_NE(r.master->failure().find("defender.turn"), std::string::npos) << r.master->failure();
+  EXPECT_NE(r.master->failure().find(object_text), std::string::npos) << r.master->failure();
+  EXPECT_NE(r.master->failure().find("no drive is enabled"), std::string::npos) << r.master->failure();
+  for (const auto& d : r.drives) EXPECT_NE(d->state(), State::OperationEnabled);
+  EXPECT_TRUE(r.all(AxisHealth::ConfigFailed));
+}
+
+TEST(DriveMasterBoot, RefusesToEnableWhenADriveDidNotTakeItsAbortConnectionOption) {
+  expect_refused(od::kAbortConnectionOption, "read of 0x6007:00");
+}
+
+TEST(DriveMasterBoot, RefusesToEnableWhenADriveDidNotTakeItsConsumerHeartbeat) {
+  expect_refused(od::kConsumerHeartbeat, "read of 0x1016:01");
 }
 
 }  // namespace

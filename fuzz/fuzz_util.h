@@ -1,0 +1,63 @@
+// Helpers shared by the fuzz targets of fuzz/: a private copy of configs/
+// (so that a fuzzed config can name the files beside it), writing an input
+// to a file there, and the one rule every loader must keep: bad input ends
+// in a ConfigError that names the file, anything else is a crash.
+#pragma once
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include "kicker/env/world/config_error.h"
+
+namespace kicker::fuzz {
+
+// a copy of the source tree's configs/ in a directory of this process,
+// made on the first call (the fuzzed file is written beside them)
+inline const std::filesystem::path& config_dir() {
+  static const std::filesystem::path dir = [] {
+    const std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("kicker-fuzz-" + std::to_string(::getpid())) / "configs";
+    std::filesystem::create_directories(d);
+    std::filesystem::copy(std::filesystem::path(KICKER_SOURCE_DIR) / "configs", d,
+                          std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                      ("kicker-fuzz-" + std::to_string(::getpid())), ec);
+    });
+    return d;
+  }();
+  return dir;
+}
+
+// writes `bytes` to config_dir()/name and returns its path
+inline std::filesystem::path write_input(const std::string& name, const std::uint8_t* data, std::size_t size) {
+  const std::filesystem::path p = config_dir() / name;
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  return p;
+}
+
+// runs `load`; a ConfigError must name `file`, any other exception escapes
+// (libFuzzer reports it as a crash)
+template <class F>
+void expect_clean(const std::string& file, F&& load) {
+  try {
+    load();
+  } catch (const ConfigError& e) {
+    if (std::strstr(e.what(), file.c_str()) == nullptr) {
+      std::fprintf(stderr, "ConfigError without the file name '%s': %s\n", file.c_str(), e.what());
+      std::abort();
+    }
+  }
+}
+
+}  // namespace kicker::fuzz
