@@ -6,7 +6,7 @@
 # regressions are also a CTest test per fuzzer (label `fuzz`): each input
 # run once, so that scripts/test --sanitize replays them.
 set(KICKER_FUZZ_LIBS)
-foreach(lib kicker_cli_lib kicker_virtual_table kicker_runner kicker_camera kicker_drives kicker_can
+foreach(lib kicker_virtual_table kicker_runner kicker_camera kicker_drives kicker_can
             kicker_training kicker_baselines kicker_adp
             kicker_gym kicker_games kicker_opponents kicker_mdp kicker_actions kicker_sim kicker_world)
   if(TARGET ${lib})
@@ -21,7 +21,6 @@ foreach(src ${fuzzers})
   target_compile_options(${name} PRIVATE ${KICKER_WARNINGS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(${name} PRIVATE ${KICKER_FUZZ_LIBS})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/agents/cli)
   target_compile_definitions(${name} PRIVATE KICKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   string(REGEX REPLACE "_fuzzer$" "" short ${name})
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${short})

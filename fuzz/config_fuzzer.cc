@@ -64,7 +64,7 @@ constexpr std::size_t kCount = sizeof kLoaders / sizeof kLoaders[0];
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   (void)shipped_table();
-  const auto& [name, load] = kLoaders[data[0] % kCount];
+  const auto& load = kLoaders[data[0] % kCount].second;
   const Path file = kicker::fuzz::write_input("fuzzed.json", data + 1, size - 1);
   kicker::fuzz::expect_clean(file.string(), [&] { load(file); });
   return 0;

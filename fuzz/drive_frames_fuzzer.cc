@@ -54,10 +54,10 @@ void decode_everywhere(const CanFrame& f) {
   if (auto e = canopen::decode_emcy(f)) (void)canopen::emcy_class_name(e->second.error_code);
   if (auto m = canopen::decode_sdo_request(f, node)) (void)canopen::sdo_abort_text(m->abort_code);
   if (auto m = canopen::decode_sdo_response(f, node)) (void)canopen::sdo_abort_text(m->abort_code);
-  (void)decode_rpdo1(f, node);
-  (void)decode_rpdo2(f, node);
-  (void)decode_tpdo1(f, node);
-  (void)decode_tpdo2(f, node);
+  (void)canopen::decode_rpdo1(f, node);
+  (void)canopen::decode_rpdo2(f, node);
+  (void)canopen::decode_tpdo1(f, node);
+  (void)canopen::decode_tpdo2(f, node);
   (void)to_string(f);
 }
 

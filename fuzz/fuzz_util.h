@@ -21,17 +21,24 @@ namespace kicker::fuzz {
 
 // a copy of the source tree's configs/ in a directory of this process,
 // made on the first call (the fuzzed file is written beside them)
+// (in memory where there is /dev/shm: rewriting a file on ext4 flushes it
+// to disk on close, 30 ms per input on a busy disk)
+inline std::filesystem::path scratch_root() {
+  std::error_code ec;
+  const std::filesystem::path base =
+      std::filesystem::is_directory("/dev/shm", ec) ? std::filesystem::path("/dev/shm") : std::filesystem::temp_directory_path();
+  return base / ("kicker-fuzz-" + std::to_string(::getpid()));
+}
+
 inline const std::filesystem::path& config_dir() {
   static const std::filesystem::path dir = [] {
-    const std::filesystem::path d =
-        std::filesystem::temp_directory_path() / ("kicker-fuzz-" + std::to_string(::getpid())) / "configs";
+    const std::filesystem::path d = scratch_root() / "configs";
     std::filesystem::create_directories(d);
     std::filesystem::copy(std::filesystem::path(KICKER_SOURCE_DIR) / "configs", d,
                           std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
     std::atexit([] {
       std::error_code ec;
-      std::filesystem::remove_all(std::filesystem::temp_directory_path() /
-                                      ("kicker-fuzz-" + std::to_string(::getpid())), ec);
+      std::filesystem::remove_all(scratch_root(), ec);
     });
     return d;
   }();
@@ -46,14 +53,16 @@ inline std::filesystem::path write_input(const std::string& name, const std::uin
   return p;
 }
 
-// runs `load`; a ConfigError must name `file`, any other exception escapes
-// (libFuzzer reports it as a crash)
+// runs `load`; a ConfigError must name `file` or, for a file it names that
+// cannot be read (hardware.json → "table": "x.json"), that file beside it;
+// any other exception escapes (libFuzzer reports it as a crash)
 template <class F>
 void expect_clean(const std::string& file, F&& load) {
   try {
     load();
   } catch (const ConfigError& e) {
-    if (std::strstr(e.what(), file.c_str()) == nullptr) {
+    const std::string dir = std::filesystem::path(file).parent_path().string() + "/";
+    if (std::strstr(e.what(), file.c_str()) == nullptr && std::strncmp(e.what(), dir.c_str(), dir.size()) != 0) {
       std::fprintf(stderr, "ConfigError without the file name '%s': %s\n", file.c_str(), e.what());
       std::abort();
     }

@@ -114,7 +114,14 @@ double NormalizedModel::expect(int row, const double* u) const {
 using Float4 = float __attribute__((vector_size(16)));
 using Double4 = double __attribute__((vector_size(32)));
 
-__attribute__((target_clones("avx2", "default"))) void NormalizedModel::expect_all(const double* u, double* q) const {
+// (clang 14 links a target_clones member defined in another translation
+// unit than its callers to an undefined symbol: one version there)
+#if defined(__clang__)
+#define KICKER_EXPECT_ALL_CLONES
+#else
+#define KICKER_EXPECT_ALL_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+KICKER_EXPECT_ALL_CLONES void NormalizedModel::expect_all(const double* u, double* q) const {
   static_assert(kBlock % 4 == 0);
   constexpr int kVectors = kBlock / 4;
   double x[kNumMdpStates];

@@ -114,6 +114,7 @@ class FakeCia402Drive {
   std::uint16_t last_emcy() const { return last_emcy_; }
   int heartbeat_timeouts() const { return heartbeat_timeouts_; }  // master heartbeats missed
   double last_master_heartbeat() const { return master_heartbeat_time_; }  // s, when the last one arrived
+  double last_sync() const { return last_sync_; }                          // s, when the last SYNC arrived
   int syncs() const { return syncs_; }
   int sync_losses() const { return sync_losses_; }  // SYNC watchdog faults
 

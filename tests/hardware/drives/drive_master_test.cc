@@ -359,6 +359,8 @@ TEST(DriveMasterHealth, FaultResetRecoversOnceTheConditionIsGone) {
 TEST(DriveMasterHealth, DrivesQuickStopWhenTheMasterFallsSilentAndSayWhy) {
   Rig r;
   r.boot_and_enable();
+  // (the SYNC watchdog off: it would fault the drives after 50 ms, first)
+  for (auto& d : r.drives) d->set_sync_watchdog(0);
   // the master stops (no cycles, no heartbeat) for 0.3 s: longer than the
   // drives' 0.15 s consumer timeout
   for (int k = 0; k < 300; ++k) {
@@ -414,6 +416,7 @@ TEST(DriveMasterHealth, BusOffIsReportedOnEveryAxisAndTheDrivesStopOnTheLostSync
 TEST(DriveMasterHealth, RebootedDriveDuringOperationFailsTheMaster) {
   Rig r;
   r.boot_and_enable();
+  for (auto& d : r.drives) d->set_sync_watchdog(0);  // the heartbeat alone
   r.drive(kDef, AxisKind::Slide).power_cycle();
   r.run_cycles(2);
   EXPECT_EQ(r.master->phase(), Phase::Failed);

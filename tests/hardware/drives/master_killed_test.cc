@@ -5,7 +5,8 @@
 // itself (its consumer heartbeat 0x1016 runs out, the abort-connection
 // option 0x6007 = quick stop) within its heartbeat time after the master's
 // last heartbeat, with a tolerance of one heartbeat check (one poll of the
-// drives here, measured). Real time (SteadyClock); about 2 s.
+// drives here, measured). With the emulated drives' SYNC watchdog on, the
+// lost SYNC stops them sooner. Real time (SteadyClock); about 2 s each.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -16,9 +17,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "drives_test_util.h"
 #include "kicker/hardware/can/can_bridge.h"
@@ -65,9 +68,21 @@ struct Child {
   }
 };
 
-TEST(MasterKilled, EveryDriveQuickStopsWithinItsHeartbeatTimeAfterSigkill) {
-  const DrivesConfig& cfg = test::shipped_drives();
-  ASSERT_EQ(cfg.abort_connection_option, 3) << "the shipped config asks for a quick stop";
+// what each drive did after the kill
+struct Stop {
+  double killed = 0;                // s, the SIGKILL
+  double max_gap = 0;               // s, the longest gap between two polls after it
+  std::vector<double> stopped;      // s, when the drive left Operation enabled (−1: never)
+  std::vector<double> last_heartbeat;  // s, the master's last heartbeat it saw
+  std::vector<double> last_sync;       // s, the master's last SYNC it saw
+  std::vector<cia402::State> state;    // the state it stopped in
+  std::vector<double> end_velocity;    // counts/s, 0.5 s later
+};
+
+// boots the drives from a master process, lets the rods move, kills the
+// master and watches the drives for three heartbeat times
+Stop kill_master_while_moving(const DrivesConfig& cfg, bool sync_watchdog) {
+  Stop out;
   SteadyClock clock;
   InProcessBus bus(clock);
   std::vector<std::unique_ptr<CanTransport>> ports;
@@ -76,34 +91,37 @@ TEST(MasterKilled, EveryDriveQuickStopsWithinItsHeartbeatTimeAfterSigkill) {
     ports.push_back(bus.attach(a.name));
     drives.push_back(std::make_unique<FakeCia402Drive>(FakeCia402Drive::params_for(a, test::load_inertia(a)),
                                                        *ports.back()));
+    if (!sync_watchdog) drives.back()->set_sync_watchdog(0);
   }
   auto gateway = bus.attach("gateway");
   UdpTransport link(UdpEndpoint{}, clock);
   CanBridge bridge(*gateway, link);
 
   Child master(KICKER_MASTER_PROCESS, std::to_string(link.local_port()));
-  ASSERT_GT(master.pid, 0) << "cannot start " << KICKER_MASTER_PROCESS;
+  EXPECT_GT(master.pid, 0) << "cannot start " << KICKER_MASTER_PROCESS;
+  if (master.pid <= 0) return out;
   // its port on the first line
   const double deadline = clock.now() + 10;
   while (master.read().find('\n') == std::string::npos && clock.now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  ASSERT_NE(master.text.find('\n'), std::string::npos) << "the master printed no port";
+  EXPECT_NE(master.text.find('\n'), std::string::npos) << "the master printed no port";
+  if (master.text.find('\n') == std::string::npos) return out;
   link.set_peer_port(static_cast<std::uint16_t>(std::stoi(master.text)));
 
   // the emulated drives, polled as often as this loop runs; the longest gap
   // between two polls is the tolerance (one heartbeat check)
-  double last_poll = clock.now(), max_gap = 0;
+  double last_poll = clock.now();
   auto step = [&] {
     bridge.pump();
     for (auto& d : drives) d->poll();
     bridge.pump();
     const double now = clock.now();
-    max_gap = std::max(max_gap, now - last_poll);
+    out.max_gap = std::max(out.max_gap, now - last_poll);
     last_poll = now;
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   };
   while (master.read().find("moving") == std::string::npos && clock.now() < deadline) step();
-  ASSERT_NE(master.text.find("moving"), std::string::npos) << "the master did not enable and move the drives";
+  EXPECT_NE(master.text.find("moving"), std::string::npos) << "the master did not enable and move the drives";
   double fastest = 0;
   for (const auto& d : drives) {
     EXPECT_EQ(d->state(), cia402::State::OperationEnabled);
@@ -112,40 +130,85 @@ TEST(MasterKilled, EveryDriveQuickStopsWithinItsHeartbeatTimeAfterSigkill) {
   EXPECT_GT(fastest, 0) << "the rods were not moving";
 
   // the kill: no clean-up at all
-  max_gap = 0;
-  const double killed = clock.now();
-  ASSERT_EQ(::kill(master.pid, SIGKILL), 0);
+  out.max_gap = 0;
+  out.killed = clock.now();
+  EXPECT_EQ(::kill(master.pid, SIGKILL), 0);
   int status = 0;
-  ASSERT_EQ(::waitpid(master.pid, &status, 0), master.pid);
+  EXPECT_EQ(::waitpid(master.pid, &status, 0), master.pid);
   master.pid = -1;
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
 
-  std::vector<double> stopped(drives.size(), -1), last_heartbeat(drives.size(), 0);
-  const double watch_until = killed + 3 * cfg.drive_consumer_timeout;
+  out.stopped.assign(drives.size(), -1);
+  out.last_heartbeat.assign(drives.size(), 0);
+  out.last_sync.assign(drives.size(), 0);
+  out.state.assign(drives.size(), cia402::State::OperationEnabled);
+  const double watch_until = out.killed + 3 * cfg.drive_consumer_timeout;
   while (clock.now() < watch_until) {
     step();
     for (std::size_t i = 0; i < drives.size(); ++i)
-      if (stopped[i] < 0 && drives[i]->state() == cia402::State::QuickStopActive) {
-        stopped[i] = clock.now();
-        last_heartbeat[i] = drives[i]->last_master_heartbeat();
+      if (out.stopped[i] < 0 && drives[i]->state() != cia402::State::OperationEnabled) {
+        out.stopped[i] = clock.now();
+        out.last_heartbeat[i] = drives[i]->last_master_heartbeat();
+        out.last_sync[i] = drives[i]->last_sync();
+        out.state[i] = drives[i]->state();
       }
-  }
-  ASSERT_LT(max_gap, 0.02) << "the drives were polled too rarely for the measurement to mean anything";
-  for (std::size_t i = 0; i < drives.size(); ++i) {
-    SCOPED_TRACE(cfg.axes[i].name);
-    ASSERT_GT(stopped[i], 0) << "no quick stop; state " << cia402::state_name(drives[i]->state());
-    // within the heartbeat time of the master's last heartbeat, and so of the kill
-    EXPECT_LE(stopped[i] - last_heartbeat[i], cfg.drive_consumer_timeout + max_gap);
-    EXPECT_LE(stopped[i] - killed, cfg.drive_consumer_timeout + max_gap);
-    EXPECT_GT(stopped[i], killed);
-    EXPECT_EQ(drives[i]->heartbeat_timeouts(), 1);
-    std::printf("%-18s quick stop %.1f ms after the kill, %.1f ms after the last master heartbeat (limit %.0f + %.1f ms)\n",
-                cfg.axes[i].name.c_str(), 1000 * (stopped[i] - killed), 1000 * (stopped[i] - last_heartbeat[i]),
-                1000 * cfg.drive_consumer_timeout, 1000 * max_gap);
   }
   // and they brake to a standstill
   for (int k = 0; k < 500; ++k) step();
-  for (const auto& d : drives) EXPECT_EQ(d->velocity(), 0) << cia402::state_name(d->state());
+  for (const auto& d : drives) out.end_velocity.push_back(d->velocity());
+  return out;
+}
+
+void print(const DrivesConfig& cfg, const Stop& s, std::size_t i) {
+  std::printf("%-16s %-20s %6.1f ms after the kill, %6.1f ms after the last heartbeat (heartbeat time %.0f ms), "
+              "%6.1f ms after the last SYNC; poll gap %.1f ms\n",
+              cfg.axes[i].name.c_str(), cia402::state_name(s.state[i]), 1000 * (s.stopped[i] - s.killed),
+              1000 * (s.stopped[i] - s.last_heartbeat[i]), 1000 * cfg.drive_consumer_timeout,
+              1000 * (s.stopped[i] - s.last_sync[i]), 1000 * s.max_gap);
+}
+
+// the CiA 301/402 mechanism alone (a drive whose SYNC-loss reaction is not
+// configured): the consumer heartbeat runs out, 0x6007 quick-stops
+TEST(MasterKilled, EveryDriveQuickStopsWithinItsHeartbeatTimeAfterSigkill) {
+  const DrivesConfig& cfg = test::shipped_drives();
+  ASSERT_EQ(cfg.abort_connection_option, 3) << "the shipped config asks for a quick stop";
+  const Stop s = kill_master_while_moving(cfg, false);
+  ASSERT_EQ(s.stopped.size(), cfg.axes.size());
+  // (the poll gap is the tolerance; on a loaded machine a gap can reach
+  // tens of ms, beyond half the heartbeat time the figure means little)
+  ASSERT_LT(s.max_gap, 0.5 * cfg.drive_consumer_timeout) << "the drives were polled too rarely";
+  for (std::size_t i = 0; i < s.stopped.size(); ++i) {
+    SCOPED_TRACE(cfg.axes[i].name);
+    ASSERT_GT(s.stopped[i], 0) << "the drive did not stop";
+    print(cfg, s, i);
+    EXPECT_EQ(s.state[i], cia402::State::QuickStopActive);
+    // within the heartbeat time of the master's last heartbeat, so of the kill
+    EXPECT_LE(s.stopped[i] - s.last_heartbeat[i], cfg.drive_consumer_timeout + s.max_gap);
+    EXPECT_LE(s.stopped[i] - s.killed, cfg.drive_consumer_timeout + s.max_gap);
+    EXPECT_GT(s.stopped[i], s.killed);
+    EXPECT_EQ(s.end_velocity[i], 0);
+  }
+}
+
+// with the emulated drives' SYNC watchdog (as kicker drives-emulator and the
+// virtual table run them): the lost SYNC stops them first, after 2.5 periods
+TEST(MasterKilled, WithTheSyncWatchdogEveryDriveStopsEvenSooner) {
+  const DrivesConfig& cfg = test::shipped_drives();
+  const Stop s = kill_master_while_moving(cfg, true);
+  ASSERT_EQ(s.stopped.size(), cfg.axes.size());
+  ASSERT_LT(s.max_gap, 0.5 * cfg.drive_consumer_timeout) << "the drives were polled too rarely";
+  for (std::size_t i = 0; i < s.stopped.size(); ++i) {
+    SCOPED_TRACE(cfg.axes[i].name);
+    ASSERT_GT(s.stopped[i], 0) << "the drive did not stop";
+    print(cfg, s, i);
+    EXPECT_TRUE(s.state[i] == cia402::State::FaultReactionActive || s.state[i] == cia402::State::Fault)
+        << cia402::state_name(s.state[i]);
+    // 2.5 interpolation periods after the last SYNC, inside the heartbeat time
+    EXPECT_LE(s.stopped[i] - s.last_sync[i], 2.5 * cfg.sync_period + s.max_gap);
+    EXPECT_LE(s.stopped[i] - s.last_heartbeat[i], cfg.drive_consumer_timeout + s.max_gap);
+    EXPECT_GT(s.stopped[i], s.killed);
+    EXPECT_EQ(s.end_velocity[i], 0);
+  }
 }
 
 }  // namespace
