@@ -80,7 +80,7 @@ long allocations_in_cycles(test::RunnerRig& rig, int cycles, int start) {
     // the ball rolls back and forth in front of the defender and the attacker
     const double phase = 0.01 * k;
     rig.camera.ball = {-0.3 + 0.5 * (0.5 + 0.5 * std::sin(phase)), 0.25 * std::sin(2.7 * phase)};
-    rig.camera.ball_visible = (k / 200) % 5 != 4;  // and is unseen now and then
+    rig.camera.ball_visible = (k / 200) % 5 != 2;  // and is unseen now and then
     counting = true;
     rig.runner->cycle();
     counting = false;
@@ -99,6 +99,13 @@ TEST(CycleAllocations, ThousandCyclesOfPlayWithTheRunLogAllocateNothing) {
 #ifdef KICKER_ASAN
   GTEST_SKIP() << "AddressSanitizer replaces operator new: counted in the normal build";
 #endif
+  // the counter counts: one allocation on this thread is seen
+  allocations = 0;
+  counting = true;
+  void* probe = ::operator new(16);  // (a direct call: not elided)
+  counting = false;
+  ::operator delete(probe);
+  ASSERT_EQ(allocations.load(), 1);
   const auto log_file = std::filesystem::temp_directory_path() / ("kicker_cycle_alloc_" + std::to_string(::getpid()) + ".jsonl");
   {
     test::RunnerRig rig;
@@ -111,6 +118,9 @@ TEST(CycleAllocations, ThousandCyclesOfPlayWithTheRunLogAllocateNothing) {
     const long n = allocations_in_cycles(rig, 1000, 1000);
     if (n) print_first_allocation();
     EXPECT_EQ(n, 0) << "heap allocations in 1,000 cycles";
+    std::printf("[ alloc ] %ld heap allocations in 1,000 cycles; %lld decisions, %lld transitions, %ld log lines\n", n,
+                static_cast<long long>(rig.runner->stats().decisions),
+                static_cast<long long>(rig.runner->stats().transitions), log.lines());
     EXPECT_GT(rig.runner->stats().decisions, 0) << "the Player never decided: the paths were not exercised";
     EXPECT_EQ(rig.runner->supervisor().state(), SafetyState::Active);
     log.flush();

@@ -101,14 +101,23 @@ TEST(RunnerFaults, FullTransmitQueueQuickStopsWithinTwoCyclesOfTheRefusedFrames)
   full.end = rig.clock.now() + 0.1;  // 5 cycles, then the queue drains
   plan.add(full);
   rig.bus.set_fault_plan(plan);
-  const int seen = cycles_to_state(rig, SafetyState::QuickStop);
+  // the cycle the first frame is refused in: the heartbeat of a cycle's read
+  // or its RPDOs, whichever comes first (the master's heartbeat phase)
+  const std::uint64_t failures = rig.master->stats().send_failures;
+  int refused = -1;
+  const int seen = rig.cycles_until([&] {
+    if (refused < 0 && rig.master->stats().send_failures > failures) refused = static_cast<int>(rig.cycles);
+    return rig.runner->supervisor().state() == SafetyState::QuickStop;
+  }, 100);
   ASSERT_GT(seen, 0);
+  ASSERT_GE(refused, 0);
+  const int from_refused = seen - (refused - static_cast<int>(rig.cycles - seen));  // cycles after that one
   EXPECT_LE(seen, rig.config.safety.transmit_fail_cycles + 1);
   EXPECT_EQ(rig.runner->supervisor().last_cause(), SafetyCause::TransmitFailed);
   // no SYNC reaches the drives either: they stop on its loss
   const int stopped = rig.drives_stopped() ? 0 : cycles_to_drives_stopped(rig, 20);
   ASSERT_GE(stopped, 0);
-  EXPECT_LE(seen + stopped, kSafeStopCycles);
+  EXPECT_LE(from_refused + stopped, kSafeStopCycles);
   report("full transmit queue (5 cycles)", seen, stopped);
 }
 
