@@ -159,6 +159,19 @@ Stop kill_master_while_moving(const DrivesConfig& cfg, bool sync_watchdog) {
   return out;
 }
 
+// up to three runs: one where the drives were polled often enough to mean
+// something (a poll gap under half the heartbeat time; on a loaded
+// machine a gap can reach tens of ms)
+Stop measured_run(const DrivesConfig& cfg, bool sync_watchdog) {
+  Stop s;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    s = kill_master_while_moving(cfg, sync_watchdog);
+    if (s.max_gap < 0.5 * cfg.drive_consumer_timeout) break;
+    std::printf("poll gap %.1f ms: the machine is too busy for this run, again\n", 1000 * s.max_gap);
+  }
+  return s;
+}
+
 void print(const DrivesConfig& cfg, const Stop& s, std::size_t i) {
   std::printf("%-16s %-20s %6.1f ms after the kill, %6.1f ms after the last heartbeat (heartbeat time %.0f ms), "
               "%6.1f ms after the last SYNC; poll gap %.1f ms\n",
@@ -172,10 +185,9 @@ void print(const DrivesConfig& cfg, const Stop& s, std::size_t i) {
 TEST(MasterKilled, EveryDriveQuickStopsWithinItsHeartbeatTimeAfterSigkill) {
   const DrivesConfig& cfg = test::shipped_drives();
   ASSERT_EQ(cfg.abort_connection_option, 3) << "the shipped config asks for a quick stop";
-  const Stop s = kill_master_while_moving(cfg, false);
+  const Stop s = measured_run(cfg, false);
   ASSERT_EQ(s.stopped.size(), cfg.axes.size());
-  // (the poll gap is the tolerance; on a loaded machine a gap can reach
-  // tens of ms, beyond half the heartbeat time the figure means little)
+  // (the poll gap is the tolerance)
   ASSERT_LT(s.max_gap, 0.5 * cfg.drive_consumer_timeout) << "the drives were polled too rarely";
   for (std::size_t i = 0; i < s.stopped.size(); ++i) {
     SCOPED_TRACE(cfg.axes[i].name);
@@ -194,7 +206,7 @@ TEST(MasterKilled, EveryDriveQuickStopsWithinItsHeartbeatTimeAfterSigkill) {
 // virtual table run them): the lost SYNC stops them first, after 2.5 periods
 TEST(MasterKilled, WithTheSyncWatchdogEveryDriveStopsEvenSooner) {
   const DrivesConfig& cfg = test::shipped_drives();
-  const Stop s = kill_master_while_moving(cfg, true);
+  const Stop s = measured_run(cfg, true);
   ASSERT_EQ(s.stopped.size(), cfg.axes.size());
   ASSERT_LT(s.max_gap, 0.5 * cfg.drive_consumer_timeout) << "the drives were polled too rarely";
   for (std::size_t i = 0; i < s.stopped.size(); ++i) {
