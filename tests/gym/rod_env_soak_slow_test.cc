@@ -58,10 +58,10 @@ TEST(RodEnvSoak, AMillionCyclesOfRandomExtremeActionsStayFiniteAndOnTheTable) {
       ++episodes;
     }
   }
-  const double hours = kCycles * config.sim.control_period / 3600.0;
+  const double hours = static_cast<double>(kCycles) * config.sim.control_period / 3600.0;
   std::printf("%ld cycles (%.2f simulated hours), %ld episodes, %ld goals; escapes %ld (%.2f per hour); "
               "outside the table without escaping %ld; non-finite values %ld\n",
-              kCycles, hours, episodes, goals, escapes, escapes / hours, outside, non_finite);
+              kCycles, hours, episodes, goals, escapes, static_cast<double>(escapes) / hours, outside, non_finite);
   EXPECT_EQ(non_finite, 0);
   EXPECT_EQ(outside, 0);
   EXPECT_LE(escapes, static_cast<long>(std::floor(hours))) << "at most one escape per simulated hour";
