@@ -17,6 +17,7 @@ option(KICKER_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(KICKER_WERROR "Treat warnings in project code as errors" ON)
 
 include(GNUInstallDirs)
+include(cmake/sanitizers.cmake)
 
 find_package(mujoco REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -34,7 +35,10 @@ file(MAKE_DIRECTORY ${KICKER_INCLUDE_ROOT})
 file(CREATE_LINK ${CMAKE_SOURCE_DIR} ${KICKER_INCLUDE_ROOT}/kicker SYMBOLIC)
 
 # -Wno-restrict: GCC 12 false positive in std::string (GCC bug 105329)
-set(KICKER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+set(KICKER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND KICKER_WARNINGS -Wno-restrict)
+endif()
 if(KICKER_WERROR)
   list(APPEND KICKER_WARNINGS -Werror)
 endif()
@@ -79,6 +83,9 @@ endif()
 # the Python module (python/, cmake/kicker_python.cmake): ON when pybind11
 # and Debian's interpreter with numpy are found
 include(cmake/kicker_python.cmake)
+if(KICKER_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 # installation: headers under include/kicker/, data under share/kicker/,
 # and a CMake package so that find_package(kicker CONFIG) works

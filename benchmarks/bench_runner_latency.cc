@@ -42,7 +42,12 @@
 // and one client polling the snapshot, the policy and a state's actions as
 // fast as it can. Its loop work p99 is set beside the first run's.
 //
-//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N]
+// --realtime: the learning-off run once more with the loop's thread under
+// SCHED_FIFO, memory locked and pinned (runner.realtime, as `kicker run
+// --realtime`), right after the same run without, and both p99 side by side;
+// what could not be had is printed (and that run is then without it).
+//
+//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--realtime]
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -69,6 +74,7 @@
 #include "kicker/hardware/drives/rod_axes.h"
 #include "kicker/agents/console/console_info.h"
 #include "kicker/agents/console/runner_console.h"
+#include "kicker/hardware/runner/realtime.h"
 #include "kicker/hardware/runner/runner.h"
 
 #include <httplib.h>
@@ -286,6 +292,7 @@ struct Options {
   double pixel_noise = 2.0;
   std::string log;
   int clients = 3;  // console clients in the third run
+  bool realtime = false;
 };
 
 // console clients, each on its own thread until stop: even ones stream
@@ -322,6 +329,7 @@ struct ConsoleClients {
 struct RunResult {
   Summary work;      // loop work: cycle() + the console's boundary (steady clock)
   Summary work_cpu;  // the same, the thread's CPU time
+  Summary latency;   // camera frame to command
 };
 
 RunResult run(const char* title, bool learning, const RunnerConfig& base, const RenderedCamera& camera,
@@ -367,7 +375,7 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
   PolledBallSensor sensor(frames, locator, clock);
 
   std::unique_ptr<RunLog> log;
-  if (!opt.log.empty()) log = std::make_unique<RunLog>(opt.log);
+  if (!opt.log.empty()) log = std::make_unique<RunLog>(opt.log, static_cast<std::size_t>(config.log_queue));
   // the console, as `--console` starts it, with its clients
   std::unique_ptr<ConsoleServer> server;
   std::unique_ptr<DecisionWatch> watch;
@@ -493,7 +501,7 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
               l.p99 <= 2000 ? "met" : "NOT met", latency_decision.size());
   clients.reset();
   console.reset();
-  return {summarize(work), summarize(work_cpu)};
+  return {summarize(work), summarize(work_cpu), l};
 }
 
 int parse_int(const char* flag, const char* value) {
@@ -516,9 +524,10 @@ int main(int argc, char** argv) {
     if (a == "--cycles") opt.cycles = parse_int("--cycles", v), ++i;
     else if (a == "--frames") opt.frames = parse_int("--frames", v), ++i;
     else if (a == "--log" && v) opt.log = v, ++i;
+    else if (a == "--realtime") opt.realtime = true;
     else if (a == "--clients") opt.clients = parse_int("--clients", v), ++i;
     else {
-      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N]\n");
+      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--realtime]\n");
       return 2;
     }
   }
@@ -534,7 +543,8 @@ int main(int argc, char** argv) {
   const RunResult alone = run("learning on, Dynamic weighting (blocked_combined_30h.table; planning: sweeps per cycle "
                               "and to convergence at a decision)",
                               true, config, camera, calibration, opt);
-  run("learning off (blocked_combined_30h.table, its converged policy)", false, config, camera, calibration, opt);
+  const RunResult plain =
+      run("learning off (blocked_combined_30h.table, its converged policy)", false, config, camera, calibration, opt);
   const std::string title = "learning on, as the first run, with the console serving " + std::to_string(opt.clients) +
                             " clients";
   const RunResult served = run(title.c_str(), true, config, camera, calibration, opt, opt.clients);
@@ -545,5 +555,13 @@ int main(int argc, char** argv) {
   std::printf("console: its thread CPU time p99 %.1f us with %d clients against %.1f us without: %+.1f %% (%s)\n",
               served.work_cpu.p99, opt.clients, alone.work_cpu.p99, 100 * (cpu_ratio - 1),
               cpu_ratio <= 1.10 ? "within 10 %" : "NOT within 10 %");
+  if (opt.realtime) {
+    const RealtimeResult rt = enter_realtime({config.realtime.priority, config.realtime.cpu});
+    std::printf("\n--realtime (runner.realtime):\n%s", rt.report.c_str());
+    const RunResult fast = run("learning off, --realtime", false, config, camera, calibration, opt);
+    leave_realtime();
+    std::printf("\nlatency p99 without --realtime %.1f us, with it %.1f us (ratio %.2f, same run%s)\n", plain.latency.p99,
+                fast.latency.p99, fast.latency.p99 / plain.latency.p99, rt.all() ? "" : "; not everything asked for was granted, see above");
+  }
   return 0;
 }
