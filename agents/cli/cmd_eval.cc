@@ -1,11 +1,14 @@
 // kicker eval: plays N games with a pretrained table (or a baseline
 // selector) against a scripted opponent and prints goals for and against
-// per simulated hour and Table 7.3's time and kicks to score 10.
+// per simulated hour and Table 7.3's time and kicks to score 10. Under
+// `mpirun -n K` the independent games play across the K ranks
+// (distributed.h), with the same totals.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "cli_args.h"
+#include "distributed.h"
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
@@ -30,7 +33,7 @@ int cmd_eval(int argc, char** argv) {
                 {"players", "K", "game g meets scripted player g mod K (0: the nominal player)", "0"},
                 {"learn", "", "the table goes on learning (one agent, games in order; with --players, new_player per game)", ""},
                 {"weighting", "blocked|dynamic", "override the table's opponent model (Dynamic: recent transitions weigh more)", ""},
-                {"threads", "K", "threads (independent games)", "2"},
+                {"threads", "K", "threads (independent games; per rank under mpirun)", "2"},
                 {"seconds", "T", "time limit per game (s of play)", ""},
                 {"seed", "S", "random seed", "1"},
                 {"config", "FILE", "MdpEnv config", "configs/mdp_env.json"},
@@ -97,8 +100,17 @@ int cmd_eval(int argc, char** argv) {
       if (g == 0 || o.players > 1) static_cast<AdpAgent&>(s).new_player();
     };
 
-  Progress bar("eval vs " + env.opponent, o.games, "games");
-  PlayStats s = evaluate(env, make, o, [&](int done) { bar.update(done); });
+  // under mpirun: the games across the ranks; rank 0 reports the totals
+  std::unique_ptr<Distributed> ranks = Distributed::join();
+  if (ranks && ranks->rank() != 0) {
+    ranks->evaluate(env, make, o, {});
+    return 0;
+  }
+  const bool spread = ranks && !o.shared;
+  Progress bar("eval vs " + env.opponent, spread ? ranks->own_games(o.games) : o.games,
+               spread ? "games (rank 0's share)" : "games");
+  auto on_game = [&](int done) { bar.update(done); };
+  PlayStats s = ranks ? ranks->evaluate(env, make, o, on_game) : evaluate(env, make, o, on_game);
   bar.finish();
 
   if (args.flag("json")) {

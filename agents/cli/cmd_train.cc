@@ -6,13 +6,16 @@
 // state-action pair is well learned (agents/training/sweep.h), saves the
 // table, and then the Trainer goes on from its counts. The sweep is not
 // checkpointed within: --resume of a table whose sweep finished skips the
-// sweep and continues its Trainer rounds bit for bit.
+// sweep and continues its Trainer rounds bit for bit. Under `mpirun -n K`
+// the rounds' envs play across the K ranks (distributed.h) and the table is
+// the same bit for bit; the sweep runs on rank 0.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "cli_args.h"
+#include "distributed.h"
 #include "commands.h"
 #include "env_args.h"
 #include "progress.h"
@@ -82,7 +85,7 @@ int cmd_train(int argc, char** argv) {
                 {"dribble", "combined|single|targetlist", "the Dribble form", "combined"},
                 {"transitions", "N", "stop after the round that records N transitions", ""},
                 {"sim-hours", "H", "stop after the round that reaches H simulated hours", ""},
-                {"threads", "K", "threads", "2"},
+                {"threads", "K", "threads (per rank under mpirun)", "2"},
                 {"envs", "E", "envs played in lockstep (the table depends on seed and envs, not threads)", "8"},
                 {"round-seconds", "T", "simulated seconds per env per round", "120"},
                 {"players", "K", "a new scripted player per env and round, from K (0: the nominal player)", "0"},
@@ -116,9 +119,15 @@ int cmd_train(int argc, char** argv) {
   if (out.empty()) out = resume;
   if (out.empty()) throw UsageError("kicker train: --out FILE is required");
 
+  // under mpirun: the rounds' envs across the ranks; rank 0 trains
+  std::unique_ptr<Distributed> ranks = Distributed::join();
+  if (ranks && ranks->rank() != 0) {
+    ranks->serve_round_envs(env, o);
+    return 0;
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  Trainer trainer(env, AdpConfig::load(data_path(args.str("adp"))), o);
+  Trainer trainer(env, AdpConfig::load(data_path(args.str("adp"))), o, ranks ? ranks->round_envs(env, o) : nullptr);
   std::optional<SweepReport> swept;
   if (!resume.empty()) {
     TableData checkpoint = load_table(resume, env.dribble);

@@ -44,23 +44,32 @@ PlayStats evaluate(const MdpEnvConfig& env, const SelectorFactory& make, const E
     return total;
   }
   // independent games over threads, merged in game order
-  std::vector<PlayStats> per_game(static_cast<std::size_t>(o.games));
+  std::vector<int> games(static_cast<std::size_t>(o.games));
+  for (int g = 0; g < o.games; ++g) games[static_cast<std::size_t>(g)] = g;
+  for (const PlayStats& s : play_games(env, make, o, games, on_game)) total.merge(s);
+  return total;
+}
+
+std::vector<PlayStats> play_games(const MdpEnvConfig& env, const SelectorFactory& make, const EvalOptions& o,
+                                  const std::vector<int>& games, const std::function<void(int)>& on_game) {
+  auto player = [&](int g) { return o.players > 0 ? g % o.players : -1; };
+  std::vector<PlayStats> per_game(games.size());
   std::mutex mutex;
   int finished = 0;
   ThreadPool pool(o.threads);
-  pool.run(o.games, [&](int g) {
+  pool.run(static_cast<int>(games.size()), [&](int j) {
+    const int g = games[static_cast<std::size_t>(j)];
     // a fresh env per game: an opponent's memory (Dynamic) must not
     // depend on which games a thread played before
     MdpEnv e(env);
     std::unique_ptr<Selector> s = make(g, derive_seed(o.seed, static_cast<std::uint64_t>(g), 1));
     if (o.before_game) o.before_game(*s, g);
-    play_game(e, *s, game_seed(g), player(g), per_game[static_cast<std::size_t>(g)]);
+    play_game(e, *s, derive_seed(o.seed, static_cast<std::uint64_t>(g)), player(g), per_game[static_cast<std::size_t>(j)]);
     std::lock_guard<std::mutex> lock(mutex);
     ++finished;
     if (on_game) on_game(finished);
   });
-  for (const PlayStats& s : per_game) total.merge(s);
-  return total;
+  return per_game;
 }
 
 }  // namespace kicker

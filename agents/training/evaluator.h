@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "kicker/agents/training/play_stats.h"
 #include "kicker/env/gym/mdp_env.h"
@@ -36,6 +37,12 @@ using SelectorFactory = std::function<std::unique_ptr<Selector>(int game, std::u
 // (under a lock when threads > 1)
 PlayStats evaluate(const MdpEnvConfig& env, const SelectorFactory& make, const EvalOptions& options,
                    const std::function<void(int)>& on_game = {});
+
+// the independent games `games` (not shared), over threads: their stats in
+// the order of `games`; evaluate() merges these for every game in order,
+// and an MPI run splits the games over ranks (mpi/mpi_evaluate.h)
+std::vector<PlayStats> play_games(const MdpEnvConfig& env, const SelectorFactory& make, const EvalOptions& options,
+                                  const std::vector<int>& games, const std::function<void(int)>& on_game = {});
 
 // plays one game on `env` with `selector` into `stats`; a new player first if players > 0
 void play_game(MdpEnv& env, Selector& selector, std::uint64_t seed, int player, PlayStats& stats);

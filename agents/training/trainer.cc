@@ -1,9 +1,8 @@
 #include "kicker/agents/training/trainer.h"
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
-
-#include "kicker/env/opponents/scripted_opponent.h"
 
 namespace kicker {
 
@@ -11,13 +10,16 @@ Rewards rewards_of(const MdpEnvConfig& env) {
   return Rewards{env.goal_reward, env.own_goal_reward, env.step_reward};
 }
 
-Trainer::Trainer(const MdpEnvConfig& env, const AdpConfig& adp, const TrainOptions& options)
-    : env_config_(env), options_(options), model_(env.dribble) {
+RoundSpec round_spec(const TrainOptions& o) { return RoundSpec{o.envs, o.round_seconds, o.players}; }
+
+Trainer::Trainer(const MdpEnvConfig& env, const AdpConfig& adp, const TrainOptions& options,
+                 std::unique_ptr<RoundEnvs> envs)
+    : env_config_(env), options_(options), model_(env.dribble), envs_(std::move(envs)) {
   if (options.envs < 1 || options.threads < 1) throw std::invalid_argument("envs and threads must be at least 1");
   if (!(options.round_seconds > 0)) throw std::invalid_argument("round_seconds must be positive");
   agent_ = std::make_unique<AdpAgent>(model_, adp, rewards_of(env), options.seed);
-  envs_.resize(static_cast<std::size_t>(options.envs));
-  pool_ = std::make_unique<ThreadPool>(std::min(options.threads, options.envs));
+  if (!envs_) envs_ = std::make_unique<LocalRoundEnvs>(env_config_, round_spec(options), options.threads);
+  if (envs_->size() != options.envs) throw std::invalid_argument("the round's envs are not options.envs");
 }
 
 Trainer::~Trainer() = default;
@@ -58,75 +60,74 @@ void Trainer::run(const std::function<bool(const Trainer&)>& on_round) {
 }
 
 void Trainer::play_round() {
+  using clock = std::chrono::steady_clock;
   const int n = options_.envs;
   const std::uint64_t round_seed = derive_seed(options_.seed, static_cast<std::uint64_t>(rounds_), 1);
   agent_->reset_planner();
   agent_->reseed(derive_seed(round_seed, 0, 2));
-  // fresh envs: an opponent remembers across episodes (Dynamic, and what
-  // it perceives at a reset), so a round must not depend on earlier ones
-  pool_->run(n, [&](int k) { envs_[static_cast<std::size_t>(k)] = std::make_unique<MdpEnv>(env_config_); });
 
   struct Slot {
     int state = 0;
     MdpInfo info;
-    double played = 0;   // sim seconds in this round, finished episodes
-    int episode = 0;
+    std::vector<std::uint64_t> mask;  // what info.action_mask views
     bool active = true;
-    MdpAction action;
-    MdpStepResult result;
   };
   std::vector<Slot> slots(static_cast<std::size_t>(n));
-  auto start_episode = [&](int k) {
-    Slot& s = slots[static_cast<std::size_t>(k)];
-    MdpEnv& env = *envs_[static_cast<std::size_t>(k)];
-    if (options_.players > 0)
-      if (auto* scripted = dynamic_cast<ScriptedOpponent*>(&env.opponent()))
-        scripted->set_player(static_cast<int>((static_cast<std::int64_t>(rounds_) * n + k) % options_.players));
-    auto [obs, info] = env.reset(derive_seed(round_seed, static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(s.episode)));
-    ++s.episode;
-    s.state = obs;
+  auto take = [](Slot& s, int state, MdpInfo&& info) {
+    s.state = state;
     s.info = std::move(info);
+    s.mask.assign(s.info.action_mask.words().begin(), s.info.action_mask.words().end());
+    s.info.action_mask = ActionMask(s.mask, s.info.action_mask.size());
   };
-  for (int k = 0; k < n; ++k) start_episode(k);
+  // fresh envs, their first episodes served
+  {
+    std::vector<EnvReport> first = envs_->begin(rounds_, round_seed);
+    for (int k = 0; k < n; ++k) {
+      EnvReport& e = first[static_cast<std::size_t>(k)];
+      e.repoint_masks();
+      take(slots[static_cast<std::size_t>(k)], e.state, std::move(e.info));
+    }
+  }
 
   PlayStats round;
-  std::vector<int> active;
+  std::vector<int> active, actions;
   for (;;) {
+    const clock::time_point t0 = clock::now();
     active.clear();
+    actions.clear();
     for (int k = 0; k < n; ++k)
       if (slots[static_cast<std::size_t>(k)].active) active.push_back(k);
     if (active.empty()) break;
     // decisions, in env order
     for (int k : active) {
       Slot& s = slots[static_cast<std::size_t>(k)];
-      s.action = agent_->choose(MdpState{s.state}, s.info.action_mask);
+      actions.push_back(agent_->choose(MdpState{s.state}, s.info.action_mask).id);
     }
-    // play, in parallel
-    pool_->run(static_cast<int>(active.size()), [&](int j) {
-      const int k = active[static_cast<std::size_t>(j)];
-      Slot& s = slots[static_cast<std::size_t>(k)];
-      s.result = envs_[static_cast<std::size_t>(k)]->step(s.action.id);
-    });
+    agent_seconds_ += std::chrono::duration<double>(clock::now() - t0).count();
+    // play, wherever the envs are
+    const std::vector<EnvReport>& reports = envs_->step(active, actions);
+    const clock::time_point t1 = clock::now();
     // learning, in env order
     for (int k : active) {
       Slot& s = slots[static_cast<std::size_t>(k)];
-      MdpStepResult& r = s.result;
-      const bool over = s.played + r.info.sim_seconds >= options_.round_seconds;
-      if (over) {
+      EnvReport e = reports[static_cast<std::size_t>(k)];
+      if (e.over) {
         // the round's time is up: what is in flight is dropped
         s.active = false;
         continue;
       }
+      e.repoint_masks();
+      MdpStepResult& r = e.step;
       for (const Transition& t : r.info.transitions) agent_->observe(t);
       round.add_step(r);
-      s.state = r.observation;
-      s.info = std::move(r.info);
       if (r.terminated || r.truncated) {
-        round.add_episode(s.info, r.truncated);
-        s.played += s.info.sim_seconds;
-        start_episode(k);
+        round.add_episode(r.info, r.truncated);
+        take(s, e.state, std::move(e.info));  // the next episode
+      } else {
+        take(s, r.observation, std::move(r.info));
       }
     }
+    agent_seconds_ += std::chrono::duration<double>(clock::now() - t1).count();
   }
   // the round's time, counted whole: every env played round_seconds
   round.sim_seconds = options_.round_seconds * n;

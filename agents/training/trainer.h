@@ -13,6 +13,11 @@
 // counts, recent lists, the round number and the totals, and the planner
 // restarts from scratch each round, so a run resumed from a checkpoint is
 // bit for bit the run that was not interrupted.
+//
+// Where the envs play: on this process's threads by default, or wherever a
+// RoundEnvs given to the constructor puts them (round_envs.h; MPI ranks,
+// agents/training/mpi/): the agent chooses and counts here in env order
+// either way, so the table is the same bit for bit.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +32,7 @@
 #include "kicker/agents/adp/adp_agent.h"
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/agents/training/play_stats.h"
+#include "kicker/agents/training/round_envs.h"
 #include "kicker/env/gym/mdp_env.h"
 
 namespace kicker {
@@ -43,10 +49,15 @@ struct TrainOptions {
 
 // the rewards the agent plans with: the env's
 Rewards rewards_of(const MdpEnvConfig& env);
+// what the round's envs need of the options
+RoundSpec round_spec(const TrainOptions& options);
 
 class Trainer {
  public:
-  Trainer(const MdpEnvConfig& env, const AdpConfig& adp, const TrainOptions& options);
+  // envs: where the rounds' envs play (null: LocalRoundEnvs on
+  // options.threads threads); it must hold options.envs envs
+  Trainer(const MdpEnvConfig& env, const AdpConfig& adp, const TrainOptions& options,
+          std::unique_ptr<RoundEnvs> envs = nullptr);
   ~Trainer();
 
   // continues a checkpoint: its counts, rounds and totals; the options must
@@ -80,6 +91,9 @@ class Trainer {
   const AdpAgent& agent() const { return *agent_; }
   const MdpModel& model() const { return model_; }
   const TrainOptions& options() const { return options_; }
+  const RoundEnvs& envs() const { return *envs_; }
+  // wall time of the agent's part of the rounds (choosing and counting, s)
+  double agent_seconds() const { return agent_seconds_; }
   // the table to save: counts, configs and provenance in [info]
   TableData table() const;
 
@@ -88,9 +102,9 @@ class Trainer {
   TrainOptions options_;
   MdpModel model_;
   std::unique_ptr<AdpAgent> agent_;
-  std::vector<std::unique_ptr<MdpEnv>> envs_;
-  std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<RoundEnvs> envs_;
   int rounds_ = 0;
+  double agent_seconds_ = 0;
   PlayStats stats_;
   std::vector<CurvePoint> curve_;
   std::map<std::string, std::string> carried_;  // the checkpoint's sweep.* info

@@ -1,0 +1,109 @@
+#include "kicker/agents/training/round_envs.h"
+
+#include <chrono>
+
+#include "kicker/env/opponents/scripted_opponent.h"
+
+namespace kicker {
+namespace {
+
+void own(ActionMask& mask, std::vector<std::uint64_t>& store) {
+  store.assign(mask.words().begin(), mask.words().end());
+  mask = ActionMask(store, mask.size());
+}
+
+void repoint(ActionMask& mask, const std::vector<std::uint64_t>& store) { mask = ActionMask(store, mask.size()); }
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+void EnvReport::own_masks() {
+  own(step.info.action_mask, step_mask);
+  own(info.action_mask, served_mask);
+}
+
+void EnvReport::repoint_masks() {
+  repoint(step.info.action_mask, step_mask);
+  repoint(info.action_mask, served_mask);
+}
+
+RoundEnv::RoundEnv(const MdpEnvConfig& env, const RoundSpec& spec, int index)
+    : env_config_(&env), spec_(spec), index_(index) {}
+
+void RoundEnv::serve(EnvReport& out) {
+  if (spec_.players > 0)
+    if (auto* scripted = dynamic_cast<ScriptedOpponent*>(&env_->opponent()))
+      scripted->set_player(static_cast<int>((static_cast<std::int64_t>(round_) * spec_.envs + index_) % spec_.players));
+  auto [obs, info] = env_->reset(derive_seed(round_seed_, static_cast<std::uint64_t>(index_), static_cast<std::uint64_t>(episode_)));
+  ++episode_;
+  out.served = true;
+  out.state = obs;
+  out.info = std::move(info);
+}
+
+void RoundEnv::begin(int round, std::uint64_t round_seed, EnvReport& out) {
+  // a fresh env: an opponent remembers across episodes (Dynamic, and what
+  // it perceives at a reset), so a round must not depend on earlier ones
+  env_ = std::make_unique<MdpEnv>(*env_config_);
+  round_ = round;
+  round_seed_ = round_seed;
+  episode_ = 0;
+  played_ = 0;
+  out = EnvReport{};
+  serve(out);
+  out.own_masks();
+}
+
+void RoundEnv::step(int action, EnvReport& out) {
+  out.over = false;
+  out.served = false;
+  out.step = env_->step(action);
+  const MdpStepResult& r = out.step;
+  if (played_ + r.info.sim_seconds >= spec_.round_seconds) {
+    // the round's time is up: what is in flight is dropped
+    out.over = true;
+    return;
+  }
+  own(out.step.info.action_mask, out.step_mask);  // before a new episode replaces it
+  if (r.terminated || r.truncated) {
+    played_ += r.info.sim_seconds;
+    serve(out);
+    own(out.info.action_mask, out.served_mask);
+  }
+}
+
+LocalRoundEnvs::LocalRoundEnvs(const MdpEnvConfig& env, const RoundSpec& spec, int threads)
+    : env_config_(env), pool_(std::min(threads, spec.envs)) {
+  for (int k = 0; k < spec.envs; ++k) envs_.emplace_back(env_config_, spec, k);
+  reports_.resize(static_cast<std::size_t>(spec.envs));
+}
+
+const std::vector<EnvReport>& LocalRoundEnvs::begin(int round, std::uint64_t round_seed) {
+  const double t0 = now();
+  pool_.run(size(), [&](int k) { envs_[static_cast<std::size_t>(k)].begin(round, round_seed, reports_[static_cast<std::size_t>(k)]); });
+  const double dt = now() - t0;
+  ++costs_.exchanges;
+  costs_.exchange_seconds += dt;
+  costs_.slowest_seconds += dt;
+  costs_.work_seconds += dt;
+  return reports_;
+}
+
+const std::vector<EnvReport>& LocalRoundEnvs::step(std::span<const int> envs, std::span<const int> actions) {
+  const double t0 = now();
+  pool_.run(static_cast<int>(envs.size()), [&](int j) {
+    const auto k = static_cast<std::size_t>(envs[static_cast<std::size_t>(j)]);
+    envs_[k].step(actions[static_cast<std::size_t>(j)], reports_[k]);
+  });
+  const double dt = now() - t0;
+  ++costs_.exchanges;
+  costs_.exchange_seconds += dt;
+  costs_.slowest_seconds += dt;
+  costs_.work_seconds += dt;
+  return reports_;
+}
+
+}  // namespace kicker
