@@ -37,6 +37,11 @@ namespace {
 struct Row {
   double wall = 0, agent = 0, exchange = 0, slowest = 0, work = 0, sim_seconds = 0;
   double decisions = 0, exchanges = 0, transitions = 0;
+  double slowest_cpu = 0, work_cpu = 0;
+  // the round's critical path in CPU seconds: rank 0's agent, the slowest
+  // rank's env CPU in each exchange, and communication (what the round
+  // would take with a core per rank and no other load)
+  double path() const { return agent + slowest_cpu + (exchange - slowest); }
 };
 
 std::vector<int> parse_list(const char* s) {
@@ -125,6 +130,8 @@ int main(int argc, char** argv) {
       row.exchange += k.exchange_seconds;
       row.slowest += k.slowest_seconds;
       row.work += k.work_seconds;
+      row.slowest_cpu += k.slowest_cpu_seconds;
+      row.work_cpu += k.work_cpu_seconds;
       row.exchanges += static_cast<double>(k.exchanges);
       row.decisions += static_cast<double>(t.stats().decisions);
       row.sim_seconds += t.stats().sim_seconds;
@@ -150,10 +157,20 @@ int main(int argc, char** argv) {
                   100 * (r.exchange - r.slowest) / r.wall,
                   2.0 * (used[c] - 1) * r.exchanges / r.decisions);
     }
+    // the same rounds on their CPU critical path: load on the machine slows
+    // the wall time of every rank, not the CPU time each rank's work takes
+    std::printf("critical path (agent + the slowest rank's env CPU per exchange + comm):\n");
+    std::printf("%5s %9s %10s %8s %7s %9s\n", "ranks", "path s", "decisions/s", "x real", "speedup", "imbalance");
+    for (std::size_t c = 0; c < used.size(); ++c) {
+      const Row& r = rows[c];
+      std::printf("%5d %9.2f %10.1f %8.0f %6.2fx %8.1f%%\n", used[c], r.path(), r.decisions / r.path(),
+                  r.sim_seconds / r.path(), base.path() / r.path(),
+                  100 * (r.slowest_cpu - r.work_cpu / used[c]) / r.path());
+    }
     // the inputs of the projection, per decision
     const Row& one = rows[0];
-    std::printf("per decision (%d rank): agent %.1f us, env work %.1f us, %.3f simulated s; per exchange %.2f decisions\n",
-                used[0], 1e6 * one.agent / one.decisions, 1e6 * one.work / one.decisions,
+    std::printf("per decision (%d rank): agent %.1f us, env work %.1f us (%.1f us CPU), %.3f simulated s; per exchange %.2f decisions\n",
+                used[0], 1e6 * one.agent / one.decisions, 1e6 * one.work / one.decisions, 1e6 * one.work_cpu / one.decisions,
                 one.sim_seconds / one.decisions, one.decisions / one.exchanges);
     for (std::size_t c = 1; c < used.size(); ++c) {
       const Row& r = rows[c];

@@ -1,6 +1,7 @@
 #include "kicker/agents/training/round_envs.h"
 
 #include <chrono>
+#include <ctime>
 
 #include "kicker/env/opponents/scripted_opponent.h"
 
@@ -19,6 +20,12 @@ double now() {
 }
 
 }  // namespace
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 void EnvReport::own_masks() {
   own(step.info.action_mask, step_mask);
@@ -82,9 +89,11 @@ LocalRoundEnvs::LocalRoundEnvs(const MdpEnvConfig& env, const RoundSpec& spec, i
 }
 
 const std::vector<EnvReport>& LocalRoundEnvs::begin(int round, std::uint64_t round_seed) {
-  const double t0 = now();
+  const double t0 = now(), c0 = process_cpu_seconds();
   pool_.run(size(), [&](int k) { envs_[static_cast<std::size_t>(k)].begin(round, round_seed, reports_[static_cast<std::size_t>(k)]); });
-  const double dt = now() - t0;
+  const double dt = now() - t0, cpu = process_cpu_seconds() - c0;
+  costs_.slowest_cpu_seconds += cpu;
+  costs_.work_cpu_seconds += cpu;
   ++costs_.exchanges;
   costs_.exchange_seconds += dt;
   costs_.slowest_seconds += dt;
@@ -93,12 +102,14 @@ const std::vector<EnvReport>& LocalRoundEnvs::begin(int round, std::uint64_t rou
 }
 
 const std::vector<EnvReport>& LocalRoundEnvs::step(std::span<const int> envs, std::span<const int> actions) {
-  const double t0 = now();
+  const double t0 = now(), c0 = process_cpu_seconds();
   pool_.run(static_cast<int>(envs.size()), [&](int j) {
     const auto k = static_cast<std::size_t>(envs[static_cast<std::size_t>(j)]);
     envs_[k].step(actions[static_cast<std::size_t>(j)], reports_[k]);
   });
-  const double dt = now() - t0;
+  const double dt = now() - t0, cpu = process_cpu_seconds() - c0;
+  costs_.slowest_cpu_seconds += cpu;
+  costs_.work_cpu_seconds += cpu;
   ++costs_.exchanges;
   costs_.exchange_seconds += dt;
   costs_.slowest_seconds += dt;

@@ -74,7 +74,14 @@ struct RoundEnvCosts {
   double exchange_seconds = 0; // wall time inside begin() and step()
   double slowest_seconds = 0;  // per exchange, the slowest process's env work, summed
   double work_seconds = 0;     // every process's env work, summed
+  // the same in CPU seconds of the processes (what a loaded machine
+  // disturbs much less than wall time): the slowest process's per exchange
+  // and every process's, summed
+  double slowest_cpu_seconds = 0, work_cpu_seconds = 0;
 };
+
+// this process's CPU time (s), for RoundEnvCosts
+double process_cpu_seconds();
 
 class RoundEnvs {
  public:

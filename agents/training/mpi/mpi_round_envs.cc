@@ -45,17 +45,20 @@ void MpiRoundEnvs::exchange(const std::vector<char>& to, Own&& own) {
   std::vector<MPI_Request> sent;
   for (int r = 1; r < comm_.size; ++r)
     if (to[static_cast<std::size_t>(r)]) sent.push_back(send_bytes(comm_, r, kCommandTag, commands_[static_cast<std::size_t>(r)].bytes()));
-  const double w0 = now();
+  const double w0 = now(), c0 = process_cpu_seconds();
   own();
   double slowest = now() - w0, work = slowest;
+  double slowest_cpu = process_cpu_seconds() - c0, work_cpu = slowest_cpu;
   for (MPI_Request& q : sent) wait_sent(q, wait_);
   for (int r = 1; r < comm_.size; ++r) {
     if (!to[static_cast<std::size_t>(r)]) continue;
     recv_bytes(comm_, r, kReportTag, reply_, wait_);
     WireReader in(reply_.data(), reply_.size());
-    const double theirs = in.get<double>();
+    const double theirs = in.get<double>(), theirs_cpu = in.get<double>();
     slowest = std::max(slowest, theirs);
     work += theirs;
+    slowest_cpu = std::max(slowest_cpu, theirs_cpu);
+    work_cpu += theirs_cpu;
     const auto n = in.get<std::uint32_t>();
     for (std::uint32_t j = 0; j < n; ++j) {
       const int k = in.get<int>();
@@ -68,6 +71,8 @@ void MpiRoundEnvs::exchange(const std::vector<char>& to, Own&& own) {
   costs_.exchange_seconds += now() - t0;
   costs_.slowest_seconds += slowest;
   costs_.work_seconds += work;
+  costs_.slowest_cpu_seconds += slowest_cpu;
+  costs_.work_cpu_seconds += work_cpu;
 }
 
 const std::vector<EnvReport>& MpiRoundEnvs::begin(int round, std::uint64_t round_seed) {
@@ -136,7 +141,7 @@ void serve_round_envs(const MpiComm& comm, const MdpEnvConfig& env, const TrainO
     WireReader in(in_bytes.data(), in_bytes.size());
     const auto command = in.get<std::uint8_t>();
     if (command == kStop) return;
-    const double w0 = now();
+    const double w0 = now(), c0 = process_cpu_seconds();
     which.clear();
     if (command == kBegin) {
       const int round = in.get<int>();
@@ -162,9 +167,10 @@ void serve_round_envs(const MpiComm& comm, const MdpEnvConfig& env, const TrainO
     } else {
       throw std::runtime_error("MPI round: unknown command");
     }
-    const double work = now() - w0;
+    const double work = now() - w0, work_cpu = process_cpu_seconds() - c0;
     out.clear();
     out.put(work);
+    out.put(work_cpu);
     out.put(static_cast<std::uint32_t>(which.size()));
     for (int i : which) {
       out.put(indices[static_cast<std::size_t>(i)]);
