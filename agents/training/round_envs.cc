@@ -27,6 +27,21 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+namespace {
+
+// one exchange of the local envs since (wall t0, CPU c0): all of it is work
+void account(RoundEnvCosts& costs, double t0, double c0) {
+  const double dt = now() - t0, cpu = process_cpu_seconds() - c0;
+  ++costs.exchanges;
+  costs.exchange_seconds += dt;
+  costs.slowest_seconds += dt;
+  costs.work_seconds += dt;
+  costs.slowest_cpu_seconds += cpu;
+  costs.work_cpu_seconds += cpu;
+}
+
+}  // namespace
+
 void EnvReport::own_masks() {
   own(step.info.action_mask, step_mask);
   own(info.action_mask, served_mask);
@@ -91,13 +106,7 @@ LocalRoundEnvs::LocalRoundEnvs(const MdpEnvConfig& env, const RoundSpec& spec, i
 const std::vector<EnvReport>& LocalRoundEnvs::begin(int round, std::uint64_t round_seed) {
   const double t0 = now(), c0 = process_cpu_seconds();
   pool_.run(size(), [&](int k) { envs_[static_cast<std::size_t>(k)].begin(round, round_seed, reports_[static_cast<std::size_t>(k)]); });
-  const double dt = now() - t0, cpu = process_cpu_seconds() - c0;
-  costs_.slowest_cpu_seconds += cpu;
-  costs_.work_cpu_seconds += cpu;
-  ++costs_.exchanges;
-  costs_.exchange_seconds += dt;
-  costs_.slowest_seconds += dt;
-  costs_.work_seconds += dt;
+  account(costs_, t0, c0);
   return reports_;
 }
 
@@ -107,13 +116,7 @@ const std::vector<EnvReport>& LocalRoundEnvs::step(std::span<const int> envs, st
     const auto k = static_cast<std::size_t>(envs[static_cast<std::size_t>(j)]);
     envs_[k].step(actions[static_cast<std::size_t>(j)], reports_[k]);
   });
-  const double dt = now() - t0, cpu = process_cpu_seconds() - c0;
-  costs_.slowest_cpu_seconds += cpu;
-  costs_.work_cpu_seconds += cpu;
-  ++costs_.exchanges;
-  costs_.exchange_seconds += dt;
-  costs_.slowest_seconds += dt;
-  costs_.work_seconds += dt;
+  account(costs_, t0, c0);
   return reports_;
 }
 
