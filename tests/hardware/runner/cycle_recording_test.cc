@@ -30,7 +30,7 @@ CycleRecord record_at(int i) {
   CycleRecord r;
   r.time = 0.02 * i;
   r.frame_time = i % 3 ? r.time - 0.01 : std::numeric_limits<double>::quiet_NaN();
-  r.ball[0] = 0.001 * i;
+  r.ball[0] = 0.001 * (i % 1000);  // on the table for any i
   r.ball[1] = -0.3;
   for (int k = 0; k < 4; ++k) {
     r.rods[k][0] = 0.01 * k;
