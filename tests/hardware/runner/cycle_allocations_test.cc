@@ -35,7 +35,7 @@ std::atomic<long> allocations{0};
 void* first_stack[32];
 int first_depth = 0;
 
-void* counted(std::size_t n, std::size_t align = 0) {
+[[maybe_unused]] void* counted(std::size_t n, std::size_t align = 0) {
   if (counting) {
     counting = false;  // backtrace() may allocate on its first call
     if (allocations.fetch_add(1) == 0) first_depth = backtrace(first_stack, 32);
