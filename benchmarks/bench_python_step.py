@@ -12,8 +12,8 @@ seed + episode, step until the episode ends) and the overhead
 (Python / C++ - 1; targets 15 % and 5 %), on the stepping thread's CPU time
 (which other processes' load does not inflate) and on wall-clock time;
 then env-steps per second (wall-clock) of one env in a Python loop and of
-kicker.VectorEnv with 2 envs on 2 threads (target: 1.8x), which needs two
-idle cores to mean anything, the cores each loop got (its process's CPU
+kicker.VectorEnv with N envs (--vector-envs, default 2 and 8) on a thread
+per core (target: 1.8x on two cores), which needs idle cores to mean anything, the cores each loop got (its process's CPU
 time over the wall time: 2 when both threads ran throughout) and the CPU
 time per env-step of each (equal when the pool costs nothing).
 """
@@ -113,6 +113,8 @@ def main():
                     help="rounds of MdpEnv (short loops, many rounds: a step costs ms and the load drifts)")
     ap.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
     ap.add_argument("--vector-only", action="store_true", help="only the vector env's speed-up")
+    ap.add_argument("--vector-envs", type=lambda v: [int(x) for x in v.split(",")], default=[2, 8],
+                    help="the vector env's sizes, comma-separated (default 2,8)")
     a = ap.parse_args()
     scale = 0.1 if a.quick else 1.0
     rod_steps, mdp_steps = int(4000 * scale), max(3, int(30 * scale))
@@ -143,33 +145,39 @@ def overheads(a, action, rod_steps, mdp_steps):
 
 
 def vector(a, action, rod_steps, mdp_steps):
-    # the vector env: 2 envs on 2 threads against one env playing the same
-    # episodes one after the other, env-steps per second
-    for name, single, vec, steps, act_single, act_vec in (
-        ("RodEnv", kicker.RodEnv(), kicker.VectorEnv("RodEnv", 2, threads=2), rod_steps,
-         lambda info: action, lambda infos: np.stack([action, action])),
-        ("MdpEnv", kicker.MdpEnv(opponent="blocked"), kicker.VectorEnv("MdpEnv", 2, threads=2, opponent="blocked"),
-         mdp_steps, lambda info: int(info["action_mask"].argmax()),
-         lambda infos: infos["action_mask"].argmax(axis=1)),
+    # the vector env: N envs on the machine's cores against one env playing
+    # the same episodes one after the other, env-steps per second
+    threads = os.cpu_count() or 1
+    for name, make_single, make_vec, steps, act_single, act_vec in (
+        ("RodEnv", kicker.RodEnv, lambda n: kicker.VectorEnv("RodEnv", n, threads=threads), rod_steps,
+         lambda info: action, lambda infos: np.tile(action, (len(infos["cycle"]), 1))),
+        ("MdpEnv", lambda: kicker.MdpEnv(opponent="blocked"),
+         lambda n: kicker.VectorEnv("MdpEnv", n, threads=threads, opponent="blocked"), mdp_steps,
+         lambda info: int(info["action_mask"].argmax()), lambda infos: infos["action_mask"].argmax(axis=1)),
     ):
-        speedups, s1, s2, used1, used, cpu1, cpu2 = [], [], [], [], [], [], []
-        for k in range(a.rounds):
-            wall1, cores1 = single_steps_for_vector(single, 2, steps, 100 + k, act_single)
-            one = 2 * steps / wall1
-            used1.append(cores1)
-            cpu1.append(wall1 * cores1 / (2 * steps))
-            wall, cores = vector_steps(vec, steps, 100 + k, act_vec)
-            two = 2 * steps / wall
-            used.append(cores)
-            cpu2.append(wall * cores / (2 * steps))
-            s1.append(one)
-            s2.append(two)
-            speedups.append(two / one)
-        print(f"VectorEnv {name}: one env {statistics.median(s1):9.0f} steps/s   2 envs, 2 threads "
-              f"{statistics.median(s2):9.0f} env-steps/s   speed-up {statistics.median(speedups):.2f}x, "
-              f"cores used {statistics.median(used1):.2f} (one env), {statistics.median(used):.2f} (vector)  "
-              f"(per round: {', '.join(f'{x:.2f}' for x in speedups)}); CPU per env-step "
-              f"{statistics.median(cpu1) * 1e6:.1f} us (one env), {statistics.median(cpu2) * 1e6:.1f} us (vector)")
+        single = make_single()
+        for n in a.vector_envs:
+            vec = make_vec(n)
+            per_env = max(1, steps // n)  # the same env-steps for every n
+            speedups, s1, s2, used1, used, cpu1, cpu2 = [], [], [], [], [], [], []
+            for k in range(a.rounds):
+                wall1, cores1 = single_steps_for_vector(single, n, per_env, 100 + k, act_single)
+                one = n * per_env / wall1
+                used1.append(cores1)
+                cpu1.append(wall1 * cores1 / (n * per_env))
+                wall, cores = vector_steps(vec, per_env, 100 + k, act_vec)
+                many = n * per_env / wall
+                used.append(cores)
+                cpu2.append(wall * cores / (n * per_env))
+                s1.append(one)
+                s2.append(many)
+                speedups.append(many / one)
+            print(f"VectorEnv {name}: one env {statistics.median(s1):9.0f} steps/s   {n} envs, {threads} threads "
+                  f"{statistics.median(s2):9.0f} env-steps/s   speed-up {statistics.median(speedups):.2f}x, "
+                  f"cores used {statistics.median(used1):.2f} (one env), {statistics.median(used):.2f} (vector)  "
+                  f"(per round: {', '.join(f'{x:.2f}' for x in speedups)}); CPU per env-step "
+                  f"{statistics.median(cpu1) * 1e6:.1f} us (one env), {statistics.median(cpu2) * 1e6:.1f} us (vector)")
+            vec.close()
 
 
 if __name__ == "__main__":

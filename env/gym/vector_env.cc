@@ -3,8 +3,7 @@
 namespace kicker {
 
 ThreadPool::ThreadPool(int threads) {
-  if (threads < 1) threads = 1;
-  for (int i = 0; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
+  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -17,20 +16,49 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::run(int n, const std::function<void(int)>& job) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  job_ = &job;
-  n_ = n;
-  next_ = 0;
-  pending_ = threads();
-  error_ = nullptr;
-  ++generation_;
+  if (n <= 0) return;
+  if (workers_.empty() || n == 1) {
+    for (int i = 0; i < n; ++i) job(i);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = &job;
+    n_ = n;
+    next_ = 0;
+    error_ = nullptr;
+    open_ = true;
+    ++generation_;
+  }
   start_.notify_all();
-  done_.wait(lock, [this] { return pending_ == 0; });
+  claim(job, n);
+  std::unique_lock<std::mutex> lock(mutex_);
+  // the jobs are all taken: a worker not yet awake stays out of this run
+  open_ = false;
+  done_.wait(lock, [this] { return active_ == 0; });
   job_ = nullptr;
   if (error_) std::rethrow_exception(error_);
 }
 
-void ThreadPool::work(int) {
+void ThreadPool::claim(const std::function<void(int)>& job, int n) {
+  // each job touches only its own index's state, so results do not depend
+  // on which thread ran it
+  std::exception_ptr error;
+  for (int i = next_.fetch_add(1); i < n; i = next_.fetch_add(1)) {
+    try {
+      job(i);
+    } catch (...) {
+      error = std::current_exception();
+      break;
+    }
+  }
+  if (error) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = error;
+  }
+}
+
+void ThreadPool::work() {
   std::uint64_t seen = 0;
   for (;;) {
     const std::function<void(int)>* job;
@@ -40,26 +68,14 @@ void ThreadPool::work(int) {
       start_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
       seen = generation_;
+      if (!open_) continue;
+      ++active_;
       job = job_;
       n = n_;
     }
-    // jobs are claimed one at a time: a slow one does not hold up the rest
-    // (each job touches only its own env, so results do not depend on
-    // which thread ran it)
-    std::exception_ptr error;
-    for (int i = next_.fetch_add(1); i < n; i = next_.fetch_add(1)) {
-      try {
-        (*job)(i);
-      } catch (...) {
-        error = std::current_exception();
-        break;
-      }
-    }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (error && !error_) error_ = error;
-      if (--pending_ == 0) done_.notify_one();
-    }
+    claim(*job, n);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (--active_ == 0) done_.notify_one();
   }
 }
 

@@ -30,28 +30,39 @@ inline std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t index, std::u
   return z ^ (z >> 31);
 }
 
-// a fixed pool of threads running one job per index; threads claim the
-// next index as they become free
+// a fixed pool of threads running one job per index; the thread calling
+// run() works too, and every thread claims the next index as it becomes
+// free. The caller starting at once matters for short jobs (a RodEnv step
+// is about 50 us, a thread's wake-up on these machines tens of us): a
+// worker that wakes late finds the jobs taken and the caller never waits
+// for it.
 class ThreadPool {
  public:
+  // threads: the threads running jobs in all, the caller of run() included
+  // (1: run() runs every job itself)
   explicit ThreadPool(int threads);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
   // runs job(i) for i in [0, n), returns when all are done; the first
-  // exception thrown by a job is rethrown here
+  // exception thrown by a job is rethrown here (the jobs not yet started
+  // on that thread are then skipped). Not reentrant: one run() at a time.
   void run(int n, const std::function<void(int)>& job);
-  int threads() const { return static_cast<int>(workers_.size()); }
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
 
  private:
-  void work(int id);  // id: the worker's index (unused by the schedule)
+  void work();
+  // runs jobs until none is left; the first error is kept in error_
+  void claim(const std::function<void(int)>& job, int n);
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(int)>* job_ = nullptr;
-  int n_ = 0, pending_ = 0;
-  std::atomic<int> next_{0};
+  int n_ = 0;
+  int active_ = 0;     // workers inside the current run's jobs
+  bool open_ = false;  // the current run still takes workers
   std::uint64_t generation_ = 0;
+  std::atomic<int> next_{0};
   bool stop_ = false;
   std::exception_ptr error_;
 };
