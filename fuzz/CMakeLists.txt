@@ -6,7 +6,7 @@
 # regressions are also a CTest test per fuzzer (label `fuzz`): each input
 # run once, so that scripts/test --sanitize replays them.
 set(KICKER_FUZZ_LIBS)
-foreach(lib kicker_virtual_table kicker_runner kicker_camera kicker_drives kicker_can
+foreach(lib kicker_console kicker_virtual_table kicker_runner kicker_camera kicker_drives kicker_can
             kicker_training kicker_baselines kicker_adp
             kicker_gym kicker_games kicker_opponents kicker_mdp kicker_actions kicker_sim kicker_world)
   if(TARGET ${lib})
