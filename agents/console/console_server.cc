@@ -35,8 +35,11 @@ void json_reply(httplib::Response& res, int status, const std::string& body) {
   res.set_header("Cache-Control", "no-store");
   res.set_content(body, "application/json");
 }
+// `what` may quote the request (its path, a parameter): bytes that are not
+// UTF-8 are replaced (U+FFFD), since a throwing dump() in the error handler
+// would escape httplib's worker thread and end the process
 void error_reply(httplib::Response& res, int status, const std::string& what) {
-  json_reply(res, status, nlohmann::json{{"error", what}}.dump());
+  json_reply(res, status, nlohmann::json{{"error", what}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 // the token a request carries, from X-Kicker-Token or Authorization: Bearer
 std::string token_of(const httplib::Request& req) {
