@@ -158,7 +158,7 @@ def vector(a, action, rod_steps, mdp_steps):
         single = make_single()
         for n in a.vector_envs:
             vec = make_vec(n)
-            per_env = max(1, steps // n)  # the same env-steps for every n
+            per_env = max(1, steps // 2)  # each env's steps, as many for every n
             speedups, s1, s2, used1, used, cpu1, cpu2 = [], [], [], [], [], [], []
             for k in range(a.rounds):
                 wall1, cores1 = single_steps_for_vector(single, n, per_env, 100 + k, act_single)
