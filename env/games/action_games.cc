@@ -48,8 +48,8 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
-double true_speed(const GameTable& g) {
-  BallState b = g.sim().ball();
+double true_speed(const GameField& g) {
+  const FieldBall b = g.ball();
   return std::hypot(b.velocity.x, b.velocity.y);
 }
 
@@ -59,9 +59,9 @@ bool locked_on(const WorldModel& w, RodRole rod) {
 }
 
 // the trial is over for the ball: a goal, out of play, or well past the rod
-bool ball_gone(const GameTable& g, RodRole rod) {
-  if (g.sim().goal() != GoalEvent::None || g.sim().ball_out_of_play()) return true;
-  BallState b = g.sim().ball();
+bool ball_gone(const GameField& g, RodRole rod) {
+  if (g.goal() || g.ball_out_of_play()) return true;
+  const FieldBall b = g.ball();
   double dx = b.position.x - rod_x(g.table(), Team::Robot, rod);
   return dx < -0.12 && b.velocity.x < 0;
 }
@@ -74,21 +74,21 @@ bool tracing() {
 
 // runs LockFast on a ball already passed; true once locked (seen locked for
 // lock_cycles cycles, and truly still)
-bool lock_fast(GameTable& g, const GameConfig& c, RodRole rod, double* arrival_speed = nullptr) {
+bool lock_fast(GameField& g, const GameConfig& c, RodRole rod, double* arrival_speed = nullptr) {
   LockFast lock(rod, g.actions());
   int run = 0;
   const double x_rod = rod_x(g.table(), Team::Robot, rod);
-  const int cycles = static_cast<int>(std::lround(c.trial_seconds / g.sim().config().control_period));
+  const int cycles = static_cast<int>(std::lround(c.trial_seconds / g.period()));
   for (int k = 0; k < cycles; ++k) {
     const ActionStatus status = g.cycle(&lock);
     if (tracing()) {
-      BallState b = g.sim().ball();
+      const FieldBall b = g.ball();
       std::fprintf(stderr, "lockfast k=%d %s ball=(%.3f,%.3f,%.3f) v=(%.2f,%.2f) angle=%.2f dx=%.3f locked=%d\n", k,
-                   action_status_name(status), b.position.x, b.position.y, b.position.z, b.velocity.x, b.velocity.y,
+                   action_status_name(status), b.position.x, b.position.y, b.height, b.velocity.x, b.velocity.y,
                    g.world().rod(rod).angle, b.position.x - x_rod, locked_on(g.world(), rod) ? 1 : 0);
     }
     // the ball's speed as it arrives: when it is arrival_distance from the axis
-    BallState b = g.sim().ball();
+    const FieldBall b = g.ball();
     if (arrival_speed && *arrival_speed < 0 && std::abs(b.position.x - x_rod) < c.arrival_distance)
       *arrival_speed = std::hypot(b.velocity.x, b.velocity.y);
     bool ok = locked_on(g.world(), rod) && true_speed(g) < g.table().speed_classes.still;
@@ -101,7 +101,7 @@ bool lock_fast(GameTable& g, const GameConfig& c, RodRole rod, double* arrival_s
 
 // passes until the rod has locked the ball in [y0, y1] (start of the pass
 // and kick games); false after start_attempts passes
-bool start_locked(GameTable& g, const GameConfig& c, RodRole rod, std::mt19937_64& rng,
+bool start_locked(GameField& g, const GameConfig& c, RodRole rod, std::mt19937_64& rng,
                   std::array<double, 2> span) {
   for (int a = 0; a < c.start_attempts; ++a) {
     g.reset(rng(), rod);
@@ -112,8 +112,8 @@ bool start_locked(GameTable& g, const GameConfig& c, RodRole rod, std::mt19937_6
   return false;
 }
 
-int cycles_of(const GameTable& g, double seconds) {
-  return static_cast<int>(std::lround(seconds / g.sim().config().control_period));
+int cycles_of(const GameField& g, double seconds) {
+  return static_cast<int>(std::lround(seconds / g.period()));
 }
 
 void add_outcome(GameResult& r, const std::string& name) {
@@ -132,7 +132,7 @@ CellCounts& cell_counts(GameResult& r, const RegionCell& cell) {
   return r.cells.back();
 }
 
-void play_lockfast(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng) {
+void play_lockfast(GameField& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng) {
   const RodRole rod = r.options.rod;
   g.reset(rng(), rod);
   std::array<double, 2> reach = reach_of(g.table(), rod, c.y_margin);
@@ -156,7 +156,7 @@ void play_lockfast(GameTable& g, const GameConfig& c, GameResult& r, std::mt1993
     }
 }
 
-void play_pass(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng) {
+void play_pass(GameField& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng) {
   const RodRole rod = r.options.rod;
   const TableConfig& t = g.table();
   // the configured start, or the nearest region towards the middle that a
@@ -213,12 +213,12 @@ void play_pass(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
     }
     count();
     if (tracing()) {
-      BallState b = g.sim().ball();
+      const FieldBall b = g.ball();
       std::fprintf(stderr, "k=%d done=%d ball=(%.3f,%.3f) v=(%.2f,%.2f) fig_y=%.3f angle=%.2f dx=%.3f cmd=%.3f slide=%.3f\n", k, done,
                    b.position.x, b.position.y, b.velocity.x, b.velocity.y,
                    w.figure_y(rod, w.figure(rod)), w.rod(rod).angle, w.dx(rod), g.commands()[static_cast<int>(rod)].slide, w.rod(rod).slide);
     }
-    if (g.sim().goal() != GoalEvent::None || g.sim().ball_out_of_play()) break;
+    if (g.goal() || g.ball_out_of_play()) break;
   }
   ++r.trials;
   r.start_cell = from;
@@ -251,7 +251,7 @@ void play_pass(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
     std::fprintf(stderr, "trial %d: from %s, %s\n", r.trials, cell_name(from).c_str(), ok ? "success" : "failure");
 }
 
-void play_touch(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng) {
+void play_touch(GameField& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng) {
   const RodRole rod = r.options.rod;
   const TableConfig& t = g.table();
   g.reset(rng(), rod);
@@ -260,8 +260,7 @@ void play_touch(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_6
   std::array<double, 2> reach = reach_of(t, rod, c.y_margin);
   const double range = t.bands.lock_outer - c.touch_band_margin;
   double x = rod_x(t, Team::Robot, rod) + uniform(rng, -range, range);
-  g.sim().place_rod(Team::Robot, rod, 0.0, g.actions().angles.raised);
-  g.commands()[static_cast<int>(rod)].angle = g.actions().angles.raised;
+  g.place_rod(rod, g.actions().angles.raised);
   g.roll_ball({x, uniform(rng, reach[0], reach[1])}, {0, 0});
   const WorldModel& w = g.world();
   std::unique_ptr<AtomicAction> action;
@@ -272,7 +271,7 @@ void play_touch(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_6
   for (int k = 0; k < total && !locked; ++k) {
     ActionStatus s = g.cycle(action.get());
     if (tracing()) {
-      BallState b = g.sim().ball();
+      const FieldBall b = g.ball();
       std::fprintf(stderr, "k=%d %s %s ball=(%.3f,%.3f) v=(%.2f,%.2f) fig_y=%.3f angle=%.2f dx=%.3f band=%s\n", k,
                    action ? action->name() : "-", action_status_name(s), b.position.x, b.position.y,
                    b.velocity.x, b.velocity.y, w.figure_y(rod, w.figure(rod)), w.rod(rod).angle, w.dx(rod),
@@ -326,7 +325,7 @@ void play_touch(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_6
   add_outcome(r, locked ? "locked" : "lost or timed out");
 }
 
-void play_kick(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng,
+void play_kick(GameField& g, const GameConfig& c, GameResult& r, std::mt19937_64& rng,
                double& speed_sum) {
   const RodRole rod = r.options.rod;
   const TableConfig& t = g.table();
@@ -374,7 +373,7 @@ void play_kick(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
   std::string outcome = "missed";
   for (int k = 0; k < cycles_of(g, c.kick_seconds); ++k) {
     g.cycle(kick.get());
-    BallState b = g.sim().ball();
+    const FieldBall b = g.ball();
     const double v = std::hypot(b.velocity.x, b.velocity.y);
     if (b.position.x - x_rod > t.bands.lock_outer + 0.02 && b.velocity.x > 0 && v >= c.kick_speed_min) {
       double deg = std::atan2(b.velocity.y, b.velocity.x) * 180.0 / M_PI;
@@ -392,7 +391,7 @@ void play_kick(GameTable& g, const GameConfig& c, GameResult& r, std::mt19937_64
       }
       break;
     }
-    if (g.sim().goal() != GoalEvent::None || g.sim().ball_out_of_play()) break;
+    if (g.goal() || g.ball_out_of_play()) break;
   }
   if (aimed && outcome == "missed") ++aimed->missed;
   add_outcome(r, outcome);
@@ -463,6 +462,11 @@ GameConfig GameConfig::load(const std::filesystem::path& file) {
   c.kick_speed_min = n.positive("kick_speed_min");
   c.kick_forward_deg = n.number("kick_forward_deg", 0.0, 90.0);
   c.shortback_travel = n.number("shortback_travel", 0.0, 0.5);
+  if (n.has("runner")) {
+    JsonConfig::Node run = n.at("runner");
+    c.settle_seconds = run.number("settle_seconds", 0.0, 10.0);
+    c.operator_seconds = run.positive("operator_seconds");
+  }
   JsonConfig::Node s = n.at("starts");
   c.parallel_start = region_from_name(s, "passparallel");
   c.shortback_start = region_from_name(s, "passshortback");
@@ -492,8 +496,15 @@ Region GameConfig::start(GameKind kind, RodRole rod) const {
   }
 }
 
-GameResult play_game(GameTable& table, const GameConfig& config, const GameOptions& options,
+GameResult play_game(GameField& table, const GameConfig& config, const GameOptions& options,
                      const std::function<void(int)>& progress) {
+  return play_game(table, config, options, [&progress](int done, const GameResult&) {
+    if (progress) progress(done);
+  });
+}
+
+GameResult play_game(GameField& table, const GameConfig& config, const GameOptions& options,
+                     const std::function<void(int, const GameResult&)>& watch) {
   GameResult r;
   r.options = options;
   if (options.kind == GameKind::LockFast) {
@@ -512,7 +523,7 @@ GameResult play_game(GameTable& table, const GameConfig& config, const GameOptio
   double speed_sum = 0;
   const double t0 = 0;
   double sim_seconds = t0;
-  for (int i = 0; i < options.trials; ++i) {
+  for (int i = 0; i < options.trials && !table.stopped(); ++i) {
     switch (options.kind) {
       case GameKind::LockFast: play_lockfast(table, config, r, rng); break;
       case GameKind::PassParallel:
@@ -521,8 +532,8 @@ GameResult play_game(GameTable& table, const GameConfig& config, const GameOptio
       case GameKind::Touch: play_touch(table, config, r, rng); break;
       default: play_kick(table, config, r, rng, speed_sum); break;
     }
-    sim_seconds += table.time();
-    if (progress) progress(i + 1);
+    sim_seconds += table.trial_time();
+    if (watch) watch(i + 1, r);
   }
   r.sim_seconds = sim_seconds;
   if (options.kind == GameKind::KickImmediately || options.kind == GameKind::KickSlow ||

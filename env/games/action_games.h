@@ -1,4 +1,5 @@
-// The action games of thesis §6.2.2 on the simulated table, counted as
+// The action games of thesis §6.2.2 on a GameField (the simulated table,
+// or the hardware runner's real or virtual table), counted as
 // chapter 7.1 counts them. Each trial is one repetition of the game: the
 // opponent rod passes (or the ball is set still), the robot's rod plays the
 // game's actions through the world model (never simulator truth), and the
@@ -31,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kicker/env/actions/pass_actions.h"
+#include "kicker/env/games/game_field.h"
 #include "kicker/env/games/game_table.h"
 #include "kicker/env/games/plots.h"
 
@@ -69,6 +71,10 @@ struct GameConfig {
   // PassShortBack passes towards the middle unless the locking figure has
   // less travel left that way than this and more the other way (m)
   double shortback_travel = 0.05;
+  // on the hardware runner ("runner"): the rods' time to reach a trial's
+  // set-up, and how long the real table waits for the operator's ball (s)
+  double settle_seconds = 0.6;
+  double operator_seconds = 20.0;
   // where the pass games start (Fig. 7.2–7.4) and which way they pass
   Region parallel_start = Region::Left0, shortback_start = Region::Left0,
          longback_start = Region::Left1;
@@ -153,9 +159,14 @@ struct GameResult {
   nlohmann::json to_json() const;
 };
 
-// plays options.trials trials; `progress(done)` after each
-GameResult play_game(GameTable& table, const GameConfig& config, const GameOptions& options,
+// plays options.trials trials on `table` (the simulated table, or the
+// runner's: GameField), fewer if it is stopped; `progress(done)` after each
+GameResult play_game(GameField& table, const GameConfig& config, const GameOptions& options,
                      const std::function<void(int)>& progress = {});
+// the same, `watch(done, so_far)` after each trial with the counts so far
+// (the console shows them)
+GameResult play_game(GameField& table, const GameConfig& config, const GameOptions& options,
+                     const std::function<void(int, const GameResult&)>& watch);
 // draws the game's figure: a bar chart (lockfast by speed class, touch,
 // kicks) or the four reached/stay maps (pass games), thesis values beside
 void plot_game(const GameResult& result, const TableConfig& table,

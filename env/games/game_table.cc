@@ -1,7 +1,5 @@
 #include "kicker/env/games/game_table.h"
 
-#include <cmath>
-#include <limits>
 
 #include "kicker/env/world/geometry.h"
 
@@ -48,27 +46,22 @@ void GameTable::reset(std::uint64_t seed, RodRole rod) {
   sim_.place_ball({0.0, 0.0, table().ball.radius});
 }
 
-void GameTable::roll_ball(Vec2 p, Vec2 v) {
-  const double r = table().ball.radius;
+void place_rolling_ball(SimTable& sim, Vec2 p, Vec2 v) {
+  const double r = sim.table().ball.radius;
   // rolling without slipping: v = ω × (r ẑ)
-  sim_.place_ball({p.x, p.y, r}, {v.x, v.y, 0.0}, {-v.y / r, v.x / r, 0.0});
+  sim.place_ball({p.x, p.y, r}, {v.x, v.y, 0.0}, {-v.y / r, v.x / r, 0.0});
 }
 
-void GameTable::pass(double speed, double target_y, double min_distance, double release_offset) {
-  const TableConfig& t = table();
-  const double x_rod = rod_x(t, Team::Robot, rod_);
-  // the nearest opponent rod at least min_distance ahead of the playing rod
-  double from = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < kRodsPerTeam; ++r) {
-    double x = rod_x(t, Team::Opponent, static_cast<RodRole>(r));
-    if (x - x_rod >= min_distance - 1e-9 && x < from) from = x;
-  }
-  if (!std::isfinite(from)) from = 0.5 * t.field.length - t.ball.radius;
-  // released just in front of the passing rod, aimed at target_y on the rod
-  Vec2 p{from - release_offset, target_y};
-  Vec2 d{x_rod - p.x, 0.0};
-  double len = std::hypot(d.x, d.y);
-  roll_ball(p, {speed * d.x / len, speed * d.y / len});
+void GameTable::roll_ball(Vec2 p, Vec2 v) { place_rolling_ball(sim_, p, v); }
+
+void GameTable::place_rod(RodRole rod, double angle) {
+  sim_.place_rod(Team::Robot, rod, 0.0, angle);
+  commands_[static_cast<int>(rod)].angle = angle;
+}
+
+FieldBall GameTable::ball() const {
+  const BallState b = sim_.ball();
+  return {{b.position.x, b.position.y}, b.position.z, {b.velocity.x, b.velocity.y}};
 }
 
 ActionStatus GameTable::cycle(AtomicAction* action) {
