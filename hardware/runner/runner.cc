@@ -24,11 +24,11 @@ RodCommands hold_where(const RodStates& rods) {
 Runner::Runner(const RunnerConfig& config, const MdpModel& model, DriveMaster& master, BallSensor& camera,
                const Clock& clock, Selector& selector, AdpAgent* agent, RunLog* log)
     : config_(config),
-      model_(model),
+      model_(&model),
       master_(master),
       clock_(clock),
       body_(master, camera, clock, config_.camera_latency, config_.encoder_max_age),
-      player_(config_.table, config_.world, config_.actions, config_.player, model),
+      player_(std::make_unique<Player>(config_.table, config_.world, config_.actions, config_.player, model)),
       selector_(selector),
       agent_(agent),
       log_(log),
@@ -64,47 +64,71 @@ SafetyInputs Runner::inputs(const Observation& obs) const {
   return in;
 }
 
+void Runner::set_controller(RunnerController* controller) {
+  if (controller_ && !controller) player_->reset();  // the Player starts a new episode
+  controller_ = controller;
+}
+
+void Runner::switch_model(const MdpModel& model, AdpAgent* agent) {
+  model_ = &model;
+  kicks_done_ += player_->kicks();
+  player_ = std::make_unique<Player>(config_.table, config_.world, config_.actions, config_.player, model);
+  if (playing_) player_->reset();
+  agent_ = agent;
+  if (agent_) agent_->set_plan_before_choose(config_.planning.converge_at_decision);
+  for (int s = 0; s < kNumMdpStates; ++s) policy_[s] = agent_ ? agent_->policy(MdpState{s}) : std::nullopt;
+}
+
 bool Runner::update(const Observation& obs) {
+  if (controller_) {
+    try {
+      return controller_->update(obs, commands_);
+    } catch (const std::exception& e) {
+      ++stats_.player_errors;
+      if (log_) log_->push(LogLine(obs.time, "error").text("what", e.what()));
+      return false;
+    }
+  }
   try {
-    if (player_.tick(obs, commands_)) {
-      const MdpState s = player_.decision_state();
-      selector_.perceive(decision_context(player_.world()));
+    if (player_->tick(obs, commands_)) {
+      const MdpState s = player_->decision_state();
+      selector_.perceive(decision_context(player_->world()));
       // a selector that decides across cycles: the rods hold until it answers
       std::optional<MdpAction> answer;
-      if (auto* async = dynamic_cast<AsyncSelector*>(&selector_)) answer = async->poll(s, player_.mask());
-      else answer = selector_.choose(s, player_.mask());
+      if (auto* async = dynamic_cast<AsyncSelector*>(&selector_)) answer = async->poll(s, player_->mask());
+      else answer = selector_.choose(s, player_->mask());
       if (!answer) return true;
       const MdpAction a = *answer;
-      player_.decide(a);
+      player_->decide(a);
       ++stats_.decisions;
       if (log_)
         log_->push(LogLine(obs.time, "decision")
                        .text("state", state_name(s))
-                       .text("action", model_.action_name(a))
-                       .text("module", module_name(player_.decision_module())));
+                       .text("action", model_->action_name(a))
+                       .text("module", module_name(player_->decision_module())));
     }
-    for (const Transition& t : player_.transitions()) {
+    for (const Transition& t : player_->transitions()) {
       selector_.observe(t);
       ++stats_.transitions;
       if (log_)
         log_->push(LogLine(obs.time, "transition")
                        .text("module", module_name(t.module))
                        .text("state", state_name(t.state))
-                       .text("action", model_.action_name(t.action))
+                       .text("action", model_->action_name(t.action))
                        .text("next", state_name(t.next))
                        .number("duration", t.duration)
                        .integer("kicks", t.kicks)
                        .boolean("credited", t.credited));
     }
-    player_.clear_transitions();
-    if (std::optional<MdpState> goal = player_.terminal()) {
+    player_->clear_transitions();
+    if (std::optional<MdpState> goal = player_->terminal()) {
       const bool ours = *goal == kOpponentGoal;
       (ours ? stats_.goals_for : stats_.goals_against) += 1;
       if (log_) log_->push(LogLine(obs.time, "goal").text("for", ours ? "robot" : "opponent"));
-      kicks_done_ += player_.kicks();
-      player_.reset();  // the next episode starts when the ball is back
+      kicks_done_ += player_->kicks();
+      player_->reset();  // the next episode starts when the ball is back
     }
-    stats_.kicks = kicks_done_ + player_.kicks();
+    stats_.kicks = kicks_done_ + player_->kicks();
     return true;
   } catch (const std::exception& e) {
     ++stats_.player_errors;
@@ -124,8 +148,8 @@ void Runner::plan() {
     if (log_)
       log_->push(LogLine(clock_.now(), "policy")
                      .text("state", state_name(MdpState{s}))
-                     .text("from", policy_[s] ? model_.action_name(*policy_[s]) : "none")
-                     .text("to", now ? model_.action_name(*now) : "none")
+                     .text("from", policy_[s] ? model_->action_name(*policy_[s]) : "none")
+                     .text("to", now ? model_->action_name(*now) : "none")
                      .number("utility", agent_->utility(MdpState{s})));
     policy_[s] = now;
   }
@@ -145,7 +169,7 @@ void Runner::log_observation(const Observation& obs) {
   } else {
     line.null("ball");
   }
-  line.numbers("rods", rods, 2).text("mode", player_.mode_name()).text("safety", safety_state_name(last_decision_.state));
+  line.numbers("rods", rods, 2).text("mode", player_->mode_name()).text("safety", safety_state_name(last_decision_.state));
   log_->push(line);
 }
 
@@ -159,7 +183,7 @@ void Runner::cycle() {
       throw std::runtime_error("the drives failed to boot: " + master_.failure());
     if (all_axes_ok(master_)) {
       playing_ = true;
-      player_.reset();
+      player_->reset();
       if (log_) log_->push(LogLine(obs.time, "playing").integer("boot_cycles", stats_.boot_cycles));
     } else if (stats_.boot_cycles > config_.boot_cycles) {
       std::string why;
@@ -189,7 +213,7 @@ void Runner::cycle() {
   }
   // the ball gone from view (a goal, a hand, a stalled camera): whatever
   // module ran is dropped without a transition
-  if (last_decision_.ball_unknown && !ball_unknown_) player_.abandon();
+  if (last_decision_.ball_unknown && !ball_unknown_) player_->abandon();
   ball_unknown_ = last_decision_.ball_unknown;
   master_.set_quick_stop(last_decision_.quick_stop);
   master_.set_enabled(last_decision_.enable);

@@ -55,6 +55,17 @@ struct RunnerStats {
   std::vector<double> period_seconds;  // run() on a real-time clock: start to start of cycles (s)
 };
 
+// what the loop runs in the Player's place while it is set (the action
+// games): it sees the cycle's observation and writes the rods' commands, as
+// a ros2_control controller sees state and command handles only; the
+// SafetySupervisor still stands between it and the drives
+class RunnerController {
+ public:
+  virtual ~RunnerController() = default;
+  // false: no fresh command this cycle (the supervisor holds, then stops)
+  virtual bool update(const Observation& obs, RodCommands& commands) = 0;
+};
+
 class Runner {
  public:
   // `agent` (may be null) is the selector when it is an AdpAgent: it then
@@ -77,6 +88,16 @@ class Runner {
   // end of a run); runs cycles until the drives report it or `max_cycles`
   void stop_rods(int max_cycles = 50, const std::function<void()>& between = {});
 
+  // `controller` plays instead of the Player from the next cycle on; null:
+  // the Player again, from a new episode
+  void set_controller(RunnerController* controller);
+  RunnerController* controller() const { return controller_; }
+  // another MDP model (another Dribble form) with its selector's agent (may
+  // be null): a new Player from the next cycle on. `model` outlives the
+  // runner; the Selector given at construction forwards to the new one.
+  void switch_model(const MdpModel& model, AdpAgent* agent);
+  const MdpModel& model() const { return *model_; }
+
   // every played cycle is also given to `recorder` (may be null), for kicker fit
   void set_recorder(CycleRecorder* recorder) { recorder_ = recorder; }
 
@@ -84,7 +105,7 @@ class Runner {
   const RunnerStats& stats() const { return stats_; }
   const SafetySupervisor& supervisor() const { return supervisor_; }
   SafetySupervisor& supervisor() { return supervisor_; }
-  const Player& player() const { return player_; }
+  const Player& player() const { return *player_; }
   const SafetyDecision& last_decision() const { return last_decision_; }
   HardwareBody& body() { return body_; }
   const RunnerConfig& config() const { return config_; }
@@ -98,15 +119,16 @@ class Runner {
   bool all_disabled() const;  // every drive reports a state without power to the motor
 
   RunnerConfig config_;
-  const MdpModel& model_;
+  const MdpModel* model_;
   DriveMaster& master_;
   const Clock& clock_;
   HardwareBody body_;
-  Player player_;
+  std::unique_ptr<Player> player_;
   Selector& selector_;
   AdpAgent* agent_;
   RunLog* log_;
   CycleRecorder* recorder_ = nullptr;
+  RunnerController* controller_ = nullptr;
   SafetySupervisor supervisor_;
   SafetyDecision last_decision_{};
   RodCommands commands_{};
