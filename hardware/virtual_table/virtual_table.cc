@@ -55,6 +55,7 @@ struct VirtualTable::Impl {
   double start_time = 0;        // sim time at reset()
   double clock_at_start = 0;    // the clock then
   bool rendering = true;
+  bool refereeing = true;
   std::function<void(const SimTable&)> on_frame;
 };
 
@@ -164,7 +165,7 @@ void VirtualTable::advance() {
   }
   m.sim.write(commands);
   set_encoders(m.sim, config_.drives, m.drives);
-  m.referee.after_period(m.sim, stats_);
+  if (m.refereeing) m.referee.after_period(m.sim, stats_);
   stats_.sim_seconds = m.sim.time() - m.start_time;
   if (m.rendering) m.camera.capture();
   else m.camera.skip();
@@ -181,6 +182,7 @@ FakeCia402Drive& VirtualTable::drive(int axis) {
 
 void VirtualTable::set_frame_callback(std::function<void(const SimTable&)> f) { impl_->on_frame = std::move(f); }
 void VirtualTable::set_rendering(bool on) { impl_->rendering = on; }
+void VirtualTable::set_refereeing(bool on) { impl_->refereeing = on; }
 double VirtualTable::period() const { return config_.env.sim.control_period; }
 double VirtualTable::to_clock_time(double sim_time) const {
   return impl_->clock_at_start + (sim_time - impl_->start_time);

@@ -107,6 +107,10 @@ class VirtualTable {
   const std::string& opponent() const { return config_.env.opponent; }
   // called after every period with the simulated table (videos)
   void set_frame_callback(std::function<void(const SimTable&)> f);
+  // the referee serves, counts and serves again only while this is on
+  // (default); off, the ball stays where it is put (the action games set
+  // their trials up themselves)
+  void set_refereeing(bool on);
   // frames are rendered only while this is on (default); off, camera()
   // gives nothing and a period costs the physics only (runs and tests that
   // do not read the camera)
