@@ -6,19 +6,13 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "game_report.h"
 #include "progress.h"
 #include "kicker/env/games/action_games.h"
 #include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
 
-namespace {
-RodRole rod_from(const std::string& s) {
-  for (int r = 0; r < kRodsPerTeam; ++r)
-    if (s == rod_role_name(static_cast<RodRole>(r))) return static_cast<RodRole>(r);
-  throw UsageError("kicker game: --rod must be goalkeeper, defender, midfield or attacker, not '" + s + "'");
-}
-}  // namespace
 
 int cmd_game(int argc, char** argv) {
   CliArgs args("game NAME",
@@ -50,7 +44,7 @@ int cmd_game(int argc, char** argv) {
   }
   GameOptions options;
   options.kind = *kind;
-  options.rod = rod_from(args.str("rod"));
+  options.rod = rod_from_name(args.str("rod"), "game");
   std::int64_t trials = args.integer("trials");
   if (trials < 1 || trials > 1000000) throw UsageError("kicker game: --trials must be in [1, 1000000]");
   options.trials = static_cast<int>(trials);
@@ -71,21 +65,7 @@ int cmd_game(int argc, char** argv) {
   if (args.flag("json")) {
     std::cout << r.to_json().dump(2) << "\n";
   } else {
-    std::printf("%s on the %s: %d trials, %d successes (%.1f%%)", game_name(*kind),
-                rod_role_name(options.rod), r.trials, r.successes, 100 * r.rate());
-    if (r.not_started) std::printf(", %d not started (no lock)", r.not_started);
-    std::printf("\n");
-    for (auto& [name, n] : r.outcomes) std::printf("  %-18s %d\n", name.c_str(), n);
-    if (options.speed_classes || *kind == GameKind::LockFast)
-      for (const SpeedClassCount& s : r.speed_classes)
-        std::printf("  %-14s %3d/%-3d %5.1f%%\n", s.label.c_str(), s.successes, s.trials,
-                    s.trials ? 100.0 * s.successes / s.trials : 0.0);
-    if (*kind == GameKind::Touch)
-      std::printf("  Touch %d success / %d failure; LockSlow %d success / %d failure, %d without a chance"
-                  " (thesis: 76/3, 29/11)\n",
-                  r.touch_success, r.touch_failure, r.lockslow_success, r.lockslow_failure,
-                  r.lockslow_no_chance);
-    if (r.mean_kick_speed > 0) std::printf("  mean kick speed %.2f m/s\n", r.mean_kick_speed);
+    print_game_result(r, options.speed_classes);
   }
   if (args.has("plot") && !args.str("plot").empty()) {
     std::filesystem::path png = args.str("plot");

@@ -2,6 +2,8 @@
 // camera (V4L2) and the drives (CAN) of configs/hardware.json, the
 // calibration `kicker calibrate` saved, and a pretrained table (or a
 // baseline). Ctrl-C or SIGTERM stops the rods and saves a learning table.
+#include <atomic>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +11,8 @@
 #include "commands.h"
 #include "robot_args.h"
 #include "robot_console.h"
+#include "robot_games.h"
+#include "game_report.h"
 #include "run_report.h"
 #include "kicker/env/world/paths.h"
 #include "kicker/hardware/camera/ball_locator.h"
@@ -29,11 +33,14 @@ int cmd_run(int argc, char** argv) {
       {"calibration", "FILE", "the camera calibration (default: camera.json's calibration.file)", ""},
       {"realtime", "", "run the loop with SCHED_FIFO at runner.realtime.priority, memory locked and pinned to\n"
                        "runner.realtime.cpu; says what it could not get", ""},
-      {"json", "", "print the report as JSON", ""}});
+      {"json", "", "print the report as JSON (with --game: the game's, as kicker game prints it)", ""}});
+  std::vector<CliArgs::Option> all = options;
+  for (CliArgs::Option& o : game_options()) all.push_back(o);
   CliArgs args("run",
                "Play on the real table: camera in, CAN out, the same world model, Player and actions as in\n"
-               "simulation, with the SafetySupervisor between the Player and the drives.",
-               options);
+               "simulation, with the SafetySupervisor between the Player and the drives. With --game, an\n"
+               "action game: the operator passes or places the ball when asked.",
+               all);
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
     return 0;
@@ -41,6 +48,8 @@ int cmd_run(int argc, char** argv) {
   const std::filesystem::path config_file = data_path(args.str("config"));
   RunnerConfig config = RunnerConfig::load(config_file);
   RobotPlayer player = robot_player_from_args(args, config, "run");
+  const std::optional<GameOptions> game = game_from_args(args, "run");
+  const GameConfig games = game_config_from_args(args);
 
   // the hardware: CAN first (it says clearly when this machine has none),
   // then the camera and its calibration
@@ -85,14 +94,51 @@ int cmd_run(int argc, char** argv) {
     if (!rt.all()) std::cerr << "kicker run --realtime: the loop runs without what it could not get\n";
   }
   const double seconds = args.optional_str("seconds").empty() ? -1 : args.number("seconds");
+  // an action game: the operator sets each trial's ball up when asked; the
+  // referee is the robot's own world model
+  auto play_one = [&](const GameOptions& o) {
+    GameStage stage;
+    stage.between = [&] { console.after_cycle(); };
+    return play_on_runner(runner, config, games, clock, std::move(stage), stop.flag(), o, console);
+  };
+  std::atomic<bool> leave{false};
+  const auto between = [&] {
+    console.after_cycle();
+    leave = stop.flag().load() || console.game_asked();
+  };
+  std::optional<GameResult> played;
   try {
-    runner.run(stop.flag(), seconds, [&] { console.after_cycle(); });
+    if (game) {
+      played = play_one(*game);
+    } else {
+      // play; a game the console asks for is played between two runs of the loop
+      while (!stop.flag().load() && (seconds < 0 || runner.stats().played_seconds < seconds - 1e-9)) {
+        runner.run(leave, seconds < 0 ? -1 : seconds - runner.stats().played_seconds, between);
+        const std::optional<RobotConsole::GameAsk> ask = console.take_game();
+        if (!ask) break;
+        leave = false;
+        GameOptions o;
+        o.kind = ask->kind;
+        o.rod = ask->rod;
+        o.trials = ask->trials;
+        o.seed = args.seed("seed");
+        std::fprintf(stderr, "game: %s\n", play_one(o).to_json().dump().c_str());
+      }
+    }
   } catch (const std::exception& e) {
     std::cerr << "kicker run: " << e.what() << "\n";
     runner.stop_rods();
     save_learned(player, std::cerr);
     if (recorder) recorder->close();
     return 1;
+  }
+  if (played) {
+    runner.stop_rods();
+    save_learned(player, std::cerr);
+    if (recorder) recorder->close();
+    if (args.flag("json")) std::cout << played->to_json().dump(2) << "\n";
+    else print_game_result(*played, false);
+    return 0;
   }
   runner.stop_rods();
   save_learned(player, std::cerr);

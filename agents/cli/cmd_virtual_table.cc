@@ -5,6 +5,7 @@
 // runner calibrates the camera from rendered frames as `kicker calibrate`
 // would, boots the drives over CAN and plays from frames and CAN frames.
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -14,6 +15,8 @@
 #include "progress.h"
 #include "robot_args.h"
 #include "robot_console.h"
+#include "robot_games.h"
+#include "game_report.h"
 #include "run_report.h"
 #include "top_video.h"
 #include "kicker/env/world/config_overlay.h"
@@ -21,7 +24,9 @@
 #include "kicker/hardware/camera/ball_locator.h"
 #include "kicker/env/opponents/registry.h"
 #include "kicker/hardware/runner/runner.h"
+#include "kicker/hardware/virtual_table/referee.h"
 #include "kicker/hardware/virtual_table/virtual_table.h"
+#include "kicker/env/games/game_table.h"
 
 namespace kicker::cli {
 
@@ -32,11 +37,13 @@ int cmd_virtual_table(int argc, char** argv) {
       {"minutes", "M", "simulated minutes of play", "2"},
       {"video", "FILE", "a video of the table from above (.mp4 or .avi), 25 frames/s", ""},
       {"world-overlay", "FILE", "changes to the simulated table only (a foreign table the robot's configs do not know)", ""},
-      {"json", "", "print the report as JSON", ""}});
+      {"json", "", "print the report as JSON (with --game: the game's, as kicker game prints it)", ""}});
+  std::vector<CliArgs::Option> all = options;
+  for (CliArgs::Option& o : game_options()) all.push_back(o);
   CliArgs args("virtual-table",
                "Play the hardware runner through the simulated table: rendered camera frames in, CAN frames\n"
-               "to emulated CiA 402 drives out, against a scripted opponent.",
-               options);
+               "to emulated CiA 402 drives out, against a scripted opponent; or an action game (--game).",
+               all);
   if (!args.parse(argc, argv)) {
     std::cout << args.help();
     return 0;
@@ -59,6 +66,8 @@ int cmd_virtual_table(int argc, char** argv) {
     return VirtualTableConfig::load(config_file);
   }();
   if (std::string o = args.optional_str("opponent"); !o.empty()) table_config.env.opponent = o;
+  const std::optional<GameOptions> game = game_from_args(args, "virtual-table");
+  const GameConfig games = game_config_from_args(args);
   const double minutes = args.number("minutes");
   if (!(minutes > 0)) throw UsageError("kicker virtual-table: --minutes must be positive");
 
@@ -110,14 +119,64 @@ int cmd_virtual_table(int argc, char** argv) {
   StopOnSignal stop;
   Progress progress("virtual table", minutes * 60, "s");
   runner.start();
-  runner.run(stop.flag(), minutes * 60, [&] {
+  // an action game: the referee and the scripted opponent make way (figures
+  // up), the game puts each trial's ball on the table itself
+  std::uint64_t game_seed = args.seed("seed");
+  auto play_one = [&](const GameOptions& o) {
+    const std::string opponent = table.opponent();
+    table.set_refereeing(false);
+    table.set_opponent("clear", ++game_seed);
+    GameStage stage;
+    stage.place_ball = [&table](Vec2 p, Vec2 v) { place_rolling_ball(table.sim(), p, v); };
+    stage.park_ball = [&table] { table.sim().place_ball(Referee::out_of_view()); };
+    stage.truth = [&table] {
+      const BallState b = table.sim().ball();
+      return FieldBall{{b.position.x, b.position.y}, b.position.z, {b.velocity.x, b.velocity.y}};
+    };
+    stage.goal = [&table] { return table.sim().goal() != GoalEvent::None; };
+    stage.out_of_play = [&table] { return table.sim().ball_out_of_play(); };
+    stage.between = [&] {
+      table.advance();
+      console.after_cycle();
+    };
+    GameResult r = play_on_runner(runner, config, games, clock, std::move(stage), stop.flag(), o, console);
+    table.set_opponent(opponent, ++game_seed);
+    table.set_refereeing(true);
+    return r;
+  };
+  if (game) {
+    const GameResult r = play_one(*game);
+    runner.stop_rods(50, [&] { table.advance(); });
+    save_learned(player, std::cerr);
+    if (recorder) recorder->close();
+    if (args.flag("json")) std::cout << r.to_json().dump(2) << "\n";
+    else print_game_result(r, false);
+    return 0;
+  }
+  // play; a game the console asks for is played between two runs of the loop
+  std::atomic<bool> leave{false};
+  const auto between = [&] {
     table.advance();
     const VirtualTableStats& s = table.stats();
     progress.set_note("goals " + std::to_string(s.goals_for) + ":" + std::to_string(s.goals_against) + " " +
                       safety_state_name(runner.supervisor().state()) + " " + table.opponent());
     progress.update(runner.stats().played_seconds);
     console.after_cycle();
-  });
+    leave = stop.flag().load() || console.game_asked();
+  };
+  while (!stop.flag().load() && runner.stats().played_seconds < minutes * 60 - 1e-9) {
+    runner.run(leave, minutes * 60 - runner.stats().played_seconds, between);
+    const std::optional<RobotConsole::GameAsk> ask = console.take_game();
+    if (!ask) break;
+    leave = false;
+    GameOptions o;
+    o.kind = ask->kind;
+    o.rod = ask->rod;
+    o.trials = ask->trials;
+    o.seed = ++game_seed;
+    const GameResult r = play_one(o);
+    std::fprintf(stderr, "game: %s\n", r.to_json().dump().c_str());
+  }
   progress.finish();
   runner.stop_rods(50, [&] { table.advance(); });
   save_learned(player, std::cerr);
