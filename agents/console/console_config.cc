@@ -21,6 +21,13 @@ ConsoleConfig ConsoleConfig::load(const std::filesystem::path& file) {
   c.answer_timeout = n.number("answer_timeout", 0.01, 600.0);
   c.max_body = n.integer("max_body", 64, 1 << 20);
   c.token_bytes = n.integer("token_bytes", 8, 64);
+  if (n.has("server_scheduling")) {
+    const std::string s = n.string("server_scheduling");
+    if (s == "idle") c.server_scheduling = ConsoleConfig::Scheduling::Idle;
+    else if (s == "nice") c.server_scheduling = ConsoleConfig::Scheduling::Nice;
+    else if (s == "normal") c.server_scheduling = ConsoleConfig::Scheduling::Normal;
+    else n.fail("server_scheduling", "must be \"idle\", \"nice\" or \"normal\", not \"" + s + "\"");
+  }
   doc.finish();
   return c;
 }

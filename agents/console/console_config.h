@@ -17,6 +17,10 @@ struct ConsoleConfig {
   double answer_timeout = 10;          // s a control request waits for the loop
   int max_body = 4096;                 // bytes of a control request's body
   int token_bytes = 16;                // random bytes of the control token
+  // how the server's threads are scheduled beside the control loop (Linux):
+  // Idle (SCHED_IDLE: they run only on a core the loop and everything else
+  // leave idle), Nice (nice 19, the lowest normal priority), or Normal
+  enum class Scheduling { Idle, Nice, Normal } server_scheduling = Scheduling::Idle;
 
   // throws ConfigError naming the file and key
   static ConsoleConfig load(const std::filesystem::path& file);
