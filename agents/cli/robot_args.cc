@@ -2,6 +2,7 @@
 
 #include <csignal>
 #include <ostream>
+#include <stdexcept>
 
 #include "kicker/agents/baselines/clear_model.h"
 #include "kicker/agents/baselines/decision_tree.h"
@@ -50,6 +51,7 @@ RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, co
   if (!learn.empty() && table.empty()) throw UsageError("kicker " + command + ": --learn needs --table");
   RobotPlayer p;
   const std::uint64_t seed = args.seed("seed");
+  p.seed = seed;
   if (!table.empty()) {
     p.data = load_table(table);
     p.model = std::make_unique<MdpModel>(p.data->form);
@@ -85,6 +87,30 @@ RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, co
     p.what = selector;
   }
   return p;
+}
+
+FormPlayer form_player(RobotPlayer& p, DribbleForm form) {
+  if (form == p.model->form()) return {*p.model, p.selector(), p.agent.get()};
+  RobotPlayer::Form& f = p.forms[static_cast<std::size_t>(form)];
+  if (!f.model) {
+    auto model = std::make_unique<MdpModel>(form);
+    if (p.agent) {
+      f.agent = std::make_unique<AdpAgent>(*model, p.agent->config(), p.agent->rewards(), p.seed);
+      f.agent->iterate_offline();
+      f.agent->set_learning(!p.save_to.empty());
+    } else if (p.what == "decision-tree") {
+      f.baseline = std::make_unique<DecisionTreeSelector>(*model);
+    } else if (p.what == "clear-model") {
+      f.baseline = std::make_unique<ClearModelSelector>(*model);
+    } else if (p.what == "random") {
+      f.baseline = std::make_unique<RandomSelector>(p.seed);
+    } else {
+      throw std::logic_error("the " + p.what + " baseline plays the " + dribble_form_name(p.model->form()) +
+                             " form only");
+    }
+    f.model = std::move(model);
+  }
+  return {*f.model, f.agent ? static_cast<Selector&>(*f.agent) : *f.baseline, f.agent.get()};
 }
 
 std::unique_ptr<CycleRecorder> recorder_from_args(const CliArgs& args, const RunnerConfig& config) {

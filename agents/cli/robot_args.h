@@ -4,6 +4,7 @@
 // atomically when the run ends (also on Ctrl-C / SIGTERM).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <iosfwd>
@@ -32,9 +33,30 @@ struct RobotPlayer {
   std::unique_ptr<Selector> baseline;  // without
   std::string what;                  // the table's file or the baseline's name
   std::filesystem::path save_to;     // where a learning table is saved (empty: not learning)
+  std::uint64_t seed = 1;
+
+  // the other Dribble forms, made when the console switches to one: a
+  // baseline on that form's model, or a table of that form learning from
+  // nothing as the loaded one learns (a table holds one form's experience)
+  struct Form {
+    std::unique_ptr<MdpModel> model;
+    std::unique_ptr<AdpAgent> agent;
+    std::unique_ptr<Selector> baseline;
+  };
+  std::array<Form, kNumDribbleForms> forms;
 
   Selector& selector() { return agent ? static_cast<Selector&>(*agent) : *baseline; }
 };
+
+// what plays a Dribble form: the loaded table's own (or the baseline's first)
+// form, else one made in `p.forms`; throws std::logic_error for a player
+// that cannot play `form` (the planner)
+struct FormPlayer {
+  const MdpModel& model;
+  Selector& selector;
+  AdpAgent* agent;  // null: a baseline
+};
+FormPlayer form_player(RobotPlayer& p, DribbleForm form);
 
 // builds the player from the options; a table's own transient rules
 // replace config.player (what was pretrained is what plays)

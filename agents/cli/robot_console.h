@@ -2,7 +2,8 @@
 // the server, the watched selector the Runner is given, and the loop's side
 // (RunnerConsole) with the controls both commands share: save the table
 // (atomically, to the run's table file or one the page names), iterate
-// offline, the opponent model, end the run. Inactive without --console.
+// offline, the opponent model, the Dribble form, an action game, end the
+// run. Inactive without --console.
 //
 //   RobotConsole console(args, config, player, "run", facts);
 //   Runner runner(..., console.selector(), player.agent.get(), log);
@@ -11,6 +12,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli_args.h"
@@ -37,8 +39,22 @@ class RobotConsole {
     if (link_) link_->after_cycle();
   }
 
+  // an action game the page asked for; the command plays it between two
+  // runs of its loop (robot_games.h) and shows its progress in game()
+  struct GameAsk {
+    GameKind kind = GameKind::LockFast;
+    RodRole rod = RodRole::Defender;
+    int trials = 0;
+  };
+  bool game_asked() const { return asked_.has_value(); }
+  std::optional<GameAsk> take_game();
+  ConsoleGame& game() { return game_; }
+
  private:
   RobotPlayer& player_;
+  AdpAgent* playing_;       // the table playing now (the Dribble form's), or null
+  std::optional<GameAsk> asked_;
+  ConsoleGame game_{};
   std::unique_ptr<ConsoleServer> server_;
   std::unique_ptr<DecisionWatch> watch_;
   std::unique_ptr<RunnerConsole> link_;

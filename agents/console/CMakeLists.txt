@@ -15,5 +15,5 @@ add_custom_command(OUTPUT ${KICKER_CONSOLE_ASSETS}
 add_library(kicker_console STATIC ${KICKER_CONSOLE_SOURCES} ${KICKER_CONSOLE_ASSETS})
 target_include_directories(kicker_console PUBLIC ${KICKER_INCLUDE_ROOT})
 target_compile_options(kicker_console PRIVATE ${KICKER_WARNINGS})
-target_link_libraries(kicker_console PUBLIC kicker_runner kicker_sim kicker_adp kicker_mdp kicker_opponents kicker_world
+target_link_libraries(kicker_console PUBLIC kicker_runner kicker_games kicker_sim kicker_adp kicker_mdp kicker_opponents kicker_world
   PRIVATE PkgConfig::CPP_HTTPLIB)

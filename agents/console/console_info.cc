@@ -1,5 +1,7 @@
 #include "kicker/agents/console/console_info.h"
 
+#include "kicker/env/games/action_games.h"
+
 #include <map>
 #include <tuple>
 
@@ -70,12 +72,18 @@ nlohmann::json console_info(const TableConfig& table, const MdpModel& model, con
   }
   nlohmann::json actions = nlohmann::json::array();
   for (int a = 0; a < model.num_actions(); ++a) actions.push_back(std::string(model.action_name(MdpAction{a})));
+  nlohmann::json games = nlohmann::json::array(), rod_names = nlohmann::json::array();
+  for (int g = 0; g < kGameKinds; ++g) games.push_back(game_name(static_cast<GameKind>(g)));
+  for (int r = 0; r < kRodsPerTeam; ++r) rod_names.push_back(rod_role_name(static_cast<RodRole>(r)));
   return {{"command", facts.command},
           {"player", facts.player},
           {"controls", facts.controls},
           {"has_truth", facts.has_truth},
           {"opponents", opponent_names()},
           {"dribble_form", dribble_form_name(model.form())},
+          {"dribble_forms", {dribble_form_name(DribbleForm::Combined), dribble_form_name(DribbleForm::Single)}},
+          {"games", std::move(games)},
+          {"rods", std::move(rod_names)},
           {"table", std::move(geometry)},
           {"states", std::move(states)},
           {"actions", std::move(actions)}};

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kicker/env/games/action_games.h"
+#include "kicker/env/mdp/mdp_action.h"
 #include "kicker/env/opponents/registry.h"
 
 namespace kicker {
@@ -17,6 +19,8 @@ const char* console_request_name(ConsoleRequest::Kind k) {
     case ConsoleRequest::Kind::Stop: return "stop";
     case ConsoleRequest::Kind::IterateOffline: return "iterate_offline";
     case ConsoleRequest::Kind::SaveTable: return "save_table";
+    case ConsoleRequest::Kind::Game: return "game";
+    case ConsoleRequest::Kind::Dribble: return "dribble";
     case ConsoleRequest::Kind::Inspect: return "inspect";
   }
   return "?";
@@ -41,6 +45,18 @@ std::string string_field(const nlohmann::json& j, const char* key) {
   if (!j.contains(key)) throw RequestError(std::string("missing '") + key + "'");
   if (!j[key].is_string()) throw RequestError(std::string("'") + key + "' must be a string");
   return j[key].get<std::string>();
+}
+
+std::string joined_games() {
+  std::string s;
+  for (int g = 0; g < kGameKinds; ++g) s += std::string(g ? ", " : "") + game_name(static_cast<GameKind>(g));
+  return s;
+}
+
+std::string joined_rods() {
+  std::string s;
+  for (int r = 0; r < kRodsPerTeam; ++r) s += std::string(r ? ", " : "") + rod_role_name(static_cast<RodRole>(r));
+  return s;
 }
 
 // a table file below the working directory: relative, no "..", ends in .table
@@ -82,9 +98,36 @@ ConsoleRequest parse_console_request(std::string_view body) {
     check_table_file(f);
     r.kind = ConsoleRequest::Kind::SaveTable;
     std::copy(f.begin(), f.end(), r.file.begin());
+  } else if (command == "game") {
+    only_keys(j, {"game", "rod", "trials"});
+    const std::string game = string_field(j, "game");
+    const std::optional<GameKind> kind = game_from_name(game);
+    if (!kind) throw RequestError("'" + game + "' is no action game (" + joined_games() + ")");
+    const std::string rod = string_field(j, "rod");
+    int role = -1;
+    for (int i = 0; i < kRodsPerTeam; ++i)
+      if (rod == rod_role_name(static_cast<RodRole>(i))) role = i;
+    if (role < 0) throw RequestError("'" + rod + "' is no rod (" + joined_rods() + ")");
+    if (!j.contains("trials")) throw RequestError("missing 'trials'");
+    const nlohmann::json& t = j["trials"];
+    if (!t.is_number_integer() || t.get<std::int64_t>() < 1 || t.get<std::int64_t>() > kMaxGameTrials)
+      throw RequestError("'trials' must be a whole number in 1.." + std::to_string(kMaxGameTrials));
+    r.kind = ConsoleRequest::Kind::Game;
+    r.game = static_cast<int>(*kind);
+    r.rod = role;
+    r.trials = static_cast<int>(t.get<std::int64_t>());
+  } else if (command == "dribble") {
+    only_keys(j, {"form"});
+    const std::string form = string_field(j, "form");
+    const std::optional<DribbleForm> f = dribble_form_from_name(form);
+    // the thesis's two forms (Fig. 6.7's switch); TargetList is a table's form, not switched to
+    if (!f || *f == DribbleForm::TargetList)
+      throw RequestError("'" + form + "' is no Dribble form to switch to (combined, single)");
+    r.kind = ConsoleRequest::Kind::Dribble;
+    r.dribble = static_cast<int>(*f);
   } else {
     throw RequestError("unknown command '" + command +
-                       "' (opponent, pause, resume, stop, iterate_offline, save_table)");
+                       "' (opponent, pause, resume, stop, iterate_offline, save_table, game, dribble)");
   }
   return r;
 }

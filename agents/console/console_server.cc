@@ -4,10 +4,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <random>
 #include <stdexcept>
 
 #include "kicker/agents/console/console_assets.h"
+#include "kicker/agents/console/server_threads.h"
 
 namespace kicker {
 
@@ -59,8 +61,15 @@ ConsoleServer::ConsoleServer(const ConsoleConfig& config, const ConsoleAddress& 
       host_(address.host),
       token_(make_console_token(config.token_bytes)),
       server_(std::make_unique<httplib::Server>()) {
+  for (int f = 0; f < kNumDribbleForms; ++f)
+    if (f != static_cast<int>(model_.form()))
+      other_models_[static_cast<std::size_t>(f)] = std::make_unique<MdpModel>(static_cast<DribbleForm>(f));
+  // every server thread gives way to the control loop (server_scheduling)
   const int threads = config_.threads;
-  server_->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
+  const ConsoleConfig::Scheduling scheduling = config_.server_scheduling;
+  server_->new_task_queue = [threads, scheduling] {
+    return new IdleTaskQueue(static_cast<std::size_t>(threads), scheduling);
+  };
   server_->set_payload_max_length(static_cast<std::size_t>(config_.max_body));
   server_->set_read_timeout(5, 0);
   server_->set_write_timeout(5, 0);
@@ -71,10 +80,21 @@ ConsoleServer::ConsoleServer(const ConsoleConfig& config, const ConsoleAddress& 
     throw std::runtime_error("kicker console: cannot listen on " + host_ + ":" + std::to_string(address.port) +
                              " (address in use, or not an address of this machine)");
   port_ = port;
-  thread_ = std::thread([this] { server_->listen_after_bind(); });
+  std::promise<std::string> lowered;
+  std::future<std::string> got = lowered.get_future();
+  thread_ = std::thread([this, scheduling, &lowered] {
+    lowered.set_value(lower_this_thread(scheduling));
+    server_->listen_after_bind();
+  });
+  scheduling_ = got.get();
 }
 
 ConsoleServer::~ConsoleServer() { stop(); }
+
+const MdpModel& ConsoleServer::model_for(int form) const {
+  if (form < 0 || form >= kNumDribbleForms || form == static_cast<int>(model_.form())) return model_;
+  return *other_models_[static_cast<std::size_t>(form)];
+}
 
 void ConsoleServer::stop() {
   if (stopping_.exchange(true)) return;
@@ -112,14 +132,13 @@ void ConsoleServer::routes() {
 
   s.Get("/api/info", [this](const httplib::Request&, httplib::Response& res) { json_reply(res, 200, info_); });
   s.Get("/api/snapshot", [this](const httplib::Request&, httplib::Response& res) {
-    ConsoleSnapshot snap;
-    if (snapshots_.read(snap) == 0) return error_reply(res, 503, "no cycle played yet");
-    json_reply(res, 200, to_json(snap, model_).dump());
+    const auto text = snapshot_json_.get(snapshots_, [this](const ConsoleSnapshot& snap) { return to_json(snap, model_for(snap.dribble)).dump(); });
+    if (!text.json) return error_reply(res, 503, "no cycle played yet");
+    json_reply(res, 200, *text.json);
   });
   s.Get("/api/policy", [this](const httplib::Request&, httplib::Response& res) {
-    PolicySnapshot p;
-    policies_.read(p);
-    json_reply(res, 200, to_json(p, model_).dump());
+    const auto text = policy_json_.get(policies_, [this](const PolicySnapshot& p) { return to_json(p, model_for(p.dribble)).dump(); });
+    json_reply(res, 200, text.json ? *text.json : to_json(PolicySnapshot{}, model_).dump());
   });
   s.Get("/api/training", [this](const httplib::Request&, httplib::Response& res) {
     TrainingSnapshot t;
@@ -145,7 +164,7 @@ void ConsoleServer::routes() {
       if (!a) return error_reply(res, 504, "the loop did not answer in time");
       if (a->status != 200 || !a->body.empty()) return json_reply(res, a->status, a->body);
       inspections_.read(*inspection);
-      if (inspection->state == st->id) return json_reply(res, 200, to_json(*inspection, model_).dump());
+      if (inspection->state == st->id) return json_reply(res, 200, to_json(*inspection, model_for(inspection->dribble)).dump());
     }
     error_reply(res, 503, "other pages asked for states at the same time; try again");
   });
@@ -172,16 +191,18 @@ void ConsoleServer::routes() {
           if (stopping_.load()) return false;
           std::this_thread::sleep_until(seen->next);
           seen->next = std::max(seen->next + period, std::chrono::steady_clock::now());
+          // each version is serialized once for every page (JsonOnce)
           std::string out;
-          ConsoleSnapshot snap;
-          if (const std::uint64_t v = snapshots_.read(snap); v != seen->snapshot) {
-            seen->snapshot = v;
-            out += sse("snapshot", to_json(snap, model_).dump());
+          if (snapshots_.version() != seen->snapshot) {
+            const auto text =
+                snapshot_json_.get(snapshots_, [this](const ConsoleSnapshot& snap) { return to_json(snap, model_for(snap.dribble)).dump(); });
+            if (text.json) out += sse("snapshot", *text.json);
+            seen->snapshot = text.version;
           }
           if (policies_.version() != seen->policy) {
-            PolicySnapshot p;
-            seen->policy = policies_.read(p);
-            out += sse("policy", to_json(p, model_).dump());
+            const auto text = policy_json_.get(policies_, [this](const PolicySnapshot& p) { return to_json(p, model_for(p.dribble)).dump(); });
+            if (text.json) out += sse("policy", *text.json);
+            seen->policy = text.version;
           }
           if (training_.version() != seen->training) {
             TrainingSnapshot t;

@@ -19,6 +19,7 @@
 // requests from controls() at a cycle boundary. None of these waits.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -30,6 +31,7 @@
 #include "kicker/agents/console/console_config.h"
 #include "kicker/agents/console/console_snapshot.h"
 #include "kicker/agents/console/control_queue.h"
+#include "kicker/agents/console/json_once.h"
 #include "kicker/agents/console/latest.h"
 #include "kicker/agents/console/training_snapshot.h"
 
@@ -62,15 +64,24 @@ class ConsoleServer {
   Latest<StateInspection>& inspections() { return inspections_; }
   ControlQueue& controls() { return controls_; }
 
+  // snapshots turned into JSON (once per published version, however many clients read it)
+  std::uint64_t snapshot_serializations() const { return snapshot_json_.made(); }
+  // how the server's threads are scheduled (lower_this_thread's answer for its listening thread)
+  const std::string& scheduling() const { return scheduling_; }
+
   // requests refused for a missing or wrong token (tests, the report)
   std::int64_t refused() const { return refused_.load(); }
   void stop();
 
  private:
   void routes();
+  // the model that names a snapshot's actions: its Dribble form's (−1: the one given)
+  const MdpModel& model_for(int form) const;
 
   ConsoleConfig config_;
   const MdpModel& model_;
+  // the other Dribble forms' models, for a run switched to another form
+  std::array<std::unique_ptr<MdpModel>, kNumDribbleForms> other_models_;
   std::string info_;  // /api/info, formatted once
   std::string host_;
   int port_ = 0;
@@ -79,6 +90,9 @@ class ConsoleServer {
   Latest<PolicySnapshot> policies_;
   Latest<TrainingSnapshot> training_;
   Latest<StateInspection> inspections_;
+  JsonOnce<ConsoleSnapshot> snapshot_json_;
+  JsonOnce<PolicySnapshot> policy_json_;
+  std::string scheduling_;
   ControlQueue controls_;
   std::atomic<int> streams_{0};
   std::atomic<std::int64_t> refused_{0};

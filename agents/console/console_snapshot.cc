@@ -1,7 +1,9 @@
 #include "kicker/agents/console/console_snapshot.h"
 
+#include <cstring>
 #include <string>
 
+#include "kicker/env/games/action_games.h"
 #include "kicker/env/opponents/registry.h"
 #include "kicker/hardware/runner/safety_supervisor.h"
 
@@ -76,6 +78,24 @@ nlohmann::json to_json(const ConsoleSnapshot& s, const MdpModel& model) {
     j["opponent_rods"] = rods_json(s.opponent_rods);
   }
   if (s.referee_for >= 0) j["referee"] = {s.referee_for, s.referee_against};
+  if (s.dribble >= 0 && s.dribble < kNumDribbleForms) j["dribble"] = dribble_form_name(static_cast<DribbleForm>(s.dribble));
+  if (s.game.kind >= 0 && s.game.kind < kGameKinds && s.game.rod >= 0 && s.game.rod < kRodsPerTeam) {
+    const ConsoleGame& g = s.game;
+    nlohmann::json outcomes = nlohmann::json::object();
+    for (int i = 0; i < g.outcomes && i < ConsoleGame::kMaxOutcomes; ++i) {
+      const auto& n = g.name[static_cast<std::size_t>(i)];
+      outcomes[std::string(n.data(), strnlen(n.data(), n.size()))] = g.count[static_cast<std::size_t>(i)];
+    }
+    j["game"] = {{"game", game_name(static_cast<GameKind>(g.kind))},
+                 {"rod", rod_role_name(static_cast<RodRole>(g.rod))},
+                 {"active", g.active},
+                 {"asked", g.asked},
+                 {"done", g.done},
+                 {"trials", g.trials},
+                 {"successes", g.successes},
+                 {"not_started", g.not_started},
+                 {"outcomes", std::move(outcomes)}};
+  }
   const auto& names = opponent_names();
   if (s.opponent >= 0 && s.opponent < static_cast<int>(names.size())) j["opponent"] = names[static_cast<std::size_t>(s.opponent)];
   nlohmann::json events = nlohmann::json::array();

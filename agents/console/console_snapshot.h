@@ -29,6 +29,19 @@ struct ConsoleEvent {
 
 inline constexpr int kConsoleEvents = 16;
 
+// an action game on the runner (kicker run/virtual-table --game, or started
+// from the console): its progress and the outcome counts so far
+struct ConsoleGame {
+  static constexpr int kMaxOutcomes = 6, kNameBytes = 24;
+  bool active = false;         // playing now
+  int kind = -1, rod = -1;     // GameKind, RodRole (−1: no game yet)
+  int asked = 0, done = 0;     // trials asked for, and gone through
+  int trials = 0, successes = 0, not_started = 0;  // as GameResult counts them
+  int outcomes = 0;            // entries of name/count used
+  std::array<std::array<char, kNameBytes>, kMaxOutcomes> name{};
+  std::array<int, kMaxOutcomes> count{};
+};
+
 struct ConsoleSnapshot {
   std::uint64_t cycle = 0;   // cycles played
   double time = 0;           // s, the runner's clock
@@ -55,6 +68,8 @@ struct ConsoleSnapshot {
   std::int64_t safety_events = 0;
   int safety_state = 0, safety_cause = 0;  // SafetyState, SafetyCause
   int opponent = -1;                       // index in opponent_names() (−1: not known)
+  int dribble = -1;                        // the Dribble form playing (DribbleForm; −1: not known)
+  ConsoleGame game{};
   // the newest events, a ring: event_total counts all, the newest is at (event_total − 1) % kConsoleEvents
   std::int64_t event_total = 0;
   std::array<ConsoleEvent, kConsoleEvents> events{};
@@ -65,6 +80,7 @@ struct ConsoleSnapshot {
 struct PolicySnapshot {
   std::uint64_t cycle = 0;
   bool has_table = false;
+  int dribble = -1;  // the form of the table's model (DribbleForm), which names its actions
   std::array<float, kNumMdpStates> utility{};
   std::array<std::int16_t, kNumMdpStates> action{};  // the policy's action id (−1: none)
   std::array<std::int64_t, kNumModules> module_transitions{};
@@ -94,6 +110,7 @@ struct StateInspection {
   };
   int state = -1;
   bool has_table = false;
+  int dribble = -1;  // the form of the table's model (DribbleForm)
   double utility = 0;
   int policy = -1;  // action id (−1: none)
   int rows = 0;

@@ -19,6 +19,7 @@ std::array<float, kNumModules> well_learned_fractions(const AdpAgent& agent) {
 void fill_policy(PolicySnapshot& p, const AdpAgent& agent, std::uint64_t cycle) {
   p.cycle = cycle;
   p.has_table = true;
+  p.dribble = static_cast<int>(agent.model().form());
   for (int s = 0; s < kNumMdpStates; ++s) {
     p.utility[static_cast<std::size_t>(s)] = static_cast<float>(agent.utility(MdpState{s}));
     const std::optional<MdpAction> a = agent.policy(MdpState{s});
@@ -35,6 +36,7 @@ void fill_inspection(StateInspection& out, const AdpAgent* agent, MdpState s) {
   out.rows = 0;
   out.truncated = false;
   if (!agent) return;
+  out.dribble = static_cast<int>(agent->model().form());
   const TransitionTable& t = agent->table();
   const MdpModel& model = agent->model();
   out.utility = agent->utility(s);

@@ -9,12 +9,12 @@
 
 namespace kicker {
 
-DecisionWatch::DecisionWatch(Selector& inner, std::size_t record_capacity) : inner_(inner) {
+DecisionWatch::DecisionWatch(Selector& inner, std::size_t record_capacity) : inner_(&inner) {
   recorded_.reserve(record_capacity);
 }
 
 MdpAction DecisionWatch::choose(MdpState state, const ActionMask& mask) {
-  const MdpAction a = inner_.choose(state, mask);
+  const MdpAction a = inner_->choose(state, mask);
   state_ = state;
   action_ = a;
   ++decisions_;
@@ -22,7 +22,7 @@ MdpAction DecisionWatch::choose(MdpState state, const ActionMask& mask) {
 }
 
 void DecisionWatch::observe(const Transition& t) {
-  inner_.observe(t);
+  inner_->observe(t);
   if (!recording_) return;
   if (recorded_.size() < recorded_.capacity()) recorded_.push_back(t);
   else overflowed_ = true;
@@ -45,6 +45,7 @@ RunnerConsole::RunnerConsole(ConsoleServer& server, Runner& runner, DecisionWatc
     : server_(server), runner_(runner), watch_(watch), agent_(agent), hooks_(std::move(hooks)),
       policy_every_(policy_every < 1 ? 1 : policy_every) {
   snap_.opponent = hooks_.opponent;
+  snap_.dribble = hooks_.dribble;
   publish_policy();
 }
 
@@ -91,6 +92,7 @@ void RunnerConsole::fill_snapshot() {
   snap_.safety_cause = static_cast<int>(runner_.supervisor().last_cause());
   snap_.safety_events = st.safety_events;
   if (hooks_.truth) hooks_.truth(snap_);
+  if (hooks_.game) hooks_.game(snap_.game);
 }
 
 void RunnerConsole::publish_policy() {
@@ -178,6 +180,25 @@ void RunnerConsole::handle(const ConsoleRequest& r) {
         c.answer(r.id, {200, answer_json({{"file", written.string()}, {"bytes", bytes}})});
         return;
       }
+      case ConsoleRequest::Kind::Game: {
+        if (!hooks_.start_game) return not_here("no action games on this command");
+        const GameKind kind = static_cast<GameKind>(r.game);
+        const RodRole rod = static_cast<RodRole>(r.rod);
+        hooks_.start_game(kind, rod, r.trials);
+        c.answer(r.id, {200, answer_json({{"game", game_name(kind)}, {"rod", rod_role_name(rod)},
+                                          {"trials", r.trials}, {"started", true}})});
+        return;
+      }
+      case ConsoleRequest::Kind::Dribble: {
+        if (!hooks_.set_dribble) return not_here("this command cannot switch the Dribble form");
+        if (offline_) return not_here("Iterate Offline is running on the table of this form; switch when it is done");
+        const DribbleForm form = static_cast<DribbleForm>(r.dribble);
+        agent_ = hooks_.set_dribble(form);
+        snap_.dribble = r.dribble;
+        publish_policy();
+        c.answer(r.id, {200, answer_json({{"dribble", dribble_form_name(form)}, {"table", agent_ != nullptr}})});
+        return;
+      }
       case ConsoleRequest::Kind::IterateOffline: {
         if (!agent_) return not_here("no table plays (a baseline)");
         if (offline_) return not_here("already running");
@@ -193,6 +214,8 @@ void RunnerConsole::handle(const ConsoleRequest& r) {
         return;  // answered by finish_offline()
       }
     }
+  } catch (const std::logic_error& e) {
+    not_here(e.what());
   } catch (const std::exception& e) {
     c.answer(r.id, refuse(500, std::string(name) + ": " + e.what()));
   }

@@ -25,6 +25,7 @@
 #include "kicker/agents/adp/adp_agent.h"
 #include "kicker/env/mdp/selector.h"
 #include "kicker/agents/console/console_server.h"
+#include "kicker/env/games/action_games.h"
 #include "kicker/hardware/runner/runner.h"
 
 namespace kicker {
@@ -34,6 +35,8 @@ namespace kicker {
 class DecisionWatch final : public Selector {
  public:
   explicit DecisionWatch(Selector& inner, std::size_t record_capacity = 4096);
+  // another selector from now on (another Dribble form's)
+  void set_inner(Selector& inner) { inner_ = &inner; }
   MdpAction choose(MdpState state, const ActionMask& mask) override;
   void observe(const Transition& t) override;
 
@@ -48,7 +51,7 @@ class DecisionWatch final : public Selector {
   bool overflowed() const { return overflowed_; }
 
  private:
-  Selector& inner_;
+  Selector* inner_;
   MdpState state_{-1};
   MdpAction action_{-1};
   std::int64_t decisions_ = 0;
@@ -69,6 +72,15 @@ struct ConsoleHooks {
   std::function<void()> stop;
   // the loop may wait while paused (the virtual table: its world waits too)
   bool can_pause = false;
+  // starts an action game from the next cycle boundary on (throws
+  // std::logic_error saying why not now)
+  std::function<void(GameKind, RodRole, int trials)> start_game;
+  // the game's progress and counts, into the snapshot
+  std::function<void(ConsoleGame&)> game;
+  // plays the other Dribble form from the next cycle on; returns the agent
+  // now playing (null: a baseline); throws std::logic_error saying why not
+  std::function<AdpAgent*(DribbleForm)> set_dribble;
+  int dribble = -1;  // the form playing at the start
 };
 
 class RunnerConsole {

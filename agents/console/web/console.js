@@ -42,6 +42,14 @@ function setupControls() {
   const sel = $('opponent-select');
   for (const o of info.opponents) sel.add(new Option(o, o));
   $('dribble-form').textContent = info.dribble_form;
+  const forms = $('dribble-select');
+  const label = { combined: 'Combined-Dribble', single: 'Single-Dribble' };
+  for (const f of info.dribble_forms) forms.add(new Option(label[f] || f, f));
+  forms.value = info.dribble_form;
+  const games = $('game-select'), rods = $('game-rod');
+  for (const g of info.games) games.add(new Option(g, g));
+  for (const r of info.rods) rods.add(new Option(r, r));
+  rods.value = 'defender';
   const offered = new Set(info.controls);
   const wire = (id, command, body = () => ({})) => {
     const b = $(id);
@@ -55,7 +63,11 @@ function setupControls() {
   wire('end', 'stop');
   wire('iterate', 'iterate_offline');
   wire('save', 'save_table', () => ($('save-file').value ? { file: $('save-file').value } : {}));
+  wire('dribble-set', 'dribble', () => ({ form: forms.value }));
+  wire('game-start', 'game', () => ({ game: games.value, rod: rods.value, trials: Number($('game-trials').value) }));
   sel.disabled = !offered.has('opponent');
+  forms.disabled = !offered.has('dribble');
+  games.disabled = rods.disabled = $('game-trials').disabled = !offered.has('game');
 }
 
 function showFacts(s) {
@@ -68,6 +80,14 @@ function showFacts(s) {
   $('module').textContent = d.module || '–';
   $('safety').textContent = `${s.safety.state} (${s.safety.cause})`;
   $('opponent').textContent = s.opponent || '–';
+  if (s.dribble) $('dribble-form').textContent = s.dribble;
+  const g = s.game;
+  if (g) {
+    const outcomes = Object.entries(g.outcomes).map(([k, n]) => `${k} ${n}`).join(', ');
+    $('game').textContent = `${g.game} on the ${g.rod}: ${g.done} of ${g.asked} trials${g.active ? ' (playing)' : ', done'}; ` +
+      `${g.successes} successes of ${g.trials} played${g.not_started ? `, ${g.not_started} not started` : ''}` +
+      (outcomes ? `; ${outcomes}` : '');
+  }
   $('counts').textContent = `${s.counts.decisions} decisions, ${s.counts.transitions} transitions, ${s.counts.kicks} kicks`;
   const list = $('events');
   list.replaceChildren(...s.events.slice().reverse().map((e) => {

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "kicker/env/games/action_games.h"
+#include "kicker/env/mdp/mdp_action.h"
+
 #include <random>
 #include <string>
 
@@ -26,6 +29,20 @@ TEST(ConsoleRequest, ParsesTheCommandsWithoutArguments) {
 TEST(ConsoleRequest, SaveTableTakesARelativeTableFileOrNone) {
   EXPECT_STREQ(parse_console_request(R"({"command":"save_table"})").file.data(), "");
   EXPECT_STREQ(parse_console_request(R"({"command":"save_table","file":"out/a.table"})").file.data(), "out/a.table");
+}
+
+TEST(ConsoleRequest, AGameNamesTheGameTheRodAndTheTrials) {
+  const ConsoleRequest r = parse_console_request(R"({"command":"game","game":"kickslow","rod":"midfield","trials":12})");
+  EXPECT_EQ(r.kind, ConsoleRequest::Kind::Game);
+  EXPECT_EQ(r.game, static_cast<int>(GameKind::KickSlow));
+  EXPECT_EQ(r.rod, static_cast<int>(RodRole::Midfield));
+  EXPECT_EQ(r.trials, 12);
+}
+
+TEST(ConsoleRequest, TheDribbleFormIsOneOfTheThesisTwo) {
+  EXPECT_EQ(parse_console_request(R"({"command":"dribble","form":"single"})").dribble, static_cast<int>(DribbleForm::Single));
+  EXPECT_EQ(parse_console_request(R"({"command":"dribble","form":"combined"})").dribble,
+            static_cast<int>(DribbleForm::Combined));
 }
 
 void expect_refused(const std::string& body, const std::string& says) {
@@ -51,6 +68,21 @@ TEST(ConsoleRequest, RefusesWhatIsNotAWellFormedRequest) {
   expect_refused(R"({"command":"save_table","file":"../up.table"})", "'..'");
   expect_refused(R"({"command":"save_table","file":"a.txt"})", ".table");
   expect_refused(R"({"command":"save_table","file":")" + std::string(300, 'a') + R"(.table"})", "too long");
+}
+
+TEST(ConsoleRequest, RefusesAGameOrDribbleFormItDoesNotKnow) {
+  expect_refused(R"({"command":"game","rod":"defender","trials":3})", "missing 'game'");
+  expect_refused(R"({"command":"game","game":"penalty","rod":"defender","trials":3})", "no action game (lockfast,");
+  expect_refused(R"({"command":"game","game":"touch","rod":"striker","trials":3})", "no rod (goalkeeper,");
+  expect_refused(R"({"command":"game","game":"touch","rod":"defender"})", "missing 'trials'");
+  expect_refused(R"({"command":"game","game":"touch","rod":"defender","trials":0})", "'trials' must be");
+  expect_refused(R"({"command":"game","game":"touch","rod":"defender","trials":2.5})", "'trials' must be");
+  expect_refused(R"({"command":"game","game":"touch","rod":"defender","trials":"9"})", "'trials' must be");
+  expect_refused(R"({"command":"game","game":"touch","rod":"defender","trials":100001})", "'trials' must be");
+  expect_refused(R"({"command":"game","game":"touch","rod":"defender","trials":3,"speed":1})", "unknown key 'speed'");
+  expect_refused(R"({"command":"dribble"})", "missing 'form'");
+  expect_refused(R"({"command":"dribble","form":"targetlist"})", "no Dribble form to switch to");
+  expect_refused(R"({"command":"dribble","form":"double"})", "no Dribble form to switch to");
 }
 
 TEST(ConsoleRequest, RandomBytesAreRefusedNeverCrash) {

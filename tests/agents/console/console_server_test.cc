@@ -148,6 +148,45 @@ TEST_F(ConsoleServerTest, TheStreamSendsTheSnapshotsTheLoopPublishes) {
   EXPECT_DOUBLE_EQ(j["ball"][0].get<double>(), 0.125);
 }
 
+TEST_F(ConsoleServerTest, ASnapshotIsSerializedOnceHoweverManyClientsReadIt) {
+  ConsoleSnapshot s;
+  s.cycle = 7;
+  server.snapshots().publish(s);
+  for (int i = 0; i < 5; ++i) {
+    auto res = client.Get("/api/snapshot");
+    ASSERT_TRUE(res);
+    EXPECT_EQ(nlohmann::json::parse(res->body)["cycle"], 7);
+  }
+  EXPECT_EQ(server.snapshot_serializations(), 1u);
+  s.cycle = 8;
+  server.snapshots().publish(s);
+  auto res = client.Get("/api/snapshot");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(nlohmann::json::parse(res->body)["cycle"], 8);
+  EXPECT_EQ(server.snapshot_serializations(), 2u);
+}
+
+TEST_F(ConsoleServerTest, ItsThreadsGiveWayToTheControlLoop) {
+  // configs/console.json's default: SCHED_IDLE, or nice 19 where that is refused
+  EXPECT_TRUE(server.scheduling() == "SCHED_IDLE" || server.scheduling() == "nice 19") << server.scheduling();
+}
+
+TEST_F(ConsoleServerTest, ASnapshotOfAnotherDribbleFormIsNamedByThatFormsModel) {
+  const MdpModel single(DribbleForm::Single);
+  ASSERT_NE(model.form(), DribbleForm::Single);
+  // the Single form's last action: a dribble the Combined form names otherwise, or not at all
+  const int a = single.num_actions() - 1;
+  ConsoleSnapshot s;
+  s.dribble = static_cast<int>(DribbleForm::Single);
+  s.decision_action = a;
+  server.snapshots().publish(s);
+  auto res = client.Get("/api/snapshot");
+  ASSERT_TRUE(res);
+  const nlohmann::json j = nlohmann::json::parse(res->body);
+  EXPECT_EQ(j["dribble"], "single");
+  EXPECT_EQ(j["decision"]["action"], std::string(single.action_name(MdpAction{a})));
+}
+
 TEST_F(ConsoleServerTest, RefusesMoreStreamsThanConfigured) {
   std::atomic<bool> hold{true};
   auto hold_stream = [&] {
