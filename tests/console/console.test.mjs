@@ -1,6 +1,7 @@
 // The operator console in a real browser on the virtual table: the page
 // loads without console errors, the ball drawn moves as the simulated ball
-// does, the page's controls change what the program plays, Iterate Offline
+// does, the page's controls (opponent, Dribble form, an action game) change
+// what the program plays, Iterate Offline
 // and Save table work (the saved table loads), a control without the token
 // is refused, and a screenshot and the page's update rate go to out/.
 import { test, before, after } from 'node:test';
@@ -84,7 +85,9 @@ test('a control request without the token is refused and moves nothing', async (
     assert.match((await res.json()).error, /token/);
   }
   // malformed requests with the token get 400 and the program plays on
-  for (const body of ['', '{', '[]', '{"command":"fly"}', '{"command":"opponent","opponent":"x"}', '\u0000\u00ff']) {
+  for (const body of ['', '{', '[]', '{"command":"fly"}', '{"command":"opponent","opponent":"x"}', '\u0000\u00ff',
+    '{"command":"game","game":"penalty","rod":"defender","trials":2}', '{"command":"game","game":"touch","rod":"defender","trials":0}',
+    '{"command":"dribble","form":"double"}']) {
     const res = await post(body);
     assert.equal(res.status, 400, body);
   }
@@ -100,8 +103,54 @@ test('switching the opponent model from the page changes what the program plays'
   await page.waitForFunction(() => /opponent: .*"clear"/.test(document.getElementById('answer').textContent));
   await page.waitForFunction(() => document.getElementById('opponent').textContent === 'clear');
   assert.equal((await snapshot()).opponent, 'clear');
-  // the Dribble form is the table's: shown, not switched at run time
   assert.equal(await page.textContent('#dribble-form'), 'combined');
+});
+
+// the actions the program chooses among in a state where a dribble may begin
+const dribbles = async () => {
+  const j = await (await fetch(`${base}/api/state?state=DefenderMiddleKickableStill`)).json();
+  return j.actions.map((a) => a.action).filter((a) => a.startsWith('Dribble('));
+};
+
+test('switching the Dribble form from the page changes what the program plays', async () => {
+  // Combined-Dribble: a dribble names its target only
+  const combined = await dribbles();
+  assert.ok(combined.length > 0 && combined.every((a) => !a.includes(',')), combined.join(' '));
+  await page.selectOption('#dribble-select', 'single');
+  await page.click('#dribble-set');
+  await page.waitForFunction(() => /dribble: .*"single"/.test(document.getElementById('answer').textContent));
+  await page.waitForFunction(() => document.getElementById('dribble-form').textContent === 'single');
+  assert.equal((await snapshot()).dribble, 'single');
+  // Single-Dribble: the program now chooses among dribbles that name their pass
+  const single = await dribbles();
+  assert.ok(single.length > 0 && single.every((a) => /^Dribble\(Pass\w+,/.test(a)), single.join(' '));
+  const before = await snapshot();
+  await new Promise((r) => setTimeout(r, 1000));
+  assert.ok((await snapshot()).cycle > before.cycle, 'the loop plays on with the other form');
+  // and back to the table's own form
+  await page.selectOption('#dribble-select', 'combined');
+  await page.click('#dribble-set');
+  await page.waitForFunction(() => document.getElementById('dribble-form').textContent === 'combined');
+  assert.deepEqual(await dribbles(), combined);
+});
+
+test('an action game started from the page plays on the virtual table and shows its counts', async () => {
+  await page.selectOption('#game-select', 'lockfast');
+  await page.selectOption('#game-rod', 'defender');
+  await page.fill('#game-trials', '2');
+  await page.click('#game-start');
+  await page.waitForFunction(() => /game: .*"started":true/.test(document.getElementById('answer').textContent));
+  await page.waitForFunction(() => /lockfast on the defender: 2 of 2 trials, done/.test(document.getElementById('game').textContent),
+    null, { timeout: 240000 });
+  const g = (await snapshot()).game;
+  console.log(`console: a game from the page ${JSON.stringify(g)}`);
+  assert.equal(g.active, false);
+  assert.equal(g.trials, 2, 'LockFast counts every trial');
+  assert.equal(Object.values(g.outcomes).reduce((a, b) => a + b, 0), 2);
+  // and the program plays on after it
+  const before = await snapshot();
+  await new Promise((r) => setTimeout(r, 1000));
+  assert.ok((await snapshot()).cycle > before.cycle);
 });
 
 test('stop and start from the page hold and resume the virtual table', async () => {
