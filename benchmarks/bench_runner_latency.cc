@@ -41,13 +41,25 @@
 // clients (docs/console.md): two pages' event streams (one reading slowly)
 // and one client polling the snapshot, the policy and a state's actions as
 // fast as it can. Its loop work p99 is set beside the first run's.
+// The clients stand for browsers, which run on the operator's machine or at
+// least in processes of their own: they run in a child process forked at
+// start-up (before any thread exists), at normal priority, and share the
+// machine's cores with the loop as a browser on the robot's PC would; the
+// console's own server threads run in this process at the priority
+// configs/console.json gives them (server_scheduling). --clients-here runs
+// the clients as threads of this process instead (as the bench first did);
+// --server-scheduling overrides configs/console.json's server_scheduling.
+// The loop here runs its cycles back to back (no 20 ms period to sleep
+// out), so a SCHED_IDLE server gets only what the rest of the machine
+// leaves of the other core: the clients' totals below say how much they
+// were served, which is what makes a "with clients" figure mean anything.
 //
 // --realtime: the learning-off run once more with the loop's thread under
 // SCHED_FIFO, memory locked and pinned (runner.realtime, as `kicker run
 // --realtime`), right after the same run without, and both p99 side by side;
 // what could not be had is printed (and that run is then without it).
 //
-//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--realtime]
+//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--clients-here] [--server-scheduling idle|nice|normal] [--realtime]
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -81,6 +93,9 @@
 
 #include <atomic>
 #include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -292,6 +307,8 @@ struct Options {
   double pixel_noise = 2.0;
   std::string log;
   int clients = 3;  // console clients in the third run
+  bool clients_here = false;  // the clients as threads of this process, not a child process
+  std::string server_scheduling;  // overrides configs/console.json's (idle, nice, normal)
   bool realtime = false;
 };
 
@@ -326,6 +343,77 @@ struct ConsoleClients {
   }
 };
 
+// what the clients got
+struct ClientTotals {
+  long long bytes = 0, requests = 0;
+};
+
+// the clients in a child process forked before any thread exists: start()
+// and stop() are lines on a pipe ("start PORT N", "stop"); the child answers
+// stop with its totals
+class ClientProcess {
+ public:
+  ClientProcess() {
+    int down[2], up[2];
+    if (pipe(down) != 0 || pipe(up) != 0) std::perror("bench_runner_latency: pipe"), std::exit(1);
+    pid_ = fork();
+    if (pid_ < 0) std::perror("bench_runner_latency: fork"), std::exit(1);
+    if (pid_ == 0) {
+      close(down[1]);
+      close(up[0]);
+      serve(down[0], up[1]);
+      _exit(0);
+    }
+    close(down[0]);
+    close(up[1]);
+    to_ = fdopen(down[1], "w");
+    from_ = fdopen(up[0], "r");
+  }
+  ~ClientProcess() {
+    std::fclose(to_);  // end of file: the child exits
+    std::fclose(from_);
+    waitpid(pid_, nullptr, 0);
+  }
+  void start(int port, int n) {
+    std::fprintf(to_, "start %d %d\n", port, n);
+    std::fflush(to_);
+    char line[64];
+    if (!std::fgets(line, sizeof line, from_)) std::fprintf(stderr, "bench_runner_latency: the clients' process is gone\n");
+  }
+  ClientTotals stop() {
+    std::fprintf(to_, "stop\n");
+    std::fflush(to_);
+    ClientTotals t;
+    char line[64];
+    if (!std::fgets(line, sizeof line, from_) || std::sscanf(line, "%lld %lld", &t.bytes, &t.requests) != 2)
+      std::fprintf(stderr, "bench_runner_latency: no totals from the clients' process\n");
+    return t;
+  }
+
+ private:
+  static void serve(int in_fd, int out_fd) {
+    FILE* in = fdopen(in_fd, "r");
+    FILE* out = fdopen(out_fd, "w");
+    char line[64];
+    std::unique_ptr<ConsoleClients> clients;
+    while (std::fgets(line, sizeof line, in)) {
+      int port = 0, n = 0;
+      if (std::sscanf(line, "start %d %d", &port, &n) == 2) {
+        clients = std::make_unique<ConsoleClients>(port, n);
+        std::fprintf(out, "started\n");
+      } else if (clients) {
+        const ClientTotals t{clients->bytes.load(), clients->requests.load()};
+        clients.reset();
+        std::fprintf(out, "%lld %lld\n", t.bytes, t.requests);
+      }
+      std::fflush(out);
+    }
+  }
+  pid_t pid_ = -1;
+  FILE* to_ = nullptr;
+  FILE* from_ = nullptr;
+};
+
 struct RunResult {
   Summary work;      // loop work: cycle() + the console's boundary (steady clock)
   Summary work_cpu;  // the same, the thread's CPU time
@@ -333,7 +421,8 @@ struct RunResult {
 };
 
 RunResult run(const char* title, bool learning, const RunnerConfig& base, const RenderedCamera& camera,
-              const Calibration& calibration, const Options& opt, int console_clients = 0) {
+              const Calibration& calibration, const Options& opt, int console_clients = 0,
+              ClientProcess* client_process = nullptr) {
   // the selector, as `kicker run --table T [--learn dynamic]` builds it
   const std::filesystem::path table_file = data_path("assets/tables/blocked_combined_30h.table");
   TableData data = load_table(table_file);
@@ -381,6 +470,9 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
   std::unique_ptr<DecisionWatch> watch;
   if (console_clients > 0) {
     ConsoleConfig cc = ConsoleConfig::load(data_path("configs/console.json"));
+    if (opt.server_scheduling == "idle") cc.server_scheduling = ConsoleConfig::Scheduling::Idle;
+    if (opt.server_scheduling == "nice") cc.server_scheduling = ConsoleConfig::Scheduling::Nice;
+    if (opt.server_scheduling == "normal") cc.server_scheduling = ConsoleConfig::Scheduling::Normal;
     server = std::make_unique<ConsoleServer>(cc, ConsoleAddress{"127.0.0.1", 0}, model,
                                              console_info(config.table, model, {"bench", "bench", {}, false}));
     watch = std::make_unique<DecisionWatch>(selector);
@@ -392,7 +484,8 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
     console = std::make_unique<RunnerConsole>(*server, runner, *watch, &agent, ConsoleHooks{},
                                               ConsoleConfig::load(data_path("configs/console.json")).policy_every);
   std::unique_ptr<ConsoleClients> clients;
-  if (server) clients = std::make_unique<ConsoleClients>(server->port(), console_clients);
+  if (server && client_process) client_process->start(server->port(), console_clients);
+  else if (server) clients = std::make_unique<ConsoleClients>(server->port(), console_clients);
   runner.start();
   while (!runner.playing()) {
     frames.offer();
@@ -490,11 +583,17 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
   print_row(console ? "loop work (cycle + console boundary)" : "loop work (cycle)", work);
   print_row("  its thread CPU time", work_cpu);
   if (console) print_row("  of which the console boundary", boundary);
-  if (clients)
-    std::printf("  console: %d clients got %.1f MB in %lld polls and their streams; %llu publishes skipped (a reader held the snapshot)\n",
-                console_clients, static_cast<double>(clients->bytes.load()) / 1e6,
-                static_cast<long long>(clients->requests.load()),
-                static_cast<unsigned long long>(server->snapshots().skipped()));
+  if (server) {
+    ClientTotals got;
+    if (clients) got = {clients->bytes.load(), clients->requests.load()};
+    else got = client_process->stop();
+    std::printf("  console: %d clients (%s) got %.1f MB in %lld polls and their streams; %llu publishes skipped (a reader\n"
+                "  held the snapshot); %llu snapshots serialized; server threads %s\n",
+                console_clients, clients ? "threads of this process" : "a process of their own",
+                static_cast<double>(got.bytes) / 1e6, got.requests,
+                static_cast<unsigned long long>(server->snapshots().skipped()),
+                static_cast<unsigned long long>(server->snapshot_serializations()), server->scheduling().c_str());
+  }
   std::printf("  (the replayed supervisor was Active in %d of the %d cycles)\n", replay_active, opt.cycles);
   const Summary l = summarize(latency);
   std::printf("  latency p99 %.1f us against the target p99 <= 2000 us: %s (%zu decision cycles)\n", l.p99,
@@ -526,11 +625,17 @@ int main(int argc, char** argv) {
     else if (a == "--log" && v) opt.log = v, ++i;
     else if (a == "--realtime") opt.realtime = true;
     else if (a == "--clients") opt.clients = parse_int("--clients", v), ++i;
+    else if (a == "--clients-here") opt.clients_here = true;
+    else if (a == "--server-scheduling" && v && (std::string(v) == "idle" || std::string(v) == "nice" || std::string(v) == "normal"))
+      opt.server_scheduling = v, ++i;
     else {
-      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--realtime]\n");
+      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--clients-here] [--server-scheduling idle|nice|normal] [--realtime]\n");
       return 2;
     }
   }
+  // the clients' process first, while this one has a single thread
+  std::unique_ptr<ClientProcess> client_process;
+  if (!opt.clients_here) client_process = std::make_unique<ClientProcess>();
   const RunnerConfig config = RunnerConfig::load(data_path("configs/hardware.json"));
   const SteadyTime r0 = now();
   RenderedCamera camera = render_camera(config.camera, opt.frames, opt.pixel_noise);
@@ -547,7 +652,7 @@ int main(int argc, char** argv) {
       run("learning off (blocked_combined_30h.table, its converged policy)", false, config, camera, calibration, opt);
   const std::string title = "learning on, as the first run, with the console serving " + std::to_string(opt.clients) +
                             " clients";
-  const RunResult served = run(title.c_str(), true, config, camera, calibration, opt, opt.clients);
+  const RunResult served = run(title.c_str(), true, config, camera, calibration, opt, opt.clients, client_process.get());
   const double ratio = served.work.p99 / alone.work.p99;
   std::printf("\nconsole: loop work p99 %.1f us with %d clients against %.1f us without: %+.1f %% (target within 10 %%: %s)\n",
               served.work.p99, opt.clients, alone.work.p99, 100 * (ratio - 1), ratio <= 1.10 ? "met" : "NOT met");
