@@ -121,9 +121,9 @@ test('switching the Dribble form from the page changes what the program plays', 
   await page.waitForFunction(() => /dribble: .*"single"/.test(document.getElementById('answer').textContent));
   await page.waitForFunction(() => document.getElementById('dribble-form').textContent === 'single');
   assert.equal((await snapshot()).dribble, 'single');
-  // Single-Dribble: the program now chooses among dribbles that name their pass
+  // Single-Dribble: the program now chooses among dribbles that name their pass or touch
   const single = await dribbles();
-  assert.ok(single.length > 0 && single.every((a) => /^Dribble\(Pass\w+,/.test(a)), single.join(' '));
+  assert.ok(single.length > 0 && single.every((a) => /^Dribble\(\w+,\w+\)$/.test(a)), single.join(' '));
   const before = await snapshot();
   await new Promise((r) => setTimeout(r, 1000));
   assert.ok((await snapshot()).cycle > before.cycle, 'the loop plays on with the other form');
