@@ -85,8 +85,13 @@ ConsoleServer::ConsoleServer(const ConsoleConfig& config, const ConsoleAddress& 
   thread_ = std::thread([this, scheduling, &lowered] {
     lowered.set_value(lower_this_thread(scheduling));
     server_->listen_after_bind();
+    listen_returned_ = true;
   });
   scheduling_ = got.get();
+  // serving before the constructor returns: a stop() that came before the
+  // (lowered, maybe slow to be scheduled) thread listens would not reach it
+  while (!server_->is_running() && !listen_returned_.load())
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 ConsoleServer::~ConsoleServer() { stop(); }

@@ -97,6 +97,7 @@ class ConsoleServer {
   std::atomic<int> streams_{0};
   std::atomic<std::int64_t> refused_{0};
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> listen_returned_{false};  // the listening thread is done
   std::unique_ptr<httplib::Server> server_;
   std::thread thread_;
 };
