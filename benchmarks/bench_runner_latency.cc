@@ -57,7 +57,9 @@
 // --realtime: the learning-off run once more with the loop's thread under
 // SCHED_FIFO, memory locked and pinned (runner.realtime, as `kicker run
 // --realtime`), right after the same run without, and both p99 side by side;
-// what could not be had is printed (and that run is then without it).
+// then the console's comparison once more under it (learning on, without and
+// with the clients), the loop as the robot runs it; what could not be had is
+// printed (and those runs are then without it).
 //
 //   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--clients-here] [--server-scheduling idle|nice|normal] [--realtime]
 #include <algorithm>
@@ -664,9 +666,18 @@ int main(int argc, char** argv) {
     const RealtimeResult rt = enter_realtime({config.realtime.priority, config.realtime.cpu});
     std::printf("\n--realtime (runner.realtime):\n%s", rt.report.c_str());
     const RunResult fast = run("learning off, --realtime", false, config, camera, calibration, opt);
+    // the console's comparison again, the loop as the robot runs it
+    const RunResult alone_rt = run("learning on, --realtime", true, config, camera, calibration, opt);
+    const std::string title_rt = title + ", --realtime";
+    const RunResult served_rt =
+        run(title_rt.c_str(), true, config, camera, calibration, opt, opt.clients, client_process.get());
     leave_realtime();
     std::printf("\nlatency p99 without --realtime %.1f us, with it %.1f us (ratio %.2f, same run%s)\n", plain.latency.p99,
                 fast.latency.p99, fast.latency.p99 / plain.latency.p99, rt.all() ? "" : "; not everything asked for was granted, see above");
+    const double ratio_rt = served_rt.work.p99 / alone_rt.work.p99;
+    std::printf("console, --realtime: loop work p99 %.1f us with %d clients against %.1f us without: %+.1f %% (target "
+                "within 10 %%: %s)\n",
+                served_rt.work.p99, opt.clients, alone_rt.work.p99, 100 * (ratio_rt - 1), ratio_rt <= 1.10 ? "met" : "NOT met");
   }
   return 0;
 }
