@@ -1,6 +1,7 @@
 #include "kicker/agents/calibration/calibration_config.h"
 
 #include "kicker/env/world/json_config.h"
+#include "kicker/env/world/table_config.h"
 
 namespace kicker {
 
@@ -12,6 +13,7 @@ CalibrationConfig::Axis axis(const JsonConfig::Node& n) {
   a.brake_margin = n.number("brake_margin", 0, 10);
   a.loss_scale = n.positive("loss_scale");
   a.target_tolerance = n.positive("target_tolerance");
+  a.min_cruise_cycles = n.integer("min_cruise_cycles", 1, 1000);
   return a;
 }
 }  // namespace
@@ -30,6 +32,34 @@ CalibrationConfig CalibrationConfig::load(const std::filesystem::path& file) {
   c.ball.max_gap_factor = b.number("max_gap_factor", 1, 10);
   c.slide = axis(root.at("slide"));
   c.hinge = axis(root.at("hinge"));
+  JsonConfig::Node w = root.at("wall");
+  c.wall.frames = w.integer("frames", 2, 100);
+  c.wall.impact_margin = w.number("impact_margin", 0, 0.2);
+  c.wall.min_normal_speed = w.positive("min_normal_speed");
+  c.wall.end_margin = w.number("end_margin", 0, 0.5);
+  c.wall.residual_factor = w.number("residual_factor", 1, 100);
+  c.wall.max_gap_factor = w.number("max_gap_factor", 1, 10);
+  c.wall.min_bounces = w.integer("min_bounces", 2, 100000);
+  JsonConfig::Node wr = root.at("wall_reference");
+  c.wall_reference.y0 = wr.number("y0", 0.03, 0.6);
+  c.wall_reference.seconds = wr.number("seconds", 0.1, 10);
+  c.wall_reference.step = wr.number("step", 1e-4, 0.5);
+  JsonConfig::Node l = root.at("latency");
+  const std::string rod = l.string("rod");
+  c.latency.rod = -1;
+  for (int i = 0; i < kRodsPerTeam; ++i)
+    if (rod == rod_role_name(static_cast<RodRole>(i))) c.latency.rod = i;
+  if (c.latency.rod < 0) l.fail("rod", "'" + rod + "' is no rod (goalkeeper, defender, midfield, attacker)");
+  c.latency.rest_frames = l.integer("rest_frames", 2, 1000);
+  c.latency.rest_tolerance = l.positive("rest_tolerance");
+  const std::array<double, 2> box = l.numbers<2>("box", -0.2, 0.2);
+  if (box[0] >= box[1]) l.fail("box", "the lower end is not below the upper");
+  c.latency.box[0] = box[0];
+  c.latency.box[1] = box[1];
+  c.latency.kick_frames = l.integer("kick_frames", 2, 100);
+  c.latency.min_kick_speed = l.positive("min_kick_speed");
+  c.latency.max_latency = l.positive("max_latency");
+  c.latency.min_kicks = l.integer("min_kicks", 2, 100000);
   JsonConfig::Node z = root.at("randomize");
   c.randomize.cut_sigmas = z.number("cut_sigmas", 0.1, 10);
   c.randomize.floor = z.number("floor", 0, 1);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace kicker {
 
@@ -24,7 +25,32 @@ struct CalibrationConfig {
     double brake_margin = 0.01;    // m or rad beyond the braking distance
     double target_tolerance = 0.002;  // m or rad: a target that moves more ends the run
     double loss_scale = 0.02;      // m/s or rad/s: the Huber loss's scale
+    int min_cruise_cycles = 3;     // cycles at the top speed it needs to be identified
   } slide, hinge;
+  struct Wall {
+    int frames = 5;                 // frames on each side of a bounce
+    double impact_margin = 0.012;   // m: frames this close to the wall's contact are the impact's
+    double min_normal_speed = 0.25; // m/s towards the wall
+    double end_margin = 0.1;        // m from the end walls
+    double residual_factor = 2.0;   // × the median line rms: not a clean bounce
+    double max_gap_factor = 1.5;    // × the period: frames further apart are not consecutive
+    int min_bounces = 3;
+  } wall;
+  struct WallReference {
+    double y0 = 0.15;         // m from the wall the simulated ball starts
+    double seconds = 0.8;     // s simulated
+    double step = 0.05;       // the damping ratio's relative step of the numeric derivative
+  } wall_reference;
+  struct Latency {
+    int rod = 0;                       // RodRole of the kicking rod
+    int rest_frames = 8;               // frames the ball lies still before a kick
+    double rest_tolerance = 0.004;     // m from their mean
+    double box[2] = {0.0, 0.08};       // m: where it lies ahead of the rod's axis
+    int kick_frames = 4;               // frames of the struck ball's straight track
+    double min_kick_speed = 0.8;       // m/s
+    double max_latency = 0.2;          // s: the contact searched this far before the start
+    int min_kicks = 3;
+  } latency;
   struct Randomize {
     double cut_sigmas = 2.0;  // draws cut at this many σ
     double floor = 0.1;       // a positive value stays at least this fraction of itself

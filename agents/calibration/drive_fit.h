@@ -5,7 +5,13 @@
 // brake. In a run of such cycles the rod speeds up at its acceleration limit
 // until its speed limit: |v(t)| = min(v₀ + a (t − t₀), v_max), one offset
 // per run, (a, v_max) shared — one Ceres problem with a Huber loss (the
-// servo's lag at the corner), σ from its covariance.
+// servo's lag at the corner), σ from its covariance. A run also ends where
+// the master's own interpolated setpoint (its trapezoid with the configured
+// limits, reconstructed from the recorded commands) slows down: it brakes
+// for its target at the configured acceleration, and a slower rod trailing
+// it is slowed by it before its own braking distance. The top speed counts
+// only with min_cruise_cycles at it: a travel too short for the rod to
+// reach it (v_max² / a more than the travel) leaves it a lower bound.
 //
 // A drive faster than configured cannot show it: the drives are written
 // the configured limits (0x607F, 0x60C5), so a fitted value at the
@@ -24,9 +30,11 @@
 namespace kicker {
 
 struct AxisLimitsFit {
-  Estimate speed;  // m/s or rad/s
+  Estimate speed;  // m/s or rad/s; not ok (samples 0, data says why) without a cruise
   Estimate accel;  // m/s² or rad/s²
   int runs = 0;
+  int cruise = 0;   // cycles at the fitted top speed
+  double peak = 0;  // the highest speed in the runs (a lower bound of the top speed)
 };
 
 struct DriveFit {

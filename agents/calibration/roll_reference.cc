@@ -5,34 +5,18 @@
 #include <numbers>
 
 #include "kicker/agents/calibration/ball_fit.h"
+#include "kicker/agents/calibration/figures_up.h"
 #include "kicker/env/sim/sim_table.h"
 
 namespace kicker {
 
-namespace {
-// both teams' figures turned up, out of the ball's way
-class HoldUp final : public OpponentPolicy {
- public:
-  void reset(std::uint64_t) override {}
-  void act(const Observation&, RodCommands& commands) override {
-    for (RodCommand& c : commands) c = RodCommand{0, 0.5 * std::numbers::pi};
-  }
-};
-}  // namespace
-
 double simulated_roll_deceleration(const SimConfig& config, const CalibrationConfig& calibration) {
   SimTable sim(config);
-  sim.set_opponent(std::make_shared<HoldUp>());
-  sim.reset(0);
-  const double up = 0.5 * std::numbers::pi;
-  for (Team team : {Team::Robot, Team::Opponent})
-    for (int i = 0; i < kRodsPerTeam; ++i) sim.place_rod(team, static_cast<RodRole>(i), 0, up);
+  const RodCommands up_commands = lift_figures(sim);
   const CalibrationConfig::Roll& r = calibration.roll;
   const double radius = config.table.ball.radius;
   // rolling without slipping: ω_y = v / r
   sim.place_ball({r.x0, r.y, radius}, {r.speed, 0, 0}, {0, r.speed / radius, 0});
-  RodCommands up_commands{};
-  for (RodCommand& c : up_commands) c = RodCommand{0, up};
   RollWindow all;
   const int cycles = static_cast<int>(std::lround(r.seconds / config.control_period));
   for (int k = 0; k < cycles; ++k) {

@@ -2,7 +2,10 @@
 // --record, kicker virtual-table --record). Ball-only free rolls give the
 // rolling deceleration (→ the table's rolling friction) and the camera's
 // noise; commanded vs encoder trajectories give the slide drives' speed and
-// acceleration limits and the rotary drives' speed. Each value comes with
+// acceleration limits and the rotary drives' speed; bounces off the side
+// walls give their restitution (→ the walls' damping ratio); kicks of a
+// still ball, timed on the encoders and on the camera, the camera's latency
+// in cycles. Each value comes with
 // its uncertainty and the data it came from; the result is an overlay of
 // configs (--out) that every command takes with --overlay.
 #include <cmath>
@@ -15,7 +18,10 @@
 #include "kicker/agents/calibration/ball_fit.h"
 #include "kicker/agents/calibration/drive_fit.h"
 #include "kicker/agents/calibration/fit_overlay.h"
+#include "kicker/agents/calibration/latency_fit.h"
 #include "kicker/agents/calibration/roll_reference.h"
+#include "kicker/agents/calibration/wall_fit.h"
+#include "kicker/agents/calibration/wall_reference.h"
 #include "kicker/env/sim/sim_config.h"
 #include "kicker/env/world/atomic_file.h"
 #include "kicker/env/world/paths.h"
@@ -45,9 +51,11 @@ int cmd_fit(int argc, char** argv) {
                "Fit the simulator to a table's recordings; write the fitted values as an overlay of configs\n"
                "(--out), with each value's uncertainty and the data it came from.\n"
                "PARAMS: rolling (rolling deceleration → table.json rolling friction), noise (camera noise →\n"
-               "sim.json), slide (each slide drive's speed and acceleration), hinge (the rotary drives' speed).",
+               "sim.json), slide (each slide drive's speed and acceleration), hinge (the rotary drives' speed),\n"
+               "wall (side-wall restitution → table.json walls' damping ratio), latency (the camera's latency in\n"
+               "cycles → sim.json). The calibration routine's recordings excite all of them (docs/calibration.md).",
                {{"record", "DIR[,DIR...]", "recordings of kicker run --record / kicker virtual-table --record", ""},
-                {"params", "LIST", "what to fit, comma-separated", "rolling,noise,slide,hinge"},
+                {"params", "LIST", "what to fit, comma-separated", "rolling,noise,slide,hinge,wall,latency"},
                 {"out", "FILE", "the overlay written (atomically)", ""},
                 {"sim", "FILE", "the simulator config the fit starts from", "configs/sim.json"},
                 {"calibration", "FILE", "how recordings are cut into segments", "configs/calibration.json"},
@@ -60,13 +68,15 @@ int cmd_fit(int argc, char** argv) {
   if (dirs.empty()) throw UsageError("kicker fit: --record DIR is required");
   const std::string out = args.optional_str("out");
   if (out.empty()) throw UsageError("kicker fit: --out FILE is required");
-  bool rolling = false, noise = false, slide = false, hinge = false;
+  bool rolling = false, noise = false, slide = false, hinge = false, wall = false, latency = false;
   for (const std::string& p : list(args.str("params"))) {
     if (p == "rolling") rolling = true;
     else if (p == "noise") noise = true;
     else if (p == "slide") slide = true;
     else if (p == "hinge") hinge = true;
-    else throw UsageError("kicker fit: unknown parameter '" + p + "' (rolling, noise, slide, hinge)");
+    else if (p == "wall") wall = true;
+    else if (p == "latency") latency = true;
+    else throw UsageError("kicker fit: unknown parameter '" + p + "' (rolling, noise, slide, hinge, wall, latency)");
   }
   const std::filesystem::path sim_file = data_path(args.str("sim"));
   const SimConfig sim = SimConfig::load(sim_file);
@@ -119,7 +129,9 @@ int cmd_fit(int argc, char** argv) {
     const DriveFit drives = fit_drives(recs, sim.table, calibration);
     auto add = [&](const std::string& name, const std::string& key, const Estimate& e, double def, const char* unit) {
       if (!e.ok() || !std::isfinite(e.sigma)) {
-        missing.push_back(name + ": " + (e.ok() ? "not identified by the data (" + e.data + ")" : "no runs in the recordings"));
+        missing.push_back(name + ": " + (e.ok()             ? "not identified by the data (" + e.data + ")"
+                                         : e.data.empty() ? std::string("no runs in the recordings")
+                                                          : "not identified: " + e.data));
         return;
       }
       fitted.push_back({name, table_name, key, -1, false, e.value, e.sigma, def, pm(e.value, e.sigma, unit), e.data});
@@ -135,6 +147,43 @@ int cmd_fit(int argc, char** argv) {
       }
     }
     if (hinge) add("hinge speed", "rotary.speed", drives.hinge.speed, sim.table.rotary.speed, "rad/s");
+  }
+
+  if (wall) {
+    std::vector<Bounce> bounces;
+    for (const Recording& r : recs) {
+      std::vector<Bounce> b = side_wall_bounces(camera_track(r), sim.table, calibration.wall, r.period);
+      bounces.insert(bounces.end(), b.begin(), b.end());
+    }
+    const WallFit w = fit_wall_bounces(bounces, calibration.wall);
+    const Estimate zeta = wall_damping_ratio(sim, calibration, w);
+    if (zeta.ok()) {
+      fitted.push_back({"wall restitution", table_name, "contacts.ball_wall.solref", 1, false, zeta.value, zeta.sigma,
+                        sim.table.contacts.ball_wall.solref[1],
+                        pm(w.restitution.value, w.restitution.sigma, "restitution") + " at " +
+                            pm(w.normal_speed, 0, "m/s") + " (the walls' damping ratio)",
+                        zeta.data});
+    } else {
+      missing.push_back("wall restitution: " + std::to_string(w.bounces) + " clean side-wall bounces (of " +
+                        std::to_string(w.candidates) + "), " + std::to_string(calibration.wall.min_bounces) +
+                        " needed" + (w.restitution.ok() ? "; no damping ratio reproduces it" : ""));
+    }
+  }
+  if (latency) {
+    std::vector<KickTiming> kicks;
+    for (const Recording& r : recs) {
+      std::vector<KickTiming> k = kick_timings(r, sim.table, calibration.latency);
+      kicks.insert(kicks.end(), k.begin(), k.end());
+    }
+    const LatencyFit l = fit_latency(kicks, sim.control_period, calibration.latency);
+    if (l.cycles.ok()) {
+      fitted.push_back({"camera latency", "sim.json", "camera.latency_cycles", -1, true, l.cycles.value, l.cycles.sigma,
+                        static_cast<double>(sim.camera.latency_cycles),
+                        pm(1e3 * l.seconds.value, 1e3 * l.seconds.sigma, "ms"), l.cycles.data});
+    } else {
+      missing.push_back("camera latency: " + std::to_string(l.kicks) + " kicks of a still ball, " +
+                        std::to_string(calibration.latency.min_kicks) + " needed");
+    }
   }
 
   const nlohmann::ordered_json overlay = fit_overlay(fitted, config_dir);

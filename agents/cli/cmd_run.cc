@@ -85,6 +85,7 @@ int cmd_run(int argc, char** argv) {
   console.attach(runner, {});
   std::unique_ptr<CycleRecorder> recorder = recorder_from_args(args, config);
   runner.set_recorder(recorder.get());
+  if (player.controller) runner.set_controller(player.controller.get());  // --selector calibration
   StopOnSignal stop;
   runner.start();
   std::cerr << "kicker run: " << player.what << " on the table; Ctrl-C stops\n";

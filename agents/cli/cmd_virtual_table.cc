@@ -4,11 +4,15 @@
 // the scripted opponent (Blocked by default) plays the other side. The
 // runner calibrates the camera from rendered frames as `kicker calibrate`
 // would, boots the drives over CAN and plays from frames and CAN frames.
+// With --hand a simulated person stands beside the table for the
+// calibration routine: the opponent's figures lifted, the ball rolled by
+// hand across the field whenever the robot's figures are up.
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -24,6 +28,7 @@
 #include "kicker/hardware/camera/ball_locator.h"
 #include "kicker/env/opponents/registry.h"
 #include "kicker/hardware/runner/runner.h"
+#include "kicker/hardware/virtual_table/hand.h"
 #include "kicker/hardware/virtual_table/referee.h"
 #include "kicker/hardware/virtual_table/virtual_table.h"
 #include "kicker/env/games/game_table.h"
@@ -37,6 +42,8 @@ int cmd_virtual_table(int argc, char** argv) {
       {"minutes", "M", "simulated minutes of play", "2"},
       {"video", "FILE", "a video of the table from above (.mp4 or .avi), 25 frames/s", ""},
       {"world-overlay", "FILE", "changes to the simulated table only (a foreign table the robot's configs do not know)", ""},
+      {"hand", "", "a simulated person for --selector calibration: the opponent's figures lifted, the ball\n"
+                   "rolled by hand across the field whenever the robot's figures are up (configs/hand.json)", ""},
       {"json", "", "print the report as JSON (with --game: the game's, as kicker game prints it)", ""}});
   std::vector<CliArgs::Option> all = options;
   for (CliArgs::Option& o : game_options()) all.push_back(o);
@@ -57,12 +64,13 @@ int cmd_virtual_table(int argc, char** argv) {
   config.camera_latency = VirtualTableConfig::load(config_file).env.sim.camera.latency_cycles * config.period;
   // the recording keeps the configs read so far: the robot's side only
   std::unique_ptr<CycleRecorder> recorder = recorder_from_args(args, config);
+  std::optional<HandConfig> hand_config;
   VirtualTableConfig table_config = [&] {
     const std::string world = args.optional_str("world-overlay");
-    if (world.empty()) return VirtualTableConfig::load(config_file);
     std::vector<ConfigOverlay> overlays = active_overlays();
-    overlays.push_back(ConfigOverlay::load(world));
+    if (!world.empty()) overlays.push_back(ConfigOverlay::load(world));
     ScopedOverlays scope(std::move(overlays));
+    if (args.flag("hand")) hand_config = HandConfig::load(data_path("configs/hand.json"));
     return VirtualTableConfig::load(config_file);
   }();
   if (std::string o = args.optional_str("opponent"); !o.empty()) table_config.env.opponent = o;
@@ -79,6 +87,11 @@ int cmd_virtual_table(int argc, char** argv) {
   std::fprintf(stderr, "calibrating the camera on the virtual table ...\n");
   Calibration calibration = table.calibrate();
   std::fprintf(stderr, "calibration: rms %.2f mm over %zu marks\n", 1e3 * calibration.rms, calibration.marks.size());
+  std::unique_ptr<Hand> hand;
+  if (hand_config) {
+    hand = std::make_unique<Hand>(*hand_config, args.seed("seed"));
+    table.sim().set_opponent(std::make_shared<LiftedOpponent>());
+  }
 
   // the runner, as on the robot
   std::unique_ptr<CanTransport> port = bus.attach("master");
@@ -109,6 +122,7 @@ int cmd_virtual_table(int argc, char** argv) {
     console.attach(runner, std::move(hooks));
   }
   runner.set_recorder(recorder.get());
+  if (player.controller) runner.set_controller(player.controller.get());  // --selector calibration
 
   std::unique_ptr<TopVideo> video;
   if (std::string v = args.optional_str("video"); !v.empty()) {
@@ -157,6 +171,7 @@ int cmd_virtual_table(int argc, char** argv) {
   std::atomic<bool> leave{false};
   const auto between = [&] {
     table.advance();
+    if (hand) hand->after_period(table.sim());
     const VirtualTableStats& s = table.stats();
     progress.set_note("goals " + std::to_string(s.goals_for) + ":" + std::to_string(s.goals_against) + " " +
                       safety_state_name(runner.supervisor().state()) + " " + table.opponent());
@@ -197,6 +212,7 @@ int cmd_virtual_table(int argc, char** argv) {
   report["camera_frames"] = runner.body().camera().frames;
   report["opponent"] = table.opponent();
   report["player"] = player.what;
+  if (hand) report["hand_rolls"] = hand->rolls();
   if (args.flag("json")) {
     std::cout << report.dump(2) << "\n";
   } else {

@@ -4,6 +4,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "kicker/agents/baselines/calibration_routine.h"
 #include "kicker/agents/baselines/clear_model.h"
 #include "kicker/agents/baselines/decision_tree.h"
 #include "console_args.h"
@@ -15,6 +16,19 @@ namespace kicker::cli {
 
 namespace {
 std::atomic<bool> g_stop{false};
+
+// the calibration routine in the runner's controller slot
+class RoutineController final : public RunnerController {
+ public:
+  explicit RoutineController(const CalibrationRoutine& routine) : routine_(routine) {}
+  bool update(const Observation& obs, RodCommands& commands) override {
+    routine_.update(obs, commands);
+    return true;
+  }
+
+ private:
+  CalibrationRoutine routine_;
+};
 void on_signal(int) { g_stop = true; }
 }  // namespace
 
@@ -32,7 +46,9 @@ void StopOnSignal::request() { g_stop = true; }
 
 std::vector<CliArgs::Option> robot_options(std::vector<CliArgs::Option> own) {
   std::vector<CliArgs::Option> shared = {{"table", "FILE", "a pretrained table (kicker train); it plays its converged policy", ""},
-          {"selector", "decision-tree|clear-model|random|planner", "a baseline instead of a table", ""},
+          {"selector", "decision-tree|clear-model|random|planner|calibration",
+           "a baseline instead of a table; calibration: the recording routine of docs/calibration.md\n"
+           "(configs/calibration_routine.json) in place of the Player", ""},
           {"learn", "blocked|dynamic", "the table goes on learning with this opponent weighting; saved at the end", ""},
           {"save", "FILE", "where a learning table is saved (default: the --table file itself)", ""},
           {"log", "FILE", "the run log, one JSON object per line (appended)", ""},
@@ -74,6 +90,12 @@ RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, co
     if (selector == "decision-tree") p.baseline = std::make_unique<DecisionTreeSelector>(*p.model);
     else if (selector == "clear-model") p.baseline = std::make_unique<ClearModelSelector>(*p.model);
     else if (selector == "random") p.baseline = std::make_unique<RandomSelector>(seed);
+    else if (selector == "calibration") {
+      // the routine drives the rods itself; the Player (and its selector) rests
+      p.controller = std::make_unique<RoutineController>(CalibrationRoutine(
+          config.table, CalibrationRoutineConfig::load(data_path("configs/calibration_routine.json"))));
+      p.baseline = std::make_unique<RandomSelector>(seed);
+    }
     else if (selector == "planner") {
       // the planner's simulator from its config; the robot's own world
       // model, actions and transient rules from the runner's
@@ -83,7 +105,7 @@ RobotPlayer robot_player_from_args(const CliArgs& args, RunnerConfig& config, co
       env.actions = config.actions;
       env.player = config.player;
       p.baseline = make_planning_tree(planner_setup(pc, env, planner_scratch_dir()), *p.model);
-    } else throw UsageError("kicker " + command + ": --selector must be decision-tree, clear-model, random or planner");
+    } else throw UsageError("kicker " + command + ": --selector must be decision-tree, clear-model, random, planner or calibration");
     p.what = selector;
   }
   return p;

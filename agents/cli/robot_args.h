@@ -18,6 +18,7 @@
 #include "kicker/agents/adp/table_file.h"
 #include "kicker/env/mdp/mdp_model.h"
 #include "kicker/env/mdp/selector.h"
+#include "kicker/hardware/runner/runner.h"
 #include "kicker/hardware/runner/cycle_recording.h"
 #include "kicker/hardware/runner/runner_config.h"
 
@@ -31,6 +32,7 @@ struct RobotPlayer {
   std::optional<TableData> data;     // the table loaded
   std::unique_ptr<AdpAgent> agent;   // with a table
   std::unique_ptr<Selector> baseline;  // without
+  std::unique_ptr<RunnerController> controller;  // --selector calibration: plays in place of the Player
   std::string what;                  // the table's file or the baseline's name
   std::filesystem::path save_to;     // where a learning table is saved (empty: not learning)
   std::uint64_t seed = 1;

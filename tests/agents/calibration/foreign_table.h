@@ -1,8 +1,10 @@
 // A foreign table for the recovery tests: the virtual table run with
 // physics the test chooses (an overlay of the world's configs only), the
-// hardware runner playing it as the robot would, recorded with --record,
+// hardware runner running the calibration routine on it as the robot would
+// (a simulated person rolling and laying the ball), recorded with --record,
 // then `kicker fit` on the recording. Everything is the real command line:
-// kicker virtual-table --world-overlay F --record DIR, kicker fit.
+// kicker virtual-table --selector calibration --hand --world-overlay F
+// --record DIR, kicker fit.
 #pragma once
 
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "kicker/env/world/config_overlay.h"
 
 namespace kicker::test {
 
@@ -41,15 +44,23 @@ inline nlohmann::json read_json(const fs::path& f) {
   return nlohmann::json::parse(in);
 }
 
-// records `minutes` of the decision tree playing Blocked on the virtual
-// table changed by `world` (an overlay), into dir/recording
-inline fs::path record_foreign(const fs::path& dir, const nlohmann::json& world, double minutes, int seed) {
+// records `minutes` of the calibration routine (kicker run --selector
+// calibration, configs/calibration_routine.json changed by the overlay
+// `routine` when it is not empty) on the virtual table changed by `world`,
+// a simulated person beside it (--hand), into dir/recording
+inline fs::path record_foreign(const fs::path& dir, const nlohmann::json& world, double minutes, int seed,
+                               const nlohmann::json& routine = nlohmann::json::object()) {
   write_json(dir / "foreign.json", world);
   const fs::path rec = dir / "recording";
-  const int rc = run_command(cli::cmd_virtual_table,
-                             {"--selector", "decision-tree", "--minutes", std::to_string(minutes), "--seed",
-                              std::to_string(seed), "--world-overlay", (dir / "foreign.json").string(), "--record",
-                              rec.string(), "--json"});
+  std::vector<std::string> args = {"--selector", "calibration", "--hand", "--minutes", std::to_string(minutes),
+                                   "--seed", std::to_string(seed), "--world-overlay",
+                                   (dir / "foreign.json").string(), "--record", rec.string(), "--json"};
+  // as `kicker --overlay` would apply it
+  std::vector<ConfigOverlay> overlays;
+  if (!routine.empty())
+    overlays.push_back(ConfigOverlay::parse(nlohmann::json{{"calibration_routine.json", routine}}.dump(), "routine.json"));
+  ScopedOverlays scope(std::move(overlays));
+  const int rc = run_command(cli::cmd_virtual_table, args);
   EXPECT_EQ(rc, 0);
   return rec;
 }

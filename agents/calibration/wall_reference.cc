@@ -1,0 +1,95 @@
+#include "kicker/agents/calibration/wall_reference.h"
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <limits>
+
+#include <ceres/ceres.h>
+
+#include "kicker/agents/calibration/figures_up.h"
+#include "kicker/env/sim/mjcf_writer.h"
+#include "kicker/env/world/atomic_file.h"
+
+namespace kicker {
+
+SimConfig with_wall_damping(SimConfig c, double damping_ratio) {
+  c.table.contacts.ball_wall.solref[1] = damping_ratio;
+  // the model generated from the changed table, named by its content (as
+  // SimConfig::load does for an overlaid table)
+  const std::string xml = table_mjcf(c.table);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kicker-mjcf";
+  std::filesystem::create_directories(dir);
+  c.model_file = dir / ("table-" + std::to_string(std::hash<std::string>{}(xml)) + ".xml");
+  std::error_code ec;
+  if (!std::filesystem::exists(c.model_file, ec)) write_file_atomic(c.model_file, xml);
+  return c;
+}
+
+double simulated_wall_restitution(const SimConfig& config, const CalibrationConfig& calibration, double normal_speed,
+                                  double tangent_speed) {
+  SimTable sim(config);
+  const RodCommands up = lift_figures(sim);
+  const TableConfig& t = config.table;
+  const double r = t.ball.radius;
+  const double y0 = 0.5 * t.field.width - r - calibration.wall_reference.y0;
+  // rolling without slipping towards the +y wall: v = ω × r ẑ
+  const Vec3 v{tangent_speed, normal_speed, 0};
+  sim.place_ball({0.0, y0, r}, v, {-v.y / r, v.x / r, 0});
+  std::vector<BallFrame> track;
+  const int cycles = static_cast<int>(std::lround(calibration.wall_reference.seconds / config.control_period));
+  for (int k = 0; k < cycles; ++k) {
+    sim.write(up);
+    const BallState b = sim.ball();
+    track.push_back({sim.time(), b.position.x, b.position.y});
+  }
+  const std::vector<Bounce> b = side_wall_bounces(track, t, calibration.wall, config.control_period);
+  if (b.empty()) return std::numeric_limits<double>::quiet_NaN();
+  return b.front().normal_out / b.front().normal_in;
+}
+
+namespace {
+// (simulated − measured restitution) / its σ, as a function of the damping ratio
+struct RestitutionResidual {
+  const SimConfig& config;
+  const CalibrationConfig& calibration;
+  const WallFit& fit;
+  bool operator()(const double* zeta, double* residual) const {
+    const double e = simulated_wall_restitution(with_wall_damping(config, zeta[0]), calibration, fit.normal_speed,
+                                                fit.tangent_speed);
+    if (!std::isfinite(e)) return false;
+    residual[0] = (e - fit.restitution.value) / fit.restitution.sigma;
+    return true;
+  }
+};
+}  // namespace
+
+Estimate wall_damping_ratio(const SimConfig& config, const CalibrationConfig& calibration, const WallFit& fit) {
+  if (!fit.restitution.ok() || !(fit.restitution.sigma > 0)) return {};
+  double zeta = config.table.contacts.ball_wall.solref[1];
+  ceres::NumericDiffOptions diff;
+  diff.relative_step_size = calibration.wall_reference.step;
+  ceres::Problem problem;
+  problem.AddResidualBlock(new ceres::NumericDiffCostFunction<RestitutionResidual, ceres::CENTRAL, 1, 1>(
+                               new RestitutionResidual{config, calibration, fit}, ceres::TAKE_OWNERSHIP, 1, diff),
+                           nullptr, &zeta);
+  problem.SetParameterLowerBound(&zeta, 0, 0.01);
+  problem.SetParameterUpperBound(&zeta, 0, 2.0);
+  ceres::Solver::Options options;
+  options.max_num_iterations = 20;
+  options.num_threads = 1;
+  options.function_tolerance = 1e-4;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  // σ: the residual is in units of the restitution's σ, so the covariance is σ²
+  double var = 0;
+  ceres::Covariance::Options cov_options;
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{&zeta, &zeta}};
+  const bool ok = summary.IsSolutionUsable() && covariance.Compute(blocks, &problem) &&
+                  covariance.GetCovarianceBlock(&zeta, &zeta, &var);
+  if (!ok) return {};
+  return {zeta, std::sqrt(var), fit.restitution.samples, fit.restitution.data};
+}
+
+}  // namespace kicker

@@ -1,0 +1,27 @@
+// The simulated bounce that maps a measured wall restitution onto the
+// table's walls (table.json contacts.ball_wall.solref[1], the contact's
+// damping ratio): the ball rolled at a side wall on the simulated table with
+// every figure up, its true positions cut into bounces as a recording's
+// camera frames are (wall_fit.h), and the damping ratio whose bounce gives
+// the measured restitution found by Ceres (one parameter, a central numeric
+// derivative: each evaluation is a simulated bounce on a model generated
+// with that ratio).
+#pragma once
+
+#include "kicker/agents/calibration/calibration_config.h"
+#include "kicker/agents/calibration/estimate.h"
+#include "kicker/agents/calibration/wall_fit.h"
+#include "kicker/env/sim/sim_config.h"
+
+namespace kicker {
+
+// the restitution of a simulated bounce at `normal_speed` towards a side
+// wall and `tangent_speed` along it (NaN: no clean bounce)
+double simulated_wall_restitution(const SimConfig& config, const CalibrationConfig& calibration, double normal_speed,
+                                  double tangent_speed);
+// `config` with the walls' damping ratio set (its MJCF generated)
+SimConfig with_wall_damping(SimConfig config, double damping_ratio);
+// the walls' damping ratio that reproduces `fit` (σ from its restitution's σ)
+Estimate wall_damping_ratio(const SimConfig& config, const CalibrationConfig& calibration, const WallFit& fit);
+
+}  // namespace kicker
