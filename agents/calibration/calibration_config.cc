@@ -44,6 +44,7 @@ CalibrationConfig CalibrationConfig::load(const std::filesystem::path& file) {
   c.wall_reference.y0 = wr.number("y0", 0.03, 0.6);
   c.wall_reference.seconds = wr.number("seconds", 0.1, 10);
   c.wall_reference.step = wr.number("step", 1e-4, 0.5);
+  c.wall_reference.bounces = wr.integer("bounces", 1, 1000);
   JsonConfig::Node l = root.at("latency");
   const std::string rod = l.string("rod");
   c.latency.rod = -1;

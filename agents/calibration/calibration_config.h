@@ -40,6 +40,7 @@ struct CalibrationConfig {
     double y0 = 0.15;         // m from the wall the simulated ball starts
     double seconds = 0.8;     // s simulated
     double step = 0.05;       // the damping ratio's relative step of the numeric derivative
+    int bounces = 12;         // measured bounces simulated at most
   } wall_reference;
   struct Latency {
     int rod = 0;                       // RodRole of the kicking rod

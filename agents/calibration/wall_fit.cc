@@ -9,24 +9,44 @@ namespace kicker {
 
 namespace {
 
-// a straight line through frames: velocity (vx, vy) and the rms residual
-struct Line {
-  double vx = 0, vy = 0, rms = 0;
+// a parabola through frames, per axis: x(τ), y(τ) = c0 + c1 τ + c2 τ² with
+// τ from the first frame; and its rms residual. A ball leaving a wall
+// still spins towards it and slides, so its speed changes fast just after
+// the impact: each side's speed is taken where its parabola meets the line
+// at which the ball touches the wall
+struct Parabola {
+  double t0 = 0;
+  double x[3] = {0, 0, 0}, y[3] = {0, 0, 0};
+  double rms = 0;
+  double vx(double t) const { return x[1] + 2 * x[2] * (t - t0); }
+  double vy(double t) const { return y[1] + 2 * y[2] * (t - t0); }
+  // the time nearest `near` at which y = level (`near` itself when it never is)
+  double crossing(double level, double near) const {
+    const double a = y[2], b = y[1], c = y[0] - level, tau = near - t0;
+    if (std::abs(a) < 1e-12) return std::abs(b) > 1e-12 ? t0 - c / b : near;
+    const double disc = b * b - 4 * a * c;
+    if (disc < 0) return near;
+    const double r1 = (-b - std::sqrt(disc)) / (2 * a), r2 = (-b + std::sqrt(disc)) / (2 * a);
+    return t0 + (std::abs(r1 - tau) < std::abs(r2 - tau) ? r1 : r2);
+  }
 };
-Line line_fit(const std::vector<BallFrame>& f) {
-  Eigen::MatrixXd a(f.size(), 2);
+Parabola parabola_fit(const std::vector<BallFrame>& f) {
+  Eigen::MatrixXd a(f.size(), 3);
   Eigen::MatrixXd b(f.size(), 2);
-  const double t0 = f.front().t;
+  Parabola p;
+  p.t0 = f.front().t;
   for (std::size_t i = 0; i < f.size(); ++i) {
-    a.row(static_cast<Eigen::Index>(i)) << 1.0, f[i].t - t0;
+    const double tau = f[i].t - p.t0;
+    a.row(static_cast<Eigen::Index>(i)) << 1.0, tau, tau * tau;
     b.row(static_cast<Eigen::Index>(i)) << f[i].x, f[i].y;
   }
   const Eigen::MatrixXd c = a.colPivHouseholderQr().solve(b);
-  Line l;
-  l.vx = c(1, 0);
-  l.vy = c(1, 1);
-  l.rms = std::sqrt((a * c - b).squaredNorm() / std::max<double>(1.0, 2.0 * static_cast<double>(f.size()) - 4.0));
-  return l;
+  for (int k = 0; k < 3; ++k) {
+    p.x[k] = c(k, 0);
+    p.y[k] = c(k, 1);
+  }
+  p.rms = std::sqrt((a * c - b).squaredNorm() / std::max<double>(1.0, 2.0 * static_cast<double>(f.size()) - 6.0));
+  return p;
 }
 
 }  // namespace
@@ -71,13 +91,15 @@ std::vector<Bounce> side_wall_bounces(const std::vector<BallFrame>& track, const
     };
     const std::vector<BallFrame> before = gather(-1), after = gather(+1);
     if (before.size() != n || after.size() != n) continue;
-    const Line in = line_fit(before), out_line = line_fit(after);
+    // each side's speed where it touches the wall (its parabola at the contact line)
+    const Parabola in = parabola_fit(before), out_p = parabola_fit(after);
+    const double t_in = in.crossing(side * contact, before.back().t), t_out = out_p.crossing(side * contact, after.front().t);
     Bounce b;
     b.t = track[i].t;
-    b.normal_in = side * in.vy;
-    b.normal_out = -side * out_line.vy;
-    b.tangent = std::abs(in.vx);
-    b.rms = std::max(in.rms, out_line.rms);
+    b.normal_in = side * in.vy(t_in);
+    b.normal_out = -side * out_p.vy(t_out);
+    b.tangent = std::abs(in.vx(t_in));
+    b.rms = std::max(in.rms, out_p.rms);
     if (b.normal_in < config.min_normal_speed || b.normal_out <= 0) continue;
     out.push_back(b);
   }
@@ -97,11 +119,12 @@ WallFit fit_wall_bounces(const std::vector<Bounce>& bounces, const CalibrationCo
   for (const Bounce& b : bounces) {
     if (b.rms > limit) continue;
     e.push_back(b.normal_out / b.normal_in);
+    fit.used.push_back(b);
     vn += b.normal_in;
     vt += b.tangent;
   }
   fit.bounces = static_cast<int>(e.size());
-  if (fit.bounces < config.min_bounces) return fit;
+  if (fit.bounces < config.min_bounces || fit.bounces < 2) return fit;
   double mean = 0;
   for (double v : e) mean += v;
   mean /= static_cast<double>(e.size());

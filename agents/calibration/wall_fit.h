@@ -1,10 +1,11 @@
 // The wall fit of `kicker fit`: the ball's bounces off the side walls, cut
 // from a recording's camera track (the hand rolls of the calibration
 // routine cross the field and meet them). Each bounce's speed towards the
-// wall before and away from it after comes from a straight line through
-// the frames on either side (those within impact_margin of the wall left
-// out: the impact and the wall's raised strip); the restitution is their
-// ratio, averaged over the bounces, σ from their spread.
+// wall before and away from it after comes from a parabola through the
+// frames on either side (those within impact_margin of the wall left out:
+// the impact and the wall's raised strip), taken where the parabola meets
+// the line at which the ball touches the wall; the restitution is their ratio, averaged over the bounces, σ from
+// their spread.
 #pragma once
 
 #include <vector>
@@ -31,6 +32,7 @@ struct WallFit {
   int bounces = 0;            // of them, those used (clean lines)
   double normal_speed = 0;    // m/s, their mean speed towards the wall
   double tangent_speed = 0;   // m/s, along it
+  std::vector<Bounce> used;   // the bounces used
 };
 
 // the camera's frames: each new frame that saw the ball, by its arrival

@@ -1,5 +1,6 @@
 #include "kicker/agents/calibration/wall_reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -49,16 +50,21 @@ double simulated_wall_restitution(const SimConfig& config, const CalibrationConf
 }
 
 namespace {
-// (simulated − measured restitution) / its σ, as a function of the damping ratio
+// (simulated − measured mean restitution) / its σ, as a function of the damping ratio
 struct RestitutionResidual {
   const SimConfig& config;
   const CalibrationConfig& calibration;
-  const WallFit& fit;
+  const std::vector<Bounce>& bounces;
+  double measured, sigma;
   bool operator()(const double* zeta, double* residual) const {
-    const double e = simulated_wall_restitution(with_wall_damping(config, zeta[0]), calibration, fit.normal_speed,
-                                                fit.tangent_speed);
-    if (!std::isfinite(e)) return false;
-    residual[0] = (e - fit.restitution.value) / fit.restitution.sigma;
+    const SimConfig c = with_wall_damping(config, zeta[0]);
+    double sum = 0;
+    for (const Bounce& b : bounces) {
+      const double e = simulated_wall_restitution(c, calibration, b.normal_in, b.tangent);
+      if (!std::isfinite(e)) return false;
+      sum += e;
+    }
+    residual[0] = (sum / static_cast<double>(bounces.size()) - measured) / sigma;
     return true;
   }
 };
@@ -67,11 +73,25 @@ struct RestitutionResidual {
 Estimate wall_damping_ratio(const SimConfig& config, const CalibrationConfig& calibration, const WallFit& fit) {
   if (!fit.restitution.ok() || !(fit.restitution.sigma > 0)) return {};
   double zeta = config.table.contacts.ball_wall.solref[1];
+  // the bounces simulated: at most wall_reference.bounces, evenly spread
+  std::vector<Bounce> chosen;
+  const std::size_t n = fit.used.size(), m = std::min<std::size_t>(n, static_cast<std::size_t>(calibration.wall_reference.bounces));
+  double measured = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    // one the simulated table can repeat (a clean bounce at the start's damping ratio)
+    const Bounce& b = fit.used[k * n / m];
+    if (!std::isfinite(simulated_wall_restitution(config, calibration, b.normal_in, b.tangent))) continue;
+    chosen.push_back(b);
+    measured += b.normal_out / b.normal_in;
+  }
+  if (chosen.empty()) return {};
+  measured /= static_cast<double>(chosen.size());
   ceres::NumericDiffOptions diff;
   diff.relative_step_size = calibration.wall_reference.step;
   ceres::Problem problem;
   problem.AddResidualBlock(new ceres::NumericDiffCostFunction<RestitutionResidual, ceres::CENTRAL, 1, 1>(
-                               new RestitutionResidual{config, calibration, fit}, ceres::TAKE_OWNERSHIP, 1, diff),
+                               new RestitutionResidual{config, calibration, chosen, measured, fit.restitution.sigma},
+                               ceres::TAKE_OWNERSHIP, 1, diff),
                            nullptr, &zeta);
   problem.SetParameterLowerBound(&zeta, 0, 0.01);
   problem.SetParameterUpperBound(&zeta, 0, 2.0);

@@ -2,10 +2,12 @@
 // table's walls (table.json contacts.ball_wall.solref[1], the contact's
 // damping ratio): the ball rolled at a side wall on the simulated table with
 // every figure up, its true positions cut into bounces as a recording's
-// camera frames are (wall_fit.h), and the damping ratio whose bounce gives
+// camera frames are (wall_fit.h), and the damping ratio whose bounces give
 // the measured restitution found by Ceres (one parameter, a central numeric
-// derivative: each evaluation is a simulated bounce on a model generated
-// with that ratio).
+// derivative). A simulated bounce's restitution depends on its speeds (the
+// ball's spin, the wall's raised strip), so the reference is the mean over
+// bounces at the measured ones (at most wall_reference.bounces of them,
+// evenly chosen), matched to the measured mean of the same bounces.
 #pragma once
 
 #include "kicker/agents/calibration/calibration_config.h"
@@ -21,7 +23,7 @@ double simulated_wall_restitution(const SimConfig& config, const CalibrationConf
                                   double tangent_speed);
 // `config` with the walls' damping ratio set (its MJCF generated)
 SimConfig with_wall_damping(SimConfig config, double damping_ratio);
-// the walls' damping ratio that reproduces `fit` (σ from its restitution's σ)
+// the walls' damping ratio that reproduces `fit`'s bounces (σ from its restitution's σ)
 Estimate wall_damping_ratio(const SimConfig& config, const CalibrationConfig& calibration, const WallFit& fit);
 
 }  // namespace kicker

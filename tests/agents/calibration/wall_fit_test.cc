@@ -1,0 +1,56 @@
+// The wall fit: a bounce in a camera track gives its restitution back; a
+// simulated bounce is the less lively the higher the walls' damping ratio,
+// and the damping ratio found for a simulated bounce's restitution is the
+// ratio it was simulated with.
+#include "kicker/agents/calibration/wall_fit.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "kicker/agents/calibration/wall_reference.h"
+#include "kicker/env/world/paths.h"
+
+namespace kicker {
+namespace {
+
+// a ball at `vn` towards the +y wall and `vt` along it, bouncing with restitution `e`
+std::vector<BallFrame> synthetic_bounce(const TableConfig& t, double vn, double vt, double e) {
+  const double contact = 0.5 * t.field.width - t.ball.radius, t_hit = 0.2 + 0.007;
+  std::vector<BallFrame> track;
+  for (int i = 0; i < 25; ++i) {
+    const double s = 0.02 * i, y = s < t_hit ? contact - vn * (t_hit - s) : contact - e * vn * (s - t_hit);
+    track.push_back({s, vt * s, y});
+  }
+  return track;
+}
+
+TEST(WallFit, ABounceInACameraTrackGivesItsRestitution) {
+  const SimConfig sim = SimConfig::load(data_path("configs/sim.json"));
+  const CalibrationConfig cal = CalibrationConfig::load(data_path("configs/calibration.json"));
+  const std::vector<Bounce> b = side_wall_bounces(synthetic_bounce(sim.table, 0.9, 0.2, 0.45), sim.table, cal.wall, 0.02);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0].normal_in, 0.9, 1e-6);
+  EXPECT_NEAR(b[0].normal_out / b[0].normal_in, 0.45, 1e-6);
+  EXPECT_NEAR(b[0].tangent, 0.2, 1e-6);
+}
+
+TEST(WallReference, AHigherDampingRatioBouncesLessAndIsFoundAgain) {
+  const SimConfig sim = SimConfig::load(data_path("configs/sim.json"));
+  const CalibrationConfig cal = CalibrationConfig::load(data_path("configs/calibration.json"));
+  const double e20 = simulated_wall_restitution(with_wall_damping(sim, 0.2), cal, 0.9, 0.2);
+  const double e30 = simulated_wall_restitution(with_wall_damping(sim, 0.3), cal, 0.9, 0.2);
+  std::printf("restitution at damping ratio 0.2: %.4f, 0.3: %.4f\n", e20, e30);
+  EXPECT_GT(e20, e30 + 0.02);
+  WallFit fit;
+  fit.restitution = {e30, 0.01, 10, "a simulated bounce"};
+  fit.normal_speed = 0.9;
+  fit.tangent_speed = 0.2;
+  const Estimate zeta = wall_damping_ratio(sim, cal, fit);
+  ASSERT_TRUE(zeta.ok());
+  EXPECT_NEAR(zeta.value, 0.3, 0.01);
+  EXPECT_GT(zeta.sigma, 0.0);
+}
+
+}  // namespace
+}  // namespace kicker
