@@ -1,9 +1,14 @@
 // kicker fit recovers a foreign table, the full version: three minutes of
-// the runner playing a foreign virtual table (foreign_tables.h) are
-// recorded; the fit, starting from the defaults, must find each changed
-// value within 10 %: the rolling deceleration (as the table's rolling
-// friction), each slide drive's speed and acceleration, the rotary drives'
-// speed.
+// the calibration routine as configured (configs/calibration_routine.json:
+// slides with the figures up while a simulated person rolls the ball
+// across the field, full turns, kicks of a ball laid still) on a foreign
+// virtual table (foreign_tables.h) are recorded; the fit, starting from the
+// defaults, must find each changed value within 10 %: the rolling
+// deceleration (as the table's rolling friction), the walls' restitution
+// (as their contact damping ratio), each slide drive's acceleration, the
+// slide speed of the rod whose travel lets it cruise (the defender), the
+// rotary drives' speed; and the camera's latency in cycles exactly. The
+// other slide speeds cannot show on this table's travels and are not fitted.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -14,7 +19,7 @@
 namespace kicker {
 namespace {
 
-TEST(RecoverySlow, ThreeMinutesOnAForeignTableGiveItsValuesWithinTenPercent) {
+TEST(RecoverySlow, ThreeMinutesOfTheCalibrationRoutineGiveEveryValueWithinTenPercent) {
   const auto dir = test::scratch("recovery_slow");
   const auto rec = test::record_foreign(dir, test::kForeignTable, 3.0, 11);
   ASSERT_EQ(test::run_command(cli::cmd_fit, {"--record", rec.string(), "--out", (dir / "fit.json").string()}), 0);
@@ -25,11 +30,15 @@ TEST(RecoverySlow, ThreeMinutesOnAForeignTableGiveItsValuesWithinTenPercent) {
     EXPECT_NEAR(v, truth, 0.1 * truth) << key << " fitted " << v << ", the foreign table's " << truth;
   };
   expect_within("contacts.ball_field.friction[2]", t["contacts"]["ball_field"]["friction"][2].get<double>());
-  for (const char* rod : {"goalkeeper", "defender", "midfield", "attacker"}) {
-    expect_within(std::string("rods.") + rod + ".slide_speed", t["rods"][rod]["slide_speed"].get<double>());
+  expect_within("contacts.ball_wall.solref[1]", t["contacts"]["ball_wall"]["solref"][1].get<double>());
+  for (const char* rod : {"goalkeeper", "defender", "midfield", "attacker"})
     expect_within(std::string("rods.") + rod + ".slide_accel", t["rods"][rod]["slide_accel"].get<double>());
-  }
+  expect_within("rods.defender.slide_speed", t["rods"]["defender"]["slide_speed"].get<double>());
+  for (const char* rod : {"goalkeeper", "midfield", "attacker"})
+    EXPECT_TRUE(std::isnan(test::fitted(fit, "table.json", std::string("rods.") + rod + ".slide_speed"))) << rod;
   expect_within("rotary.speed", t["rotary"]["speed"].get<double>());
+  EXPECT_EQ(test::fitted(fit, "sim.json", "camera.latency_cycles"),
+            test::kForeignTable["sim.json"]["camera"]["latency_cycles"].get<double>());
   std::filesystem::remove_all(dir);
 }
 

@@ -1,10 +1,17 @@
 // kicker fit recovers a foreign table, the short version: half a minute of
-// the runner playing a foreign virtual table (foreign_tables.h) is
-// recorded; the fit, starting from the defaults, finds the goalkeeper's
-// slide acceleration within 10 % (in half a minute of the decision tree's
-// play only the goalkeeper makes enough long moves towards a target that
-// stays put; the other rods' values need longer recordings). The full
-// recovery (three minutes, every value) is recovery_slow_test.cc.
+// the calibration routine (kicker run --selector calibration, its phases
+// shortened: 12 s of slides with the figures up while a simulated person
+// rolls the ball across the field, 4 s of full turns, 10 s of kicks of a
+// ball laid still) on a foreign virtual table (foreign_tables.h) is
+// recorded; the fit, starting from the defaults, finds within 10 % the
+// rolling deceleration (as the rolling friction), every slide drive's
+// acceleration, the slide speed of the one rod whose travel lets it cruise
+// (the defender), the rotary drives' speed, and the camera's latency in
+// cycles exactly. The other rods' slide speeds are not fitted: their
+// travel is too short for the drive to reach top speed (it is a lower
+// bound, and the simulation does not depend on it either). The walls'
+// restitution needs more bounces than half a minute gives: the full
+// recovery is recovery_slow_test.cc.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -16,9 +23,11 @@
 namespace kicker {
 namespace {
 
-TEST(Recovery, HalfAMinuteOnAForeignTableGivesTheGoalkeepersSlideAccelerationWithinTenPercent) {
+TEST(Recovery, HalfAMinuteOfTheCalibrationRoutineGivesTheDrivesRollingAndLatency) {
   const auto dir = test::scratch("recovery");
-  const auto rec = test::record_foreign(dir, test::kForeignTable, 0.5, 11);
+  const nlohmann::json shorter = {{"slides", {{"seconds", 12.0}}}, {"turns", {{"seconds", 4.0}}},
+                                  {"kicks", {{"seconds", 10.0}}}};
+  const auto rec = test::record_foreign(dir, test::kForeignTable, 0.5, 11, shorter);
   // the recording keeps the robot's configs only: the defaults, not the foreign table
   const nlohmann::json configs = test::read_json(rec / "configs.json");
   const nlohmann::json defaults = test::read_json(data_path("configs/table.json"));
@@ -30,15 +39,24 @@ TEST(Recovery, HalfAMinuteOnAForeignTableGivesTheGoalkeepersSlideAccelerationWit
     EXPECT_EQ(it.value()["rods"], defaults["rods"]) << it.key();
   }
   EXPECT_GE(tables, 1);
-  ASSERT_EQ(test::run_command(cli::cmd_fit, {"--record", rec.string(), "--params", "slide", "--out",
-                                             (dir / "fit.json").string()}),
+  ASSERT_EQ(test::run_command(cli::cmd_fit, {"--record", rec.string(), "--params", "rolling,slide,hinge,latency",
+                                             "--out", (dir / "fit.json").string()}),
             0);
   const nlohmann::json fit = test::read_json(dir / "fit.json");
-  const double truth = test::kForeignTable["table.json"]["rods"]["goalkeeper"]["slide_accel"].get<double>();
-  const double v = test::fitted(fit, "table.json", "rods.goalkeeper.slide_accel");
-  EXPECT_NEAR(v, truth, 0.1 * truth) << "goalkeeper slide acceleration fitted " << v << ", the foreign table's " << truth;
-  // and it moved from the default (4.1 m/s²) towards the foreign value
-  EXPECT_LT(v, 3.8);
+  const nlohmann::json& t = test::kForeignTable["table.json"];
+  auto expect_within = [&](const std::string& key, double truth) {
+    const double v = test::fitted(fit, "table.json", key);
+    EXPECT_NEAR(v, truth, 0.1 * truth) << key << " fitted " << v << ", the foreign table's " << truth;
+  };
+  expect_within("contacts.ball_field.friction[2]", t["contacts"]["ball_field"]["friction"][2].get<double>());
+  for (const char* rod : {"goalkeeper", "defender", "midfield", "attacker"})
+    expect_within(std::string("rods.") + rod + ".slide_accel", t["rods"][rod]["slide_accel"].get<double>());
+  expect_within("rods.defender.slide_speed", t["rods"]["defender"]["slide_speed"].get<double>());
+  for (const char* rod : {"goalkeeper", "midfield", "attacker"})
+    EXPECT_TRUE(std::isnan(test::fitted(fit, "table.json", std::string("rods.") + rod + ".slide_speed"))) << rod;
+  expect_within("rotary.speed", t["rotary"]["speed"].get<double>());
+  EXPECT_EQ(test::fitted(fit, "sim.json", "camera.latency_cycles"),
+            test::kForeignTable["sim.json"]["camera"]["latency_cycles"].get<double>());
   std::filesystem::remove_all(dir);
 }
 
