@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <ceres/ceres.h>
 
+#include "kicker/agents/calibration/wall_fit.h"
+
 namespace kicker {
 
 namespace {
@@ -72,7 +74,7 @@ std::vector<RollWindow> free_roll_windows(const Recording& rec, const TableConfi
   for (const CycleRecord& c : rec.cycles) {
     const bool seen = !std::isnan(c.frame_time) && !std::isnan(c.ball[0]) && !std::isnan(c.ball[1]);
     if (!seen) continue;  // no new frame this cycle: the next one may continue the run
-    const bool inside = std::abs(c.ball[0]) < x_max && std::abs(c.ball[1]) < y_max;
+    const bool inside = std::abs(c.ball[0]) < x_max && std::abs(c.ball[1]) < y_max && figures_up(c, config.up_tolerance);
     if (!inside || (!run.empty() && c.frame_time - run.back().t > max_gap)) flush();
     if (inside && (run.empty() || c.frame_time > run.back().t)) run.push_back({c.frame_time, c.ball[0], c.ball[1]});
   }

@@ -27,7 +27,8 @@ struct BallFit {
 };
 
 // windows of consecutive frames with the ball on the flat field (margins
-// from the walls), moving at min_speed..max_speed on average
+// from the walls) and every robot figure up, moving at min_speed..max_speed
+// on average
 std::vector<RollWindow> free_roll_windows(const Recording& rec, const TableConfig& table,
                                           const CalibrationConfig::Ball& config);
 // the joint fit; windows whose own quadratic fit leaves more than

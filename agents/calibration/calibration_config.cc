@@ -30,6 +30,7 @@ CalibrationConfig CalibrationConfig::load(const std::filesystem::path& file) {
   c.ball.end_margin = b.number("end_margin", 0, 0.5);
   c.ball.residual_factor = b.number("residual_factor", 1, 100);
   c.ball.max_gap_factor = b.number("max_gap_factor", 1, 10);
+  c.ball.up_tolerance = b.number("up_tolerance", 0, 2);
   c.slide = axis(root.at("slide"));
   c.hinge = axis(root.at("hinge"));
   JsonConfig::Node w = root.at("wall");
@@ -40,6 +41,8 @@ CalibrationConfig CalibrationConfig::load(const std::filesystem::path& file) {
   c.wall.residual_factor = w.number("residual_factor", 1, 100);
   c.wall.max_gap_factor = w.number("max_gap_factor", 1, 10);
   c.wall.min_bounces = w.integer("min_bounces", 2, 100000);
+  c.wall.up_tolerance = w.number("up_tolerance", 0, 2);
+  c.wall.max_contact = w.positive("max_contact");
   JsonConfig::Node wr = root.at("wall_reference");
   c.wall_reference.y0 = wr.number("y0", 0.03, 0.6);
   c.wall_reference.seconds = wr.number("seconds", 0.1, 10);

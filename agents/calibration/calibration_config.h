@@ -18,6 +18,7 @@ struct CalibrationConfig {
     double end_margin = 0.1;       // m from the end walls (the corner ramps)
     double residual_factor = 1.6;  // × the median window rms: a contact in the window
     double max_gap_factor = 1.5;   // × the period: frames further apart end a window
+    double up_tolerance = 0.15;    // rad: frames count only with every robot figure this near horizontal
   } ball;
   struct Axis {
     int min_cycles = 4;
@@ -34,13 +35,15 @@ struct CalibrationConfig {
     double end_margin = 0.1;        // m from the end walls
     double residual_factor = 2.0;   // × the median line rms: not a clean bounce
     double max_gap_factor = 1.5;    // × the period: frames further apart are not consecutive
+    double up_tolerance = 0.15;     // rad: frames count only with every robot figure this near horizontal
+    double max_contact = 0.05;      // s between the two sides' touching the wall
     int min_bounces = 3;
   } wall;
   struct WallReference {
     double y0 = 0.15;         // m from the wall the simulated ball starts
     double seconds = 0.8;     // s simulated
     double step = 0.05;       // the damping ratio's relative step of the numeric derivative
-    int bounces = 12;         // measured bounces simulated at most
+    int bounces = 24;         // measured bounces simulated at most
   } wall_reference;
   struct Latency {
     int rod = 0;                       // RodRole of the kicking rod

@@ -51,10 +51,18 @@ Parabola parabola_fit(const std::vector<BallFrame>& f) {
 
 }  // namespace
 
-std::vector<BallFrame> camera_track(const Recording& rec) {
+bool figures_up(const CycleRecord& r, double tolerance) {
+  if (tolerance >= 0.5 * 3.141592653589793) return true;
+  for (const auto& rod : r.rods)
+    if (!(std::abs(std::cos(rod[1])) < std::sin(tolerance))) return false;
+  return true;
+}
+
+std::vector<BallFrame> camera_track(const Recording& rec, double up_tolerance) {
   std::vector<BallFrame> out;
   for (const CycleRecord& c : rec.cycles) {
     if (std::isnan(c.frame_time) || std::isnan(c.ball[0]) || std::isnan(c.ball[1])) continue;
+    if (!figures_up(c, up_tolerance)) continue;
     if (!out.empty() && c.frame_time <= out.back().t) continue;  // the same frame again
     out.push_back({c.frame_time, c.ball[0], c.ball[1]});
   }
@@ -72,7 +80,7 @@ std::vector<Bounce> side_wall_bounces(const std::vector<BallFrame>& track, const
   for (std::size_t i = 1; i + 1 < track.size(); ++i) {
     // the frame nearest a wall, between frames further from it
     const double ay = std::abs(track[i].y);
-    if (ay < clear - 0.05 || ay < std::abs(track[i - 1].y) || ay < std::abs(track[i + 1].y)) continue;
+    if (ay < clear || ay < std::abs(track[i - 1].y) || ay < std::abs(track[i + 1].y)) continue;
     const double side = track[i].y > 0 ? 1.0 : -1.0;
     // `n` consecutive frames clear of the wall on each side
     auto gather = [&](int dir) {
@@ -100,7 +108,10 @@ std::vector<Bounce> side_wall_bounces(const std::vector<BallFrame>& track, const
     b.normal_out = -side * out_p.vy(t_out);
     b.tangent = std::abs(in.vx(t_in));
     b.rms = std::max(in.rms, out_p.rms);
-    if (b.normal_in < config.min_normal_speed || b.normal_out <= 0) continue;
+    // the ball touched the wall once, the two sides meeting at it (not a
+    // ball picked up and rolled anew)
+    if (b.normal_in < config.min_normal_speed || b.normal_out <= 0 || std::abs(t_out - t_in) > config.max_contact)
+      continue;
     out.push_back(b);
   }
   return out;

@@ -35,8 +35,11 @@ struct WallFit {
   std::vector<Bounce> used;   // the bounces used
 };
 
-// the camera's frames: each new frame that saw the ball, by its arrival
-std::vector<BallFrame> camera_track(const Recording& rec);
+// every robot figure within `tolerance` rad of horizontal in this cycle
+bool figures_up(const CycleRecord& r, double tolerance);
+// the camera's frames: each new frame that saw the ball, by its arrival;
+// with `up_tolerance`, only those of cycles with every figure up
+std::vector<BallFrame> camera_track(const Recording& rec, double up_tolerance = 2.0);
 // the bounces off the side walls in a track of frames `period` apart
 std::vector<Bounce> side_wall_bounces(const std::vector<BallFrame>& track, const TableConfig& table,
                                       const CalibrationConfig::Wall& config, double period);

@@ -84,13 +84,18 @@ Estimate wall_damping_ratio(const SimConfig& config, const CalibrationConfig& ca
     chosen.push_back(b);
     measured += b.normal_out / b.normal_in;
   }
-  if (chosen.empty()) return {};
+  if (chosen.size() < 2) return {};
   measured /= static_cast<double>(chosen.size());
+  // the chosen bounces' mean and its σ
+  double ss = 0;
+  for (const Bounce& b : chosen) ss += std::pow(b.normal_out / b.normal_in - measured, 2);
+  const double sigma = std::sqrt(ss / static_cast<double>(chosen.size() - 1) / static_cast<double>(chosen.size()));
+  if (!(sigma > 0)) return {};
   ceres::NumericDiffOptions diff;
   diff.relative_step_size = calibration.wall_reference.step;
   ceres::Problem problem;
   problem.AddResidualBlock(new ceres::NumericDiffCostFunction<RestitutionResidual, ceres::CENTRAL, 1, 1>(
-                               new RestitutionResidual{config, calibration, chosen, measured, fit.restitution.sigma},
+                               new RestitutionResidual{config, calibration, chosen, measured, sigma},
                                ceres::TAKE_OWNERSHIP, 1, diff),
                            nullptr, &zeta);
   problem.SetParameterLowerBound(&zeta, 0, 0.01);
@@ -109,7 +114,8 @@ Estimate wall_damping_ratio(const SimConfig& config, const CalibrationConfig& ca
   const bool ok = summary.IsSolutionUsable() && covariance.Compute(blocks, &problem) &&
                   covariance.GetCovarianceBlock(&zeta, &zeta, &var);
   if (!ok) return {};
-  return {zeta, std::sqrt(var), fit.restitution.samples, fit.restitution.data};
+  return {zeta, std::sqrt(var), static_cast<int>(chosen.size()),
+          fit.restitution.data + "; " + std::to_string(chosen.size()) + " of them simulated"};
 }
 
 }  // namespace kicker

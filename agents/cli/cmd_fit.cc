@@ -152,7 +152,7 @@ int cmd_fit(int argc, char** argv) {
   if (wall) {
     std::vector<Bounce> bounces;
     for (const Recording& r : recs) {
-      std::vector<Bounce> b = side_wall_bounces(camera_track(r), sim.table, calibration.wall, r.period);
+      std::vector<Bounce> b = side_wall_bounces(camera_track(r, calibration.wall.up_tolerance), sim.table, calibration.wall, r.period);
       bounces.insert(bounces.end(), b.begin(), b.end());
     }
     const WallFit w = fit_wall_bounces(bounces, calibration.wall);
