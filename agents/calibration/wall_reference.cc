@@ -104,6 +104,7 @@ Estimate wall_damping_ratio(const SimConfig& config, const CalibrationConfig& ca
   options.max_num_iterations = 20;
   options.num_threads = 1;
   options.function_tolerance = 1e-4;
+  options.logging_type = ceres::SILENT;  // no progress lines
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   // σ: the residual is in units of the restitution's σ, so the covariance is σ²
