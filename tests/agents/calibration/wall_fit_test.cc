@@ -1,7 +1,7 @@
 // The wall fit: a bounce in a camera track gives its restitution back; a
 // simulated bounce is the less lively the higher the walls' damping ratio,
-// and the damping ratio found for a simulated bounce's restitution is the
-// ratio it was simulated with.
+// and the damping ratio found for simulated bounces' restitution is the
+// ratio they were simulated with, within 10 %.
 #include "kicker/agents/calibration/wall_fit.h"
 
 #include <cmath>
@@ -42,13 +42,17 @@ TEST(WallReference, AHigherDampingRatioBouncesLessAndIsFoundAgain) {
   const double e30 = simulated_wall_restitution(with_wall_damping(sim, 0.3), cal, 0.9, 0.2);
   std::printf("restitution at damping ratio 0.2: %.4f, 0.3: %.4f\n", e20, e30);
   EXPECT_GT(e20, e30 + 0.02);
+  // two bounces measured on a table of damping ratio 0.3, at two speeds
+  const double e30_fast = simulated_wall_restitution(with_wall_damping(sim, 0.3), cal, 1.2, 0.3);
   WallFit fit;
-  fit.restitution = {e30, 0.01, 10, "a simulated bounce"};
-  fit.normal_speed = 0.9;
-  fit.tangent_speed = 0.2;
+  fit.used = {{0, 0.9, e30 * 0.9, 0.2, 0}, {1, 1.2, e30_fast * 1.2, 0.3, 0}};
+  fit.restitution = {0.5 * (e30 + e30_fast), 0.01, 2, "two simulated bounces"};
   const Estimate zeta = wall_damping_ratio(sim, cal, fit);
   ASSERT_TRUE(zeta.ok());
-  EXPECT_NEAR(zeta.value, 0.3, 0.01);
+  // within the target's 10 %: one bounce's restitution is jagged in the
+  // ratio by about ±0.02 (the impact spans a few physics steps), so two
+  // bounces pin it no closer; many bounces smooth it
+  EXPECT_NEAR(zeta.value, 0.3, 0.03);
   EXPECT_GT(zeta.sigma, 0.0);
 }
 
