@@ -5,6 +5,7 @@ loops round by round so that load from other processes hits both alike;
 the figures are the medians over the rounds.
 
   PYTHONPATH=build/python /usr/bin/python3 benchmarks/bench_python_step.py [--rounds 5] [--mdp-rounds 15] [--quick]
+      [--vector-only] [--vector-envs 2,8] [--core-ceiling]
 
 Prints, for RodEnv and MdpEnv, the time of a step in a C++ loop and in a
 Python loop (the same env, the same seeds, the same actions: reset with
@@ -16,6 +17,9 @@ kicker.VectorEnv with N envs (--vector-envs, default 2 and 8) on a thread
 per core (target: 1.8x on two cores), which needs idle cores to mean anything, the cores each loop got (its process's CPU
 time over the wall time: 2 when both threads ran throughout) and the CPU
 time per env-step of each (equal when the pool costs nothing).
+--core-ceiling first measures what the cores themselves give: one env's
+loop pinned to each core alone, then one on every core at once (no
+program's N threads can beat the sum of those together).
 """
 
 import argparse
@@ -93,6 +97,48 @@ def single_steps_for_vector(env, n, steps, seed, action_of):
     return wall, (time.process_time() - c0) / wall
 
 
+def _pinned_rate(core, seconds, action, out):
+    """RodEnv steps per second of one env's loop pinned to `core`, into out[core]"""
+    os.sched_setaffinity(0, {core})
+    env = kicker.RodEnv()
+    env.reset(seed=1)
+    t0, n = time.perf_counter(), 0
+    while time.perf_counter() - t0 < seconds:
+        _, _, terminated, truncated, _ = env.step(action)
+        n += 1
+        if terminated or truncated:
+            env.reset(seed=n)
+    out[core] = n / (time.perf_counter() - t0)
+
+
+def core_ceiling(action, seconds=6.0):
+    """what the machine's cores give: one env's loop pinned to each core
+    alone, then one process per core at once; the ceiling of any N threads
+    is the sum of the rates together over the best rate alone"""
+    import multiprocessing as mp
+    cores = sorted(os.sched_getaffinity(0))
+    alone = {}
+    for c in cores:
+        with mp.Manager() as m:
+            out = m.dict()
+            p = mp.Process(target=_pinned_rate, args=(c, seconds, action, out))
+            p.start()
+            p.join()
+            alone[c] = out[c]
+    with mp.Manager() as m:
+        out = m.dict()
+        ps = [mp.Process(target=_pinned_rate, args=(c, seconds, action, out)) for c in cores]
+        for p in ps:
+            p.start()
+        for p in ps:
+            p.join()
+        together = dict(out)
+    ceiling = sum(together.values()) / max(alone.values())
+    print("cores: one RodEnv loop pinned to each core, steps/s alone / all cores at once: " +
+          ", ".join(f"core {c} {alone[c]:.0f} / {together[c]:.0f}" for c in cores) +
+          f"; the ceiling of {len(cores)} threads: {ceiling:.2f}x the fastest core alone")
+
+
 def overhead(name, rounds, cpp, py, steps):
     """medians over alternating rounds: per-step CPU and wall time, ratios"""
     rows = []
@@ -113,6 +159,8 @@ def main():
                     help="rounds of MdpEnv (short loops, many rounds: a step costs ms and the load drifts)")
     ap.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
     ap.add_argument("--vector-only", action="store_true", help="only the vector env's speed-up")
+    ap.add_argument("--core-ceiling", action="store_true",
+                    help="first measure what the machine's cores give (a loop pinned to each, alone and together)")
     ap.add_argument("--vector-envs", type=lambda v: [int(x) for x in v.split(",")], default=[2, 8],
                     help="the vector env's sizes, comma-separated (default 2,8)")
     a = ap.parse_args()
@@ -123,6 +171,8 @@ def main():
     action = np.zeros(16)
     action[2::4] = 1.0  # full speed,
     action[3::4] = 1.0  # full torque, rods to the centre and down
+    if a.core_ceiling:
+        core_ceiling(action)
     r_rod = r_mdp = None
     if not a.vector_only:
         r_rod, r_mdp = overheads(a, action, rod_steps, mdp_steps)
