@@ -118,12 +118,7 @@ int cmd_run(int argc, char** argv) {
         const std::optional<RobotConsole::GameAsk> ask = console.take_game();
         if (!ask) break;
         leave = false;
-        GameOptions o;
-        o.kind = ask->kind;
-        o.rod = ask->rod;
-        o.trials = ask->trials;
-        o.seed = args.seed("seed");
-        std::fprintf(stderr, "game: %s\n", play_one(o).to_json().dump().c_str());
+        std::fprintf(stderr, "game: %s\n", play_one(ask->options(args.seed("seed"))).to_json().dump().c_str());
       }
     }
   } catch (const std::exception& e) {

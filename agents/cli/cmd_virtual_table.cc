@@ -184,12 +184,7 @@ int cmd_virtual_table(int argc, char** argv) {
     const std::optional<RobotConsole::GameAsk> ask = console.take_game();
     if (!ask) break;
     leave = false;
-    GameOptions o;
-    o.kind = ask->kind;
-    o.rod = ask->rod;
-    o.trials = ask->trials;
-    o.seed = ++game_seed;
-    const GameResult r = play_one(o);
+    const GameResult r = play_one(ask->options(++game_seed));
     std::fprintf(stderr, "game: %s\n", r.to_json().dump().c_str());
   }
   progress.finish();

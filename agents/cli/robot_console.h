@@ -11,6 +11,7 @@
 //   runner.run(stop, seconds, [&] { console.after_cycle(); });
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "cli_args.h"
 #include "robot_args.h"
 #include "kicker/agents/console/runner_console.h"
+#include "kicker/env/games/action_games.h"
 #include "kicker/hardware/runner/runner.h"
 
 namespace kicker::cli {
@@ -45,6 +47,15 @@ class RobotConsole {
     GameKind kind = GameKind::LockFast;
     RodRole rod = RodRole::Defender;
     int trials = 0;
+    // the game's options, seeded by seed
+    GameOptions options(std::uint64_t seed) const {
+      GameOptions o;
+      o.kind = kind;
+      o.rod = rod;
+      o.trials = trials;
+      o.seed = seed;
+      return o;
+    }
   };
   bool game_asked() const { return asked_.has_value(); }
   std::optional<GameAsk> take_game();

@@ -7,6 +7,7 @@
 // --record DIR, kicker fit.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -70,6 +71,27 @@ inline double fitted(const nlohmann::json& overlay, const std::string& file, con
   if (!overlay.contains("_fit") || !overlay["_fit"].contains(file) || !overlay["_fit"][file].contains(key))
     return std::nan("");
   return overlay["_fit"][file][key]["value"].get<double>();
+}
+
+// what a fit of the calibration routine must recover of the foreign table
+// `foreign`: each value within 10 % (the walls' only when `walls`: half a
+// minute has too few bounces), the slide speeds this table's travels cannot
+// show left unfitted, the camera latency in cycles exactly
+inline void expect_recovered(const nlohmann::json& fit, const nlohmann::json& foreign, bool walls) {
+  const nlohmann::json& t = foreign["table.json"];
+  auto expect_within = [&](const std::string& key, double truth) {
+    const double v = fitted(fit, "table.json", key);
+    EXPECT_NEAR(v, truth, 0.1 * truth) << key << " fitted " << v << ", the foreign table's " << truth;
+  };
+  expect_within("contacts.ball_field.friction[2]", t["contacts"]["ball_field"]["friction"][2].get<double>());
+  if (walls) expect_within("contacts.ball_wall.solref[1]", t["contacts"]["ball_wall"]["solref"][1].get<double>());
+  for (const char* rod : {"goalkeeper", "defender", "midfield", "attacker"})
+    expect_within(std::string("rods.") + rod + ".slide_accel", t["rods"][rod]["slide_accel"].get<double>());
+  expect_within("rods.defender.slide_speed", t["rods"]["defender"]["slide_speed"].get<double>());
+  for (const char* rod : {"goalkeeper", "midfield", "attacker"})
+    EXPECT_TRUE(std::isnan(fitted(fit, "table.json", std::string("rods.") + rod + ".slide_speed"))) << rod;
+  expect_within("rotary.speed", t["rotary"]["speed"].get<double>());
+  EXPECT_EQ(fitted(fit, "sim.json", "camera.latency_cycles"), foreign["sim.json"]["camera"]["latency_cycles"].get<double>());
 }
 
 }  // namespace kicker::test

@@ -24,21 +24,7 @@ TEST(RecoverySlow, ThreeMinutesOfTheCalibrationRoutineGiveEveryValueWithinTenPer
   const auto rec = test::record_foreign(dir, test::kForeignTable, 3.0, 11);
   ASSERT_EQ(test::run_command(cli::cmd_fit, {"--record", rec.string(), "--out", (dir / "fit.json").string()}), 0);
   const nlohmann::json fit = test::read_json(dir / "fit.json");
-  const nlohmann::json& t = test::kForeignTable["table.json"];
-  auto expect_within = [&](const std::string& key, double truth) {
-    const double v = test::fitted(fit, "table.json", key);
-    EXPECT_NEAR(v, truth, 0.1 * truth) << key << " fitted " << v << ", the foreign table's " << truth;
-  };
-  expect_within("contacts.ball_field.friction[2]", t["contacts"]["ball_field"]["friction"][2].get<double>());
-  expect_within("contacts.ball_wall.solref[1]", t["contacts"]["ball_wall"]["solref"][1].get<double>());
-  for (const char* rod : {"goalkeeper", "defender", "midfield", "attacker"})
-    expect_within(std::string("rods.") + rod + ".slide_accel", t["rods"][rod]["slide_accel"].get<double>());
-  expect_within("rods.defender.slide_speed", t["rods"]["defender"]["slide_speed"].get<double>());
-  for (const char* rod : {"goalkeeper", "midfield", "attacker"})
-    EXPECT_TRUE(std::isnan(test::fitted(fit, "table.json", std::string("rods.") + rod + ".slide_speed"))) << rod;
-  expect_within("rotary.speed", t["rotary"]["speed"].get<double>());
-  EXPECT_EQ(test::fitted(fit, "sim.json", "camera.latency_cycles"),
-            test::kForeignTable["sim.json"]["camera"]["latency_cycles"].get<double>());
+  test::expect_recovered(fit, test::kForeignTable, true);
   std::filesystem::remove_all(dir);
 }
 
