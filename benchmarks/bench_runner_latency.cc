@@ -53,6 +53,8 @@
 // out), so a SCHED_IDLE server gets only what the rest of the machine
 // leaves of the other core: the clients' totals below say how much they
 // were served, which is what makes a "with clients" figure mean anything.
+// --paced starts each cycle on the control period's boundary instead, as
+// the robot's loop runs (a run then takes cycles × period).
 //
 // --realtime: the learning-off run once more with the loop's thread under
 // SCHED_FIFO, memory locked and pinned (runner.realtime, as `kicker run
@@ -61,7 +63,7 @@
 // with the clients), the loop as the robot runs it; what could not be had is
 // printed (and those runs are then without it).
 //
-//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--clients-here] [--server-scheduling idle|nice|normal] [--realtime]
+//   build/benchmarks/bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--clients-here] [--server-scheduling idle|nice|normal] [--realtime] [--paced]
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -312,6 +314,7 @@ struct Options {
   bool clients_here = false;  // the clients as threads of this process, not a child process
   std::string server_scheduling;  // overrides configs/console.json's (idle, nice, normal)
   bool realtime = false;
+  bool paced = false;  // each cycle starts on the control period's boundary, as on the robot
 };
 
 // console clients, each on its own thread until stop: even ones stream
@@ -508,7 +511,12 @@ RunResult run(const char* title, bool learning, const RunnerConfig& base, const 
   const double load_before = load_average();
   int incomplete = 0, found = 0, replay_active = 0;
   const RunnerStats before = runner.stats();
+  SteadyTime next_period = now();
   for (int c = 0; c < opt.cycles; ++c) {
+    if (opt.paced) {
+      next_period += std::chrono::duration_cast<SteadyTime::duration>(std::chrono::duration<double>(config.period));
+      std::this_thread::sleep_until(next_period);
+    }
     frames.offer();
     g_marks.clear();
     g_marks.cpu_start = thread_cpu_us();
@@ -626,12 +634,13 @@ int main(int argc, char** argv) {
     else if (a == "--frames") opt.frames = parse_int("--frames", v), ++i;
     else if (a == "--log" && v) opt.log = v, ++i;
     else if (a == "--realtime") opt.realtime = true;
+    else if (a == "--paced") opt.paced = true;
     else if (a == "--clients") opt.clients = parse_int("--clients", v), ++i;
     else if (a == "--clients-here") opt.clients_here = true;
     else if (a == "--server-scheduling" && v && (std::string(v) == "idle" || std::string(v) == "nice" || std::string(v) == "normal"))
       opt.server_scheduling = v, ++i;
     else {
-      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--clients-here] [--server-scheduling idle|nice|normal] [--realtime]\n");
+      std::fprintf(stderr, "usage: bench_runner_latency [--cycles N] [--frames N] [--log FILE] [--clients N] [--clients-here] [--server-scheduling idle|nice|normal] [--realtime] [--paced]\n");
       return 2;
     }
   }
