@@ -12,7 +12,10 @@ if(KICKER_NODE AND KICKER_NPM)
            COMMAND ${CMAKE_COMMAND} -E env KICKER_BIN=$<TARGET_FILE:kicker> KICKER_ROOT=${CMAKE_SOURCE_DIR}
                    ${KICKER_NODE} --test --test-concurrency=1 console.test.mjs
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(console_browser PROPERTIES LABELS console FIXTURES_REQUIRED console_npm TIMEOUT 900)
+  # alone: the console's server threads run at SCHED_IDLE (configs/console.json),
+  # so beside other tests on every core the page would be starved of updates
+  set_tests_properties(console_browser PROPERTIES LABELS console FIXTURES_REQUIRED console_npm TIMEOUT 900
+                       RUN_SERIAL TRUE)
 else()
   # no silent skip: the test is there and says what is missing
   add_test(NAME console_browser
