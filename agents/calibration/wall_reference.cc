@@ -16,14 +16,7 @@ namespace kicker {
 
 SimConfig with_wall_damping(SimConfig c, double damping_ratio) {
   c.table.contacts.ball_wall.solref[1] = damping_ratio;
-  // the model generated from the changed table, named by its content (as
-  // SimConfig::load does for an overlaid table)
-  const std::string xml = table_mjcf(c.table);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kicker-mjcf";
-  std::filesystem::create_directories(dir);
-  c.model_file = dir / ("table-" + std::to_string(std::hash<std::string>{}(xml)) + ".xml");
-  std::error_code ec;
-  if (!std::filesystem::exists(c.model_file, ec)) write_file_atomic(c.model_file, xml);
+  c.model_file = generated_model_file(c.table);  // as SimConfig::load does for an overlaid table
   return c;
 }
 

@@ -10,6 +10,16 @@
 
 namespace kicker {
 
+std::filesystem::path generated_model_file(const TableConfig& table) {
+  const std::string xml = table_mjcf(table);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kicker-mjcf";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / ("table-" + std::to_string(std::hash<std::string>{}(xml)) + ".xml");
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) write_file_atomic(file, xml);
+  return file;
+}
+
 int SimConfig::substeps() const {
   return static_cast<int>(std::lround(control_period / table.physics.timestep));
 }
@@ -25,14 +35,7 @@ SimConfig SimConfig::load(const std::filesystem::path& file) {
   // named by its content, beside the other generated models
   bool changed = false;
   for (const ConfigOverlay& o : active_overlays()) changed = changed || o.entry_for(root.file_path("table"));
-  if (changed) {
-    const std::string xml = table_mjcf(c.table);
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kicker-mjcf";
-    std::filesystem::create_directories(dir);
-    c.model_file = dir / ("table-" + std::to_string(std::hash<std::string>{}(xml)) + ".xml");
-    std::error_code ec;
-    if (!std::filesystem::exists(c.model_file, ec)) write_file_atomic(c.model_file, xml);
-  }
+  if (changed) c.model_file = generated_model_file(c.table);
   c.control_period = root.number("control_period", 1e-3, 1.0);
   double ratio = c.control_period / c.table.physics.timestep;
   if (std::abs(ratio - std::round(ratio)) > 1e-6)

@@ -28,4 +28,8 @@ struct SimConfig {
   static SimConfig load(const std::filesystem::path& file);
 };
 
+// the MJCF model generated from `table`, written once into the system's
+// temporary folder and named by its content; returns its path
+std::filesystem::path generated_model_file(const TableConfig& table);
+
 }  // namespace kicker
