@@ -1,5 +1,8 @@
 #include "kicker/agents/calibration/calibration_config.h"
 
+#include <array>
+#include <sstream>
+
 #include "kicker/env/world/json_config.h"
 #include "kicker/env/world/table_config.h"
 
@@ -67,6 +70,36 @@ CalibrationConfig CalibrationConfig::load(const std::filesystem::path& file) {
   JsonConfig::Node z = root.at("randomize");
   c.randomize.cut_sigmas = z.number("cut_sigmas", 0.1, 10);
   c.randomize.floor = z.number("floor", 0, 1);
+  JsonConfig::Node k = root.at("contacts");
+  {
+    std::stringstream names(k.string("games"));
+    for (std::string g; std::getline(names, g, ',');)
+      if (!g.empty()) c.contacts.games.push_back(g);
+    if (c.contacts.games.empty()) k.fail("games", "no games named");
+  }
+  c.contacts.trials = k.integer("trials", 1, 100000);
+  c.contacts.seed = k.uint64("seed");
+  c.contacts.algorithm = k.string("algorithm");
+  c.contacts.max_evaluations = k.integer("max_evaluations", 1, 100000);
+  c.contacts.initial_step = k.number("initial_step", 1e-4, 1);
+  c.contacts.xtol = k.number("xtol", 0, 1);
+  c.contacts.sensitivity_step = k.number("sensitivity_step", 1e-4, 0.5);
+  JsonConfig::Node ps = k.at("params");
+  for (const auto& [name, v] : doc.json().at("contacts").at("params").items()) {
+    if (!name.empty() && name[0] == '_') continue;
+    JsonConfig::Node p = ps.at(name);
+    CalibrationConfig::ContactParam cp;
+    cp.name = name;
+    cp.file = p.string("file");
+    cp.key = p.string("key");
+    cp.index = p.integer("index", -1, 1000);
+    const std::array<double, 2> bounds = p.numbers<2>("bounds", -1e9, 1e9);
+    if (!(bounds[0] < bounds[1])) p.fail("bounds", "the lower bound is not below the upper");
+    cp.lo = bounds[0];
+    cp.hi = bounds[1];
+    c.contacts.params.push_back(cp);
+  }
+  if (c.contacts.params.empty()) k.fail("params", "no parameters");
   JsonConfig::Node r = root.at("roll_reference");
   c.roll.speed = r.positive("speed");
   c.roll.x0 = r.number("x0", -0.6, 0.6);

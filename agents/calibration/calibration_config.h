@@ -5,7 +5,9 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace kicker {
 
@@ -59,6 +61,26 @@ struct CalibrationConfig {
     double cut_sigmas = 2.0;  // draws cut at this many σ
     double floor = 0.1;       // a positive value stays at least this fraction of itself
   } randomize;
+  // the action-level fit (kicker fit --games): contact parameters matched to
+  // the action games' recorded rates
+  struct ContactParam {
+    std::string name;      // "ball-figure friction"
+    std::string file;      // the config it goes to ("table.json")
+    std::string key;       // dotted key in it
+    int index = -1;        // the element, when the key's value is an array
+    double lo = 0, hi = 0; // bounds
+  };
+  struct Contacts {
+    std::vector<std::string> games{};  // game names (action_games.h), in the order played
+    int trials = 40;                   // trials of each game per evaluation
+    std::uint64_t seed = 7001;         // game k seeded seed + k
+    std::string algorithm = "LN_SBPLX";
+    int max_evaluations = 60;
+    double initial_step = 0.25;        // of each bounds' range
+    double xtol = 0.01;                // of each bounds' range
+    double sensitivity_step = 0.15;    // of each bounds' range: the central differences
+    std::vector<ContactParam> params{};
+  } contacts;
   struct Roll {
     double speed = 1.0, x0 = -0.45, y = 0.15, seconds = 0.8;
   } roll;

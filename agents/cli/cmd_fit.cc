@@ -5,9 +5,14 @@
 // acceleration limits and the rotary drives' speed; bounces off the side
 // walls give their restitution (→ the walls' damping ratio); kicks of a
 // still ball, timed on the encoders and on the camera, the camera's latency
-// in cycles. Each value comes with
-// its uncertainty and the data it came from; the result is an overlay of
-// configs (--out) that every command takes with --overlay.
+// in cycles. With --games, the action games recorded on the table (their
+// JSON outputs) give the contact parameters (ball–figure and ball–field
+// friction, the figures' restitution, the rotary drives' torque scale):
+// chosen, on top of the values fitted from the recordings, so that the games
+// played in simulation reproduce the recorded rates (NLopt, derivative-free).
+// Each value comes with its uncertainty and the data it came from; the
+// result is an overlay of configs (--out) that every command takes with
+// --overlay.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -15,6 +20,8 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "progress.h"
+#include "kicker/agents/calibration/action_fit.h"
 #include "kicker/agents/calibration/ball_fit.h"
 #include "kicker/agents/calibration/drive_fit.h"
 #include "kicker/agents/calibration/fit_overlay.h"
@@ -53,9 +60,14 @@ int cmd_fit(int argc, char** argv) {
                "PARAMS: rolling (rolling deceleration → table.json rolling friction), noise (camera noise →\n"
                "sim.json), slide (each slide drive's speed and acceleration), hinge (the rotary drives' speed),\n"
                "wall (side-wall restitution → table.json walls' damping ratio), latency (the camera's latency in\n"
-               "cycles → sim.json). The calibration routine's recordings excite all of them (docs/calibration.md).",
+               "cycles → sim.json). The calibration routine's recordings excite all of them (docs/calibration.md).\n"
+               "contacts (with --games): the contact parameters of configs/calibration.json \"contacts\" matched to\n"
+               "the action games' recorded rates, on top of the other values fitted.",
                {{"record", "DIR[,DIR...]", "recordings of kicker run --record / kicker virtual-table --record", ""},
-                {"params", "LIST", "what to fit, comma-separated", "rolling,noise,slide,hinge,wall,latency"},
+                {"games", "DIR|FILE[,...]", "the action games recorded on the table: their JSON outputs (kicker run|virtual-table\n"
+                                            "--game NAME --json, or kicker game --json), files or directories of *.json", ""},
+                {"params", "LIST", "what to fit, comma-separated (contacts only with --games)",
+                 "rolling,noise,slide,hinge,wall,latency,contacts"},
                 {"out", "FILE", "the overlay written (atomically)", ""},
                 {"sim", "FILE", "the simulator config the fit starts from", "configs/sim.json"},
                 {"calibration", "FILE", "how recordings are cut into segments", "configs/calibration.json"},
@@ -65,10 +77,12 @@ int cmd_fit(int argc, char** argv) {
     return 0;
   }
   const std::vector<std::string> dirs = list(args.optional_str("record"));
-  if (dirs.empty()) throw UsageError("kicker fit: --record DIR is required");
+  const std::vector<std::string> game_files = list(args.optional_str("games"));
+  if (dirs.empty() && game_files.empty()) throw UsageError("kicker fit: --record DIR or --games DIR is required");
   const std::string out = args.optional_str("out");
   if (out.empty()) throw UsageError("kicker fit: --out FILE is required");
-  bool rolling = false, noise = false, slide = false, hinge = false, wall = false, latency = false;
+  bool rolling = false, noise = false, slide = false, hinge = false, wall = false, latency = false, contacts = false;
+  const bool default_params = !args.has("params") || args.str("params") == "rolling,noise,slide,hinge,wall,latency,contacts";
   for (const std::string& p : list(args.str("params"))) {
     if (p == "rolling") rolling = true;
     else if (p == "noise") noise = true;
@@ -76,8 +90,15 @@ int cmd_fit(int argc, char** argv) {
     else if (p == "hinge") hinge = true;
     else if (p == "wall") wall = true;
     else if (p == "latency") latency = true;
-    else throw UsageError("kicker fit: unknown parameter '" + p + "' (rolling, noise, slide, hinge, wall, latency)");
+    else if (p == "contacts") contacts = true;
+    else throw UsageError("kicker fit: unknown parameter '" + p + "' (rolling, noise, slide, hinge, wall, latency, contacts)");
   }
+  // by default each fit its data: the recordings' without --record, the games' without --games
+  if (default_params && dirs.empty()) rolling = noise = slide = hinge = wall = latency = false;
+  if (default_params && game_files.empty()) contacts = false;
+  if (contacts && game_files.empty()) throw UsageError("kicker fit: contacts needs --games (the action games' JSON outputs)");
+  if ((rolling || noise || slide || hinge || wall || latency) && dirs.empty())
+    throw UsageError("kicker fit: --record DIR is required for rolling, noise, slide, hinge, wall and latency");
   const std::filesystem::path sim_file = data_path(args.str("sim"));
   const SimConfig sim = SimConfig::load(sim_file);
   const CalibrationConfig calibration = CalibrationConfig::load(data_path(args.str("calibration")));
@@ -90,8 +111,9 @@ int cmd_fit(int argc, char** argv) {
       std::fprintf(stderr, "kicker fit: %s: an incomplete last record (%zu bytes) left out\n", d.c_str(),
                    recs.back().truncated_bytes);
   }
-  std::fprintf(stderr, "kicker fit: %zu recordings, %zu cycles (%.1f min)\n", recs.size(), cycles,
-               static_cast<double>(cycles) * sim.control_period / 60.0);
+  if (!recs.empty())
+    std::fprintf(stderr, "kicker fit: %zu recordings, %zu cycles (%.1f min)\n", recs.size(), cycles,
+                 static_cast<double>(cycles) * sim.control_period / 60.0);
 
   std::vector<FittedParam> fitted;
   nlohmann::ordered_json report = nlohmann::ordered_json::object();
@@ -186,10 +208,51 @@ int cmd_fit(int argc, char** argv) {
     }
   }
 
-  const nlohmann::ordered_json overlay = fit_overlay(fitted, config_dir);
+  nlohmann::ordered_json action_report;
+  if (contacts) {
+    std::vector<std::filesystem::path> paths(game_files.begin(), game_files.end());
+    const std::vector<RecordedGame> recorded =
+        games_in_order(load_recorded_games(paths), calibration.contacts.games);
+    // the games played with every value fitted above in place
+    const ActionGameSim games(config_dir, fitted, calibration.contacts.params);
+    const int budget = calibration.contacts.max_evaluations + 1 + 2 * static_cast<int>(calibration.contacts.params.size());
+    Progress bar("contact fit", budget, "evaluations");
+    const ContactFit c = fit_contacts(games, recorded, calibration.contacts, [&](int done, double m, double best) {
+      char note[96];
+      std::snprintf(note, sizeof note, "mismatch %.3f, best %.3f", m, best);
+      bar.set_note(note);
+      bar.update(done);
+    });
+    bar.finish();
+    char measured[160];
+    std::snprintf(measured, sizeof measured, "the games' summed rate mismatch %.3f at the start, %.3f fitted",
+                  c.mismatch_start, c.mismatch_fitted);
+    for (std::size_t i = 0; i < calibration.contacts.params.size(); ++i) {
+      const CalibrationConfig::ContactParam& p = calibration.contacts.params[i];
+      const Estimate& e = c.values[i];
+      std::string data = e.data + "; recorded:";
+      for (const RecordedGame& g : recorded) data += " " + g.file;
+      fitted.push_back({p.name, p.file, p.key, p.index, false, e.value, e.sigma, c.start[i], measured, data});
+    }
+    action_report = {{"games", calibration.contacts.games},
+                     {"recorded", nlohmann::ordered_json::array()},
+                     {"rates_start", c.rates_start},
+                     {"rates_fitted", c.rates_fitted},
+                     {"mismatch_start", c.mismatch_start},
+                     {"mismatch_fitted", c.mismatch_fitted},
+                     {"evaluations", c.evaluations},
+                     {"stop", c.stop}};
+    for (const RecordedGame& g : recorded) action_report["recorded"].push_back(g.rate());
+    std::fprintf(stderr, "kicker fit: contacts: mismatch %.3f -> %.3f in %d evaluations (%s)\n", c.mismatch_start,
+                 c.mismatch_fitted, c.evaluations, c.stop.c_str());
+  }
+
+  nlohmann::ordered_json overlay = fit_overlay(fitted, config_dir);
+  if (contacts) overlay["_action_games"] = action_report;  // a note: the rates behind the contact values
   write_file_atomic(out, overlay.dump(2) + "\n");
   if (args.flag("json")) {
     nlohmann::ordered_json j = {{"overlay", out}, {"fitted", overlay["_fit"]}, {"not_fitted", missing}};
+    if (contacts) j["action_games"] = action_report;
     std::cout << j.dump(2) << "\n";
   } else {
     for (const FittedParam& p : fitted)
@@ -197,6 +260,15 @@ int cmd_fit(int argc, char** argv) {
                   p.file.c_str(), p.key.c_str(), p.index >= 0 ? ("[" + std::to_string(p.index) + "]").c_str() : "",
                   p.value, p.sigma, p.default_value, p.data.c_str());
     for (const std::string& m : missing) std::printf("not fitted: %s\n", m.c_str());
+    if (contacts) {
+      std::printf("action games (rate recorded / at the start / fitted):\n");
+      for (std::size_t k = 0; k < calibration.contacts.games.size(); ++k)
+        std::printf("  %-16s %.3f / %.3f / %.3f\n", calibration.contacts.games[k].c_str(),
+                    action_report["recorded"][k].get<double>(), action_report["rates_start"][k].get<double>(),
+                    action_report["rates_fitted"][k].get<double>());
+      std::printf("  summed mismatch %.3f -> %.3f\n", action_report["mismatch_start"].get<double>(),
+                  action_report["mismatch_fitted"].get<double>());
+    }
     std::printf("wrote %s\n", out.c_str());
   }
   return 0;

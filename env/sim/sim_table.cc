@@ -303,7 +303,7 @@ std::array<AxisKinematics, 2 * kRodsPerTeam> SimTable::axis_kinematics() const {
     const AxisIds& a = ids_[k];
     const RodCommand& c = s_.commands[k];
     out[k] = {d_->qpos[a.slide_qpos], d_->qvel[a.slide_dof], d_->qpos[a.hinge_qpos], d_->qvel[a.hinge_dof],
-              std::min(c.force_limit, rt.slide_force_max), std::min(c.torque_limit, rt.torque_max)};
+              std::min(c.force_limit, rt.slide_force_max), std::min(c.torque_limit * t.rotary.torque_scale, rt.torque_max)};
   }
   return out;
 }
@@ -353,7 +353,7 @@ void SimTable::drive(double dt) {
                                           std::min(c.force_limit, rt.slide_force_max), rt.slide_speed);
     d_->ctrl[a.hinge_act] = servo_control(midpoint(hinge0, ax.hinge), hinge_kp_[k], hinge_kv_[k],
                                           d_->qpos[a.hinge_qpos], d_->qvel[a.hinge_dof],
-                                          std::min(c.torque_limit, rt.torque_max), t.rotary.speed);
+                                          std::min(c.torque_limit * t.rotary.torque_scale, rt.torque_max), t.rotary.speed);
   }
 }
 

@@ -123,6 +123,7 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   JsonConfig::Node rot = root.at("rotary");
   t.rotary.speed = rot.positive("speed");
   t.rotary.accel = rot.positive("accel");
+  t.rotary.torque_scale = rot.number("torque_scale", 0.05, 20.0);
 
   JsonConfig::Node sv = root.at("servo");
   t.servo.slide_bandwidth_hz = sv.number("slide_bandwidth_hz", 0.1, 500.0);

@@ -72,6 +72,9 @@ struct TableConfig {
   std::array<RodTypeConfig, kRodsPerTeam> rods{};  // by RodRole
   struct Rotary {
     double speed, accel;  // rad/s, rad/s²
+    // the torque a rotary drive applies per torque asked of it (its motor's
+    // torque constant against the configured one); at most the rod's torque_max
+    double torque_scale;
   } rotary{};
   struct Servo {
     double slide_bandwidth_hz, hinge_bandwidth_hz, damping_ratio;
