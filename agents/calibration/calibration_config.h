@@ -74,7 +74,7 @@ struct CalibrationConfig {
     std::vector<std::string> games{};  // game names (action_games.h), in the order played
     int trials = 40;                   // trials of each game per evaluation
     std::uint64_t seed = 7001;         // game k seeded seed + k
-    std::string algorithm = "LN_SBPLX";
+    std::string algorithm = "GN_DIRECT_L";  // NLopt's name
     int max_evaluations = 60;
     double initial_step = 0.25;        // of each bounds' range
     double xtol = 0.01;                // of each bounds' range

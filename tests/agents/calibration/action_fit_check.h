@@ -69,7 +69,7 @@ inline void play_foreign_games(const fs::path& dir, const nlohmann::json& world,
 }
 
 // the games recorded on the virtual table changed by `world`, through the
-// hardware runner: kicker virtual-table --game NAME --rod defender --trials
+// hardware runner: kicker virtual-table --selector decision-tree --game NAME --rod defender --trials
 // N --seed S+k --world-overlay F --json, each into dir/NAME.json
 inline void record_foreign_games(const fs::path& dir, const nlohmann::json& world, int trials, std::uint64_t seed) {
   fs::create_directories(dir);
@@ -80,7 +80,7 @@ inline void record_foreign_games(const fs::path& dir, const nlohmann::json& worl
     std::stringstream captured;
     std::streambuf* saved = std::cout.rdbuf(captured.rdbuf());
     const int rc = run_command(cli::cmd_virtual_table,
-                               {"--game", name, "--rod", "defender", "--trials", std::to_string(trials), "--seed",
+                               {"--selector", "decision-tree", "--game", name, "--rod", "defender", "--trials", std::to_string(trials), "--seed",
                                 std::to_string(seed + k), "--world-overlay",
                                 (dir.parent_path() / "games_world.json").string(), "--json"});
     std::cout.rdbuf(saved);

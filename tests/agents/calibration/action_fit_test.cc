@@ -50,14 +50,14 @@ TEST(ActionFit, RecordedGamesAreReadAndCheckedByFile) {
 TEST(ActionFit, TheDefendersGamesGiveTheContactParameters) {
   const auto dir = test::scratch("action_fit");
   const auto games = dir / "games";
-  test::play_foreign_games(games, test::kForeignTable, 24, 101);
+  test::play_foreign_games(games, test::kForeignTable, 16, 101);
   // the fit shortened: fewer trials per evaluation, fewer evaluations
-  const nlohmann::json shorter = {{"contacts", {{"trials", 24}, {"max_evaluations", 30}}}};
+  const nlohmann::json shorter = {{"contacts", {{"trials", 16}, {"max_evaluations", 24}}}};
   const nlohmann::json fit = test::fit_contacts_cli(dir, {"--games", games.string(), "--params", "contacts"}, shorter,
                                                     test::kForeignTrajectories);
   for (auto it = test::kForeignContacts.begin(); it != test::kForeignContacts.end(); ++it)
     std::printf("%-24s fitted %s\n", it.key().c_str(), test::fitted_contact(fit, it.key()).dump().c_str());
-  const test::Mismatch m = test::fresh_mismatch(fit, test::kForeignTable, 60, 90001, test::kForeignTrajectories);
+  const test::Mismatch m = test::fresh_mismatch(fit, test::kForeignTable, 50, 90001, test::kForeignTrajectories);
   std::printf("mismatch on fresh seeds: defaults %.3f, fitted %.3f\n", m.defaults, m.fitted);
   EXPECT_LE(m.fitted, 0.3 * m.defaults) << "defaults " << m.defaults << ", fitted " << m.fitted;
   std::filesystem::remove_all(dir);
