@@ -200,8 +200,10 @@ void digest(const Variant& v, long decisions) {
     dg.add(&s.info.sim_seconds, sizeof s.info.sim_seconds);
     play.next(std::move(s));
   }
-  std::printf("digest after %ld decisions (%ld cycles, %ld mj_steps): %016llx\n", decisions, cycles,
-              static_cast<long>(env.sim().step_counts().steps), static_cast<unsigned long long>(dg.h));
+  const SimTable::StepCounts& n = env.sim().step_counts();
+  std::printf("digest after %ld decisions (%ld cycles, %ld mj_steps, %ld free, %ld partial): %016llx\n", decisions,
+              cycles, static_cast<long>(n.steps), static_cast<long>(n.free_steps), static_cast<long>(n.partial_steps),
+              static_cast<unsigned long long>(dg.h));
 }
 
 // MuJoCo's clock for mjData.timer, in microseconds
@@ -267,6 +269,8 @@ void stages(const Variant& v, double wall_budget) {
   std::printf("  free steps (ball and rods apart, not in the timers above): %.1f %% of %lld steps\n",
               100.0 * static_cast<double>(n.free_steps) / static_cast<double>(std::max<std::int64_t>(1, n.steps)),
               static_cast<long long>(n.steps));
+  std::printf("  partial steps (the ball with some rods, not in the timers above): %.1f %%\n",
+              100.0 * static_cast<double>(n.partial_steps) / static_cast<double>(std::max<std::int64_t>(1, n.steps)));
   const SolverLoad& l = solver_load;
   std::printf("  per step: %.2f contacts, %.2f constraint rows, %.2f solver iterations; %.0f %% of steps solve\n",
               l.contacts / l.steps, l.rows / l.steps, l.iterations / l.steps, 100 * l.solved / l.steps);

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <vector>
 
+#include "kicker/env/sim/live_step.h"
 #include "kicker/env/sim/mjcf_writer.h"
 #include "kicker/env/world/config_error.h"
 
@@ -39,8 +41,9 @@ int table_geom(const mjModel* ball, const mjModel* table, int g) {
 
 }  // namespace
 
-BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::string& file) {
-  const std::string xml = table_mjcf(t, MjcfPart::BallWorld);
+BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::string& file, std::uint32_t rods)
+    : rods_(rods) {
+  const std::string xml = table_mjcf(t, MjcfPart::BallWorld, rods);
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* name = "ball_world.xml";
@@ -58,35 +61,75 @@ BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::stri
     mj_deleteModel(m_);
     throw ConfigError(file + ": " + what + " differs from configs/table.json's; regenerate it with `kicker mjcf`");
   };
-  const int ball = mj_name2id(m_, mjOBJ_BODY, "ball"), table_ball = mj_name2id(table, mjOBJ_BODY, "ball");
-  const int joint = mj_name2id(m_, mjOBJ_JOINT, "ball"), table_joint = mj_name2id(table, mjOBJ_JOINT, "ball");
-  if (ball < 0 || table_ball < 0 || joint < 0 || table_joint < 0) differs("the ball");
-  qpos_ = m_->jnt_qposadr[joint];
-  dof_ = m_->jnt_dofadr[joint];
-  const int tdof = table->jnt_dofadr[table_joint];
-  if (m_->body_mass[ball] != table->body_mass[table_ball] ||
-      !same(m_->body_inertia + 3 * ball, table->body_inertia + 3 * table_ball, 3) ||
-      !same(m_->body_ipos + 3 * ball, table->body_ipos + 3 * table_ball, 3) ||
-      !same(m_->dof_damping + dof_, table->dof_damping + tdof, 6) ||
-      !same(m_->dof_armature + dof_, table->dof_armature + tdof, 6) ||
-      !same(m_->dof_frictionloss + dof_, table->dof_frictionloss + tdof, 6))
-    differs("the ball's body");
-  // every geom of the ball world is the table's, on the same kind of body
+  auto table_id = [&](mjtObj type, int id) {
+    const char* n = mj_id2name(m_, type, id);
+    return n ? mj_name2id(table, type, n) : -1;
+  };
+  if (mj_name2id(m_, mjOBJ_JOINT, "ball") < 0) differs("the ball");
+  // every body of the world is the table's, of the same mass
+  std::vector<char> in_world(static_cast<std::size_t>(table->nbody), 0);
+  in_world[0] = 1;
+  for (int b = 1; b < m_->nbody; ++b) {
+    const int tb = table_id(mjOBJ_BODY, b);
+    if (tb < 0 || table->body_parentid[tb] != 0 || m_->body_parentid[b] != 0 ||
+        m_->body_mass[b] != table->body_mass[tb] || !same(m_->body_inertia + 3 * b, table->body_inertia + 3 * tb, 3) ||
+        !same(m_->body_ipos + 3 * b, table->body_ipos + 3 * tb, 3) ||
+        !same(m_->body_iquat + 4 * b, table->body_iquat + 4 * tb, 4) ||
+        !same(m_->body_pos + 3 * b, table->body_pos + 3 * tb, 3) ||
+        !same(m_->body_quat + 4 * b, table->body_quat + 4 * tb, 4))
+      differs("body '" + name_of(m_, mjOBJ_BODY, b) + "'");
+    in_world[static_cast<std::size_t>(tb)] = 1;
+  }
+  // its joints and their degrees of freedom
+  for (int j = 0; j < m_->njnt; ++j) {
+    const int tj = table_id(mjOBJ_JOINT, j);
+    const int nq = m_->jnt_type[j] == mjJNT_FREE ? 7 : 1, nv = m_->jnt_type[j] == mjJNT_FREE ? 6 : 1;
+    if (tj < 0 || m_->jnt_type[j] != table->jnt_type[tj] || m_->jnt_limited[j] != table->jnt_limited[tj] ||
+        !same(m_->jnt_range + 2 * j, table->jnt_range + 2 * tj, 2) ||
+        !same(m_->jnt_axis + 3 * j, table->jnt_axis + 3 * tj, 3) ||
+        !same(m_->jnt_pos + 3 * j, table->jnt_pos + 3 * tj, 3) ||
+        !same(m_->dof_damping + m_->jnt_dofadr[j], table->dof_damping + table->jnt_dofadr[tj], nv) ||
+        !same(m_->dof_armature + m_->jnt_dofadr[j], table->dof_armature + table->jnt_dofadr[tj], nv) ||
+        !same(m_->dof_frictionloss + m_->jnt_dofadr[j], table->dof_frictionloss + table->jnt_dofadr[tj], nv))
+      differs("joint '" + name_of(m_, mjOBJ_JOINT, j) + "'");
+    joints_.push_back({m_->jnt_qposadr[j], m_->jnt_dofadr[j], nq, nv, table->jnt_qposadr[tj], table->jnt_dofadr[tj]});
+  }
+  // its actuators
+  for (int a = 0; a < m_->nu; ++a) {
+    const int ta = table_id(mjOBJ_ACTUATOR, a);
+    if (ta < 0 || m_->actuator_forcelimited[a] != table->actuator_forcelimited[ta] ||
+        m_->actuator_ctrllimited[a] != table->actuator_ctrllimited[ta] ||
+        m_->actuator_biastype[a] != table->actuator_biastype[ta] ||
+        !same(m_->actuator_gainprm + mjNGAIN * a, table->actuator_gainprm + mjNGAIN * ta, mjNGAIN) ||
+        !same(m_->actuator_biasprm + mjNBIAS * a, table->actuator_biasprm + mjNBIAS * ta, mjNBIAS) ||
+        !same(m_->actuator_forcerange + 2 * a, table->actuator_forcerange + 2 * ta, 2) ||
+        !same(m_->actuator_ctrlrange + 2 * a, table->actuator_ctrlrange + 2 * ta, 2))
+      differs("actuator '" + name_of(m_, mjOBJ_ACTUATOR, a) + "'");
+    table_actuator_.push_back(ta);
+  }
+  // every geom of the ball world is the table's, on the same body
   for (int g = 0; g < m_->ngeom; ++g) {
     const int tg = table_geom(m_, table, g);
     if (tg < 0) differs("geom '" + name_of(m_, mjOBJ_GEOM, g) + "'");
-    const bool on_ball = m_->geom_bodyid[g] == ball;
-    if (on_ball != (table->geom_bodyid[tg] == table_ball) || (!on_ball && table->geom_bodyid[tg] != 0) ||
+    const int b = m_->geom_bodyid[g], tb = table->geom_bodyid[tg];
+    if ((b == 0) != (tb == 0) || (b != 0 && table_id(mjOBJ_BODY, b) != tb) ||
         m_->geom_type[g] != table->geom_type[tg] || !same(m_->geom_size + 3 * g, table->geom_size + 3 * tg, 3) ||
         !same(m_->geom_pos + 3 * g, table->geom_pos + 3 * tg, 3) ||
         !same(m_->geom_quat + 4 * g, table->geom_quat + 4 * tg, 4))
       differs("geom '" + name_of(m_, mjOBJ_GEOM, g) + "'");
   }
-  // its pairs are the table's pairs between the ball and the world
+  if (m_->opt.integrator != mjINT_EULER) differs("the integrator");
+  // the geoms that move (the world's stay where this first full position
+  // stage leaves them)
+  mj_forward(m_, d_);
+  for (int g = 0; g < m_->ngeom; ++g)
+    if (m_->geom_bodyid[g] != 0) moving_geoms_.push_back(g);
+  // its pairs are the table's pairs among its bodies
   int world_pairs = 0;
   for (int p = 0; p < table->npair; ++p)
-    world_pairs += table->geom_bodyid[table->pair_geom1[p]] == 0 || table->geom_bodyid[table->pair_geom2[p]] == 0;
-  if (world_pairs != m_->npair) differs("the ball's contact pairs with the world");
+    world_pairs += in_world[static_cast<std::size_t>(table->geom_bodyid[table->pair_geom1[p]])] &&
+                   in_world[static_cast<std::size_t>(table->geom_bodyid[table->pair_geom2[p]])];
+  if (world_pairs != m_->npair) differs("the ball's contact pairs");
   for (int p = 0; p < m_->npair; ++p) {
     const int g1 = table_geom(m_, table, m_->pair_geom1[p]), g2 = table_geom(m_, table, m_->pair_geom2[p]);
     int tp = -1;
@@ -116,17 +159,24 @@ BallWorld::~BallWorld() {
   mj_deleteModel(m_);
 }
 
-void BallWorld::step(mjData* d, int ball_qpos, int ball_dof, double dt) {
-  std::memcpy(d_->qpos + qpos_, d->qpos + ball_qpos, 7 * sizeof(mjtNum));
-  std::memcpy(d_->qvel + dof_, d->qvel + ball_dof, 6 * sizeof(mjtNum));
-  std::memcpy(d_->qacc_warmstart + dof_, d->qacc_warmstart + ball_dof, 6 * sizeof(mjtNum));
+void BallWorld::step(mjData* d, double dt) {
+  for (const Joint& j : joints_) {
+    std::memcpy(d_->qpos + j.qpos, d->qpos + j.table_qpos, static_cast<std::size_t>(j.nq) * sizeof(mjtNum));
+    std::memcpy(d_->qvel + j.dof, d->qvel + j.table_dof, static_cast<std::size_t>(j.nv) * sizeof(mjtNum));
+    std::memcpy(d_->qacc_warmstart + j.dof, d->qacc_warmstart + j.table_dof,
+                static_cast<std::size_t>(j.nv) * sizeof(mjtNum));
+  }
+  for (int a = 0; a < m_->nu; ++a) d_->ctrl[a] = d->ctrl[table_actuator_[static_cast<std::size_t>(a)]];
   d_->time = d->time;
   m_->opt.timestep = dt;
-  mj_step(m_, d_);
-  std::memcpy(d->qpos + ball_qpos, d_->qpos + qpos_, 7 * sizeof(mjtNum));
-  std::memcpy(d->qvel + ball_dof, d_->qvel + dof_, 6 * sizeof(mjtNum));
-  std::memcpy(d->qacc + ball_dof, d_->qacc + dof_, 6 * sizeof(mjtNum));
-  std::memcpy(d->qacc_warmstart + ball_dof, d_->qacc_warmstart + dof_, 6 * sizeof(mjtNum));
+  live_step(m_, d_, moving_geoms_, {});
+  for (const Joint& j : joints_) {
+    const std::size_t q = static_cast<std::size_t>(j.nq) * sizeof(mjtNum), v = static_cast<std::size_t>(j.nv) * sizeof(mjtNum);
+    std::memcpy(d->qpos + j.table_qpos, d_->qpos + j.qpos, q);
+    std::memcpy(d->qvel + j.table_dof, d_->qvel + j.dof, v);
+    std::memcpy(d->qacc + j.table_dof, d_->qacc + j.dof, v);
+    std::memcpy(d->qacc_warmstart + j.table_dof, d_->qacc_warmstart + j.dof, v);
+  }
 }
 
 }  // namespace kicker

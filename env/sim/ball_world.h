@@ -1,18 +1,25 @@
 // BallWorld: the table without its rods (field, raised border, walls,
-// goals and the ball with its contact pairs) as a model of its own, for
-// SimTable's free steps: in a step in which no figure can reach the ball,
-// the ball's motion is its own, and this model steps it at a fraction of
-// the whole table's cost (one body of 6 degrees of freedom and the world's
-// pairs, a dense Jacobian); FreeAxes steps the rods meanwhile.
+// goals and the ball with its contact pairs), or with some of them, as a
+// model of its own, for SimTable's free and partial steps: in a step in
+// which no figure can reach the ball, the ball's motion is its own, and in
+// one in which only some rods' figures can, the ball's and those rods'
+// are; the rods no figure of which can reach the ball move by their drives
+// alone (FreeAxes steps them meanwhile). Bodies that cannot touch each
+// other do not interact (each hangs from the world; their mass matrix is
+// block diagonal), so the smaller model steps its bodies as the whole
+// table would, at a fraction of its cost (fewer bodies and degrees of
+// freedom, a dense Jacobian).
 //
 // It is generated from the TableConfig (table_mjcf's BallWorld part) and
-// checked against the table's model: every geom it has, every pair, the
-// ball's body and the physics options must be the table model's, or the
+// checked against the table's model: every body, joint, actuator, geom and
+// pair it has and the physics options must be the table model's, or the
 // constructor names what differs (a table.xml not regenerated after
 // configs/table.json changed).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "kicker/env/world/table_config.h"
 
@@ -23,21 +30,31 @@ namespace kicker {
 
 class BallWorld {
  public:
-  // `table`: the table's model, loaded from `file`
-  BallWorld(const TableConfig& t, const mjModel_* table, const std::string& file);
+  // `table`: the table's model, loaded from `file`, with all its pairs;
+  // `rods`: the rods the world holds besides the ball (bit k: robot rod k,
+  // opponent rod k − 4, RodRole order; none by default)
+  BallWorld(const TableConfig& t, const mjModel_* table, const std::string& file, std::uint32_t rods = 0);
   ~BallWorld();
   BallWorld(const BallWorld&) = delete;
   BallWorld& operator=(const BallWorld&) = delete;
 
-  // one step of dt of the ball in `d`, the table's data, whose ball free
-  // joint starts at qpos `ball_qpos` and dof `ball_dof`: its qpos, qvel,
-  // qacc and qacc_warmstart as the step leaves them (time is the caller's)
-  void step(mjData_* d, int ball_qpos, int ball_dof, double dt);
+  // one step of dt of the ball and the world's rods in `d`, the table's
+  // data (d->ctrl holds this step's commands): their qpos, qvel, qacc and
+  // qacc_warmstart as the step leaves them (time is the caller's)
+  void step(mjData_* d, double dt);
+  std::uint32_t rods() const { return rods_; }
 
  private:
+  // a joint of this world and the same joint's addresses in the table
+  struct Joint {
+    int qpos, dof, nq, nv, table_qpos, table_dof;
+  };
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
-  int qpos_ = 0, dof_ = 0;
+  std::uint32_t rods_ = 0;
+  std::vector<Joint> joints_;
+  std::vector<int> table_actuator_;
+  std::vector<int> moving_geoms_;  // the geoms on the ball and the rods  // this world's actuator a is the table's table_actuator_[a]
 };
 
 }  // namespace kicker

@@ -35,6 +35,7 @@ double bias_at(const mjModel* m, mjData* d, int qpos, int dof, double q, double 
 }  // namespace
 
 FreeAxes::FreeAxes(const mjModel* m, std::span<const int> joints, const std::string& file) {
+  if (joints.size() > 32) throw ConfigError(file + ": FreeAxes takes at most 32 axes (a bit each)");
   std::unique_ptr<mjData, DataDeleter> scratch(mj_makeData(m));
   mjData* d = scratch.get();
   // the mass matrix at two poses: every hinge at 0, and at a quarter turn
@@ -120,17 +121,30 @@ FreeAxes::FreeAxes(const mjModel* m, std::span<const int> joints, const std::str
   }
 }
 
-bool FreeAxes::clear_of_limits(const mjData* d) const {
-  for (const Axis& a : axes_) {
-    if (!a.limited) continue;
+bool FreeAxes::clear_of_limits(const mjData* d, std::uint32_t axes) const {
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    const Axis& a = axes_[i];
+    if (!a.limited || !((axes >> i) & 1u)) continue;
     const double q = d->qpos[a.qpos];
     if (!(q > a.lo && q < a.hi)) return false;
   }
   return true;
 }
 
-void FreeAxes::step(mjData* d, double dt) const {
-  for (const Axis& a : axes_) {
+std::uint32_t FreeAxes::at_limits(const mjData* d) const {
+  std::uint32_t out = 0;
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    const Axis& a = axes_[i];
+    const double q = d->qpos[a.qpos];
+    if (a.limited && !(q > a.lo && q < a.hi)) out |= 1u << i;
+  }
+  return out;
+}
+
+void FreeAxes::step(mjData* d, double dt, std::uint32_t axes) const {
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    if (!((axes >> i) & 1u)) continue;
+    const Axis& a = axes_[i];
     const double q = d->qpos[a.qpos], v = d->qvel[a.dof];
     // mj_fwdActuation: force = gain ctrl + b0 + b1 length + b2 velocity
     double ctrl = d->ctrl[a.act];

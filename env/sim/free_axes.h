@@ -16,6 +16,7 @@
 // holds it to mj_step.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -32,12 +33,17 @@ class FreeAxes {
   // model's axes are not independent as described above
   FreeAxes(const mjModel_* m, std::span<const int> joints, const std::string& file);
 
-  // true when no axis is at a joint limit (a limit is a constraint: such a
-  // step is the whole model's)
-  bool clear_of_limits(const mjData_* d) const;
-  // one step of dt on every axis: qpos, qvel, qacc and qacc_warmstart as
-  // mj_step would leave them (d->ctrl holds this step's commands)
-  void step(mjData_* d, double dt) const;
+  // the axes a call concerns: bit i, the constructor's joints[i]
+  static constexpr std::uint32_t kEveryAxis = ~0u;
+  // true when no axis of `axes` is at a joint limit (a limit is a
+  // constraint: such a step is the whole model's)
+  bool clear_of_limits(const mjData_* d, std::uint32_t axes = kEveryAxis) const;
+  // the axes at a joint limit (bit i: joints[i])
+  std::uint32_t at_limits(const mjData_* d) const;
+  // one step of dt on every axis of `axes`: qpos, qvel, qacc and
+  // qacc_warmstart as mj_step would leave them (d->ctrl holds this step's
+  // commands)
+  void step(mjData_* d, double dt, std::uint32_t axes = kEveryAxis) const;
 
  private:
   struct Axis {

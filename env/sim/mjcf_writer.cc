@@ -114,8 +114,12 @@ ServoGains hinge_gains(const TableConfig& t, RodRole role) {
   return gains(hinge_inertia(t, role), t.servo.hinge_bandwidth_hz, t.servo.damping_ratio);
 }
 
-std::string table_mjcf(const TableConfig& t, MjcfPart part) {
+std::string table_mjcf(const TableConfig& t, MjcfPart part, std::uint32_t ball_world_rods) {
   const bool rods = part == MjcfPart::Table;
+  // the rods written: every one in the table, those of the mask in a ball world
+  auto has_rod = [&](Team team, int i) {
+    return rods || ((ball_world_rods >> (static_cast<int>(team) * kRodsPerTeam + i)) & 1u) != 0;
+  };
   const double L = t.field.length, W = t.field.width, wt = t.field.wall_thickness;
   const double wh = t.field.wall_height, gw = t.field.goal_width, gd = t.field.goal_depth;
   const double gh = t.field.goal_height, r = t.ball.radius;
@@ -260,11 +264,11 @@ std::string table_mjcf(const TableConfig& t, MjcfPart part) {
   // rods: slide along the team's +y, hinge positive towards the team's forward
   Leg lg = leg(t);
   for (Team team : {Team::Robot, Team::Opponent}) {
-    if (!rods) break;
     double m = team == Team::Robot ? 1.0 : -1.0;
     const char* tn = team == Team::Robot ? "robot" : "opponent";
     const char* colour = team == Team::Robot ? "0.15 0.35 0.9 1" : "0.85 0.15 0.12 1";
     for (int i = 0; i < kRodsPerTeam; ++i) {
+      if (!has_rod(team, i)) continue;
       RodRole role = static_cast<RodRole>(i);
       const RodTypeConfig& rc = t.rod_type(role);
       std::string name = std::string(tn) + "_" + rod_role_name(role);
@@ -325,7 +329,7 @@ std::string table_mjcf(const TableConfig& t, MjcfPart part) {
 
   // actuators: PD servos on the motor model's reference; the force/torque
   // ranges are the drives' hardware limits
-  if (!rods) {
+  if (!rods && ball_world_rods == 0) {
     o << "</mujoco>\n";
     return o.str();
   }
@@ -333,6 +337,7 @@ std::string table_mjcf(const TableConfig& t, MjcfPart part) {
   for (Team team : {Team::Robot, Team::Opponent}) {
     const char* tn = team == Team::Robot ? "robot" : "opponent";
     for (int i = 0; i < kRodsPerTeam; ++i) {
+      if (!has_rod(team, i)) continue;
       RodRole role = static_cast<RodRole>(i);
       const RodTypeConfig& rc = t.rod_type(role);
       std::string name = std::string(tn) + "_" + rod_role_name(role);

@@ -16,6 +16,7 @@
 // kind in configs/table.json "contacts" (ball–field, ball–figure, ball–wall).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "kicker/env/world/geometry.h"
@@ -41,10 +42,12 @@ RodInertial rod_inertial(const TableConfig& t, RodRole role);
 // the rotary inertia of a rod about its axis, figures and armature included
 double hinge_inertia(const TableConfig& t, RodRole role);
 
-// which part of the table: the whole table, or its ball world (no rods:
-// the field, border, walls, goals and the ball with its pairs, a dense
-// Jacobian; SimTable's free steps, env/sim/ball_world.h)
+// which part of the table: the whole table, or its ball world (the field,
+// border, walls, goals and the ball with its pairs, a dense Jacobian, and
+// the rods of `ball_world_rods` (bit k: robot rod k, opponent rod k − 4;
+// none by default) with their pairs and actuators; SimTable's free and
+// partial steps, env/sim/ball_world.h)
 enum class MjcfPart { Table, BallWorld };
-std::string table_mjcf(const TableConfig& t, MjcfPart part = MjcfPart::Table);
+std::string table_mjcf(const TableConfig& t, MjcfPart part = MjcfPart::Table, std::uint32_t ball_world_rods = 0);
 
 }  // namespace kicker

@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
+#include "kicker/env/sim/live_step.h"
 #include "kicker/env/world/config_error.h"
 
 namespace kicker {
@@ -26,14 +29,6 @@ TrapezoidProfile midpoint(const TrapezoidProfile& a, const TrapezoidProfile& b) 
 }
 
 RodState mirrored(const RodState& r) { return {-r.slide, -r.angle, -r.slide_velocity, -r.angle_velocity}; }
-
-// some value is what mju_isBad calls bad (NaN or beyond ±mjMAXVAL): only
-// then can mj_checkPos, mj_checkVel or mj_checkAcc do anything but scan
-bool any_bad(const mjtNum* x, int n) {
-  bool bad = false;
-  for (int i = 0; i < n; ++i) bad |= !(x[i] >= -mjMAXVAL && x[i] <= mjMAXVAL);
-  return bad;
-}
 
 }  // namespace
 
@@ -88,9 +83,9 @@ SimTable::SimTable(const SimConfig& config)
     }
   }
   index_pairs(file);
-  if (config_.table.physics.free_steps) {
-    ball_world_ = std::make_unique<BallWorld>(config_.table, m_, file);
-    std::vector<int> joints;
+  if (config_.table.physics.free_steps || config_.table.physics.partial_steps) {
+    if (config_.table.physics.free_steps) ball_world_ = std::make_unique<BallWorld>(config_.table, m_, file);
+    std::vector<int> joints;  // axis k's slide and hinge: FreeAxes's axes 2k and 2k + 1
     for (const AxisIds& a : ids_)
       for (int dof : {a.slide_dof, a.hinge_dof}) joints.push_back(m_->dof_jntid[dof]);
     free_axes_ = std::make_unique<FreeAxes>(m_, joints, file);
@@ -160,6 +155,7 @@ void SimTable::use_pairs(std::uint32_t rods) {
 }
 
 SimTable::~SimTable() {
+  if (std::getenv("KICKER_DEBUG_WORLDS")) std::fprintf(stderr, "partial worlds %zu\n", partial_worlds_.size());
   mj_deleteData(d_);
   mj_deleteModel(m_);
 }
@@ -275,12 +271,18 @@ void SimTable::write(const RodCommands& commands) {
   for (int i = 0; i < substeps_; ++i) {
     const StepSchedule::Slot plan = schedule_.plan({bp[0], bp[1], bp[2]}, {bv[0], bv[1], bv[2]}, axis_kinematics());
     const int n = plan.steps;
-    // no figure can reach the ball: free steps, unless a rod is at a limit
-    const bool free = ball_world_ && plan.rods == 0;
     for (int j = 0; j < n; ++j) {
-      if (free && free_axes_->clear_of_limits(d_)) {
+      // a rod at a travel limit is a constraint FreeAxes leaves to MuJoCo:
+      // it steps with the ball (a whole step; a partial step when the rod's
+      // figures can reach the ball anyway)
+      const std::uint32_t limited = free_axes_ ? rods_at_limits() : 0;
+      if (plan.rods == 0 && limited == 0 && ball_world_) {
         free_step(slot / n);
         ++step_counts_.free_steps;
+      } else if (plan.rods != 0 && (limited & ~plan.rods) == 0 && plan.rods != StepSchedule::kAllRods &&
+                 config_.table.physics.partial_steps) {
+        partial_step(plan.rods, slot / n);
+        ++step_counts_.partial_steps;
       } else {
         use_pairs(plan.rods);
         step(slot / n);
@@ -323,12 +325,39 @@ void SimTable::step(double dt) {
 
 void SimTable::free_step(double dt) {
   drive(dt);
-  ball_world_->step(d_, ball_qpos_, ball_dof_, dt);
+  ball_world_->step(d_, dt);
   free_axes_->step(d_, dt);
   d_->time += dt;
   s_.free = true;
   poses_complete_ = false;
   check_goal();
+}
+
+void SimTable::partial_step(std::uint32_t rods, double dt) {
+  std::unique_ptr<BallWorld>& world = partial_worlds_[rods];
+  if (!world) {
+    use_pairs(StepSchedule::kAllRods);  // the checks compare every pair and the model's timestep
+    m_->opt.timestep = config_.table.physics.timestep;
+    world = std::make_unique<BallWorld>(config_.table, m_, config_.model_file.string(), rods);
+  }
+  std::uint32_t axes = 0;  // FreeAxes's: axis k's slide and hinge are its 2k and 2k + 1
+  for (int k = 0; k < 2 * kRodsPerTeam; ++k)
+    if (!((rods >> k) & 1u)) axes |= 3u << (2 * k);
+  drive(dt);
+  world->step(d_, dt);
+  free_axes_->step(d_, dt, axes);
+  d_->time += dt;
+  s_.free = true;
+  poses_complete_ = false;
+  check_goal();
+}
+
+std::uint32_t SimTable::rods_at_limits() const {
+  const std::uint32_t axes = free_axes_->at_limits(d_);
+  std::uint32_t rods = 0;
+  for (int k = 0; k < 2 * kRodsPerTeam; ++k)
+    if ((axes >> (2 * k)) & 3u) rods |= 1u << k;
+  return rods;
 }
 
 void SimTable::drive(double dt) {
@@ -357,56 +386,9 @@ void SimTable::drive(double dt) {
   }
 }
 
-// the sequence below is MuJoCo 2.2.2's (engine_forward.c); another version
-// may order or add stages differently
-static_assert(mjVERSION_HEADER == 222, "check SimTable::mj_step_live against this MuJoCo's mj_step");
-
 void SimTable::mj_step_live() {
-  // MuJoCo 2.2.2's mj_step and mj_fwdPosition, in their order, with
-  // mj_kinematics posing the bodies only (ngeom and nsite 0 for the call)
-  // and mj_camlight left out
-  const bool timed = mjcb_time != nullptr;
-  const mjtNum t0 = timed ? mjcb_time() : 0;
-  // MuJoCo's checks (warning and reset on a bad value) run only where they
-  // would find one: their scans call mju_isBad per value
-  if (any_bad(d_->qpos, m_->nq)) mj_checkPos(m_, d_);
-  if (any_bad(d_->qvel, m_->nv)) mj_checkVel(m_, d_);
-  const int ngeom = m_->ngeom, nsite = m_->nsite;
-  m_->ngeom = 0, m_->nsite = 0;
-  mj_kinematics(m_, d_);
-  m_->ngeom = ngeom, m_->nsite = nsite;
-  for (int g : live_geoms_) pose_geom(g);
-  for (int i : goal_site_) pose_site(i);  // check_goal reads them
+  live_step(m_, d_, live_geoms_, goal_site_);  // check_goal reads the goal sites
   poses_complete_ = false;
-  mj_comPos(m_, d_);
-  mj_tendon(m_, d_);
-  const mjtNum t1 = timed ? mjcb_time() : 0;
-  mj_crb(m_, d_);
-  mj_factorM(m_, d_);
-  const mjtNum t2 = timed ? mjcb_time() : 0;
-  mj_collision(m_, d_);
-  const mjtNum t3 = timed ? mjcb_time() : 0;
-  mj_makeConstraint(m_, d_);
-  mj_transmission(m_, d_);
-  const mjtNum t4 = timed ? mjcb_time() : 0;
-  mj_projectConstraint(m_, d_);
-  const mjtNum t5 = timed ? mjcb_time() : 0;
-  mj_sensorPos(m_, d_);
-  if (m_->opt.enableflags & mjENBL_ENERGY) mj_energyPos(m_, d_);
-  mj_forwardSkip(m_, d_, mjSTAGE_POS, 0);  // velocity onwards, as mj_forward
-  if (any_bad(d_->qacc, m_->nv)) mj_checkAcc(m_, d_);
-  if (m_->opt.enableflags & mjENBL_FWDINV) mj_compareFwdInv(m_, d_);
-  mj_Euler(m_, d_);  // the model's integrator (the constructor checks)
-  if (timed) {
-    const mjtNum t6 = mjcb_time();
-    auto add = [&](int timer, mjtNum a, mjtNum b) {
-      d_->timer[timer].duration += b - a;
-      ++d_->timer[timer].number;
-    };
-    add(mjTIMER_POS_KINEMATICS, t0, t1), add(mjTIMER_POS_INERTIA, t1, t2), add(mjTIMER_POS_COLLISION, t2, t3);
-    add(mjTIMER_POS_MAKE, t3, t4), add(mjTIMER_POS_PROJECT, t4, t5), add(mjTIMER_POSITION, t0, t5);
-    add(mjTIMER_STEP, t0, t6);
-  }
 }
 
 // a geom's or site's world pose from its body's, as mj_kinematics computes it

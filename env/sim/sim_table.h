@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -116,6 +117,7 @@ class SimTable final : public Body {
   struct StepCounts {
     std::int64_t slots = 0, refined_slots = 0, steps = 0;
     std::int64_t free_steps = 0;  // of the steps: free steps (ball and rods apart)
+    std::int64_t partial_steps = 0;  // of the steps: partial steps (some rods apart)
   };
   const StepCounts& step_counts() const { return step_counts_; }
 
@@ -138,6 +140,12 @@ class SimTable final : public Body {
   // drives, then the ball in ball_world_ and the rods by free_axes_: a step
   // in which no figure can reach the ball (physics.free_steps)
   void free_step(double dt);
+  // drives, then the ball and the rods of `rods` (bit k: axis k's rod) in
+  // their ball world and every other rod by free_axes_: a step in which no
+  // figure of another rod can reach the ball (physics.partial_steps)
+  void partial_step(std::uint32_t rods, double dt);
+  // the rods with an axis at a travel limit (bit k: axis k's rod)
+  std::uint32_t rods_at_limits() const;
   void drive(double dt);  // the motor model and servo commands of one step
   // mj_step with a position stage that poses only the geoms the ball's
   // contact pairs in use test (live_geoms_); every other result is
@@ -169,6 +177,8 @@ class SimTable final : public Body {
   StepSchedule schedule_;
   std::unique_ptr<BallWorld> ball_world_;  // free steps (null: off)
   std::unique_ptr<FreeAxes> free_axes_;
+  // partial steps' ball worlds by their rods, built when first needed
+  std::map<std::uint32_t, std::unique_ptr<BallWorld>> partial_worlds_;
   // every contact pair as the model has them, the table's own first, then
   // by rod; m_'s pair arrays hold the ones in use (rods_in_use_)
   struct Pair {

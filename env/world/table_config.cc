@@ -160,6 +160,7 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   t.physics.max_approach = ph.number("max_approach", 1e-5, 0.1);
   t.physics.margin = ph.number("margin", 0.0, 0.1);
   t.physics.free_steps = ph.boolean("free_steps");
+  t.physics.partial_steps = ph.boolean("partial_steps");
 
   JsonConfig::Node cam = root.at("cameras");
   t.cameras.below_width = cam.integer("below_width", 16, 4096);

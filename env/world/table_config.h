@@ -105,6 +105,10 @@ struct TableConfig {
     // free steps: while no figure can reach the ball, the ball is stepped
     // alone and the rods by their drives' equations (env/sim/free_axes.h)
     bool free_steps;
+    // partial steps: while the figures of only some rods can reach the
+    // ball, the ball and those rods are stepped as a model of their own and
+    // the other rods by their drives' equations (env/sim/ball_world.h)
+    bool partial_steps;
   } physics{};
   struct Cameras {
     int below_width, below_height;

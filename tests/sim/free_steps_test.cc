@@ -136,7 +136,7 @@ TEST(BallWorld, RollsTheBallAsTheWholeTableDoesWhileNoFigureIsNear) {
   double worst = 0, bounce_y = 0;
   for (int step = 0; step < 500; ++step) {  // 1 s
     mj_step(table.m, whole);
-    world.step(free, q, v, table.m->opt.timestep);
+    world.step(free, table.m->opt.timestep);
     for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(whole->qpos[q + i] - free->qpos[q + i]));
     bounce_y = std::max(bounce_y, whole->qpos[q + 1]);
   }
@@ -166,6 +166,7 @@ TEST(SimTable, FreeStepsMoveTheRodsAsWholeStepsDoAndAreCounted) {
   // them
   SimConfig on = test::quiet_sim_config(), off = on;
   off.table.physics.free_steps = false;
+  off.table.physics.partial_steps = false;
   SimTable a(on), b(off);
   RodCommands cmd{};
   for (SimTable* s : {&a, &b}) s->place_ball({-0.57, 0.31, on.table.ball.radius});
