@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "kicker/env/sim/live_step.h"
@@ -39,11 +41,14 @@ int table_geom(const mjModel* ball, const mjModel* table, int g) {
   return n ? mj_name2id(table, mjOBJ_GEOM, n) : -1;
 }
 
-}  // namespace
-
-BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::string& file, std::uint32_t rods)
-    : rods_(rods) {
-  const std::string xml = table_mjcf(t, MjcfPart::BallWorld, rods);
+// the model of MJCF text `xml`, compiled once per process: envs are built
+// afresh every training round, and a compile costs what a thousand steps do
+std::shared_ptr<const mjModel> compiled(const std::string& xml, const std::string& file) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const mjModel>> models;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::shared_ptr<const mjModel>& model = models[xml];
+  if (model) return model;
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* name = "ball_world.xml";
@@ -52,8 +57,21 @@ BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::stri
   const int f = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[f], xml.data(), xml.size());
   char error[1024] = "";
-  m_ = mj_loadXML(name, vfs.get(), error, sizeof error);
-  if (!m_) throw ConfigError(file + ": cannot build the ball world from the table config: " + error);
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  if (!m) {
+    models.erase(xml);
+    throw ConfigError(file + ": cannot build the ball world from the table config: " + error);
+  }
+  model.reset(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  return model;
+}
+
+}  // namespace
+
+BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::string& file, std::uint32_t rods)
+    : rods_(rods) {
+  const std::string xml = table_mjcf(t, MjcfPart::BallWorld, rods);
+  m_ = mj_copyModel(nullptr, compiled(xml, file).get());
   d_ = mj_makeData(m_);
 
   auto differs = [&](const std::string& what) {

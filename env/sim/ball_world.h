@@ -10,7 +10,8 @@
 // table would, at a fraction of its cost (fewer bodies and degrees of
 // freedom, a dense Jacobian).
 //
-// It is generated from the TableConfig (table_mjcf's BallWorld part) and
+// It is generated from the TableConfig (table_mjcf's BallWorld part; each
+// distinct model compiled once per process, each BallWorld a copy) and
 // checked against the table's model: every body, joint, actuator, geom and
 // pair it has and the physics options must be the table model's, or the
 // constructor names what differs (a table.xml not regenerated after

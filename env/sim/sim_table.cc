@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "kicker/env/sim/live_step.h"
@@ -155,7 +153,6 @@ void SimTable::use_pairs(std::uint32_t rods) {
 }
 
 SimTable::~SimTable() {
-  if (std::getenv("KICKER_DEBUG_WORLDS")) std::fprintf(stderr, "partial worlds %zu\n", partial_worlds_.size());
   mj_deleteData(d_);
   mj_deleteModel(m_);
 }

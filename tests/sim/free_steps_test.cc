@@ -1,6 +1,9 @@
 // Free steps (SimTable with physics.free_steps): while no figure can reach
 // the ball, the rods are stepped by FreeAxes and the ball by BallWorld, and
 // each follows mj_step of the whole table to within the solver's tolerance.
+// Partial steps (physics.partial_steps): while only some rods' figures can,
+// the ball and those rods are stepped by a BallWorld holding them, the
+// other rods by FreeAxes, to within the same tolerance.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -146,6 +149,41 @@ TEST(BallWorld, RollsTheBallAsTheWholeTableDoesWhileNoFigureIsNear) {
   mj_deleteData(free);
 }
 
+TEST(BallWorld, StepsTheBallAndARodThatItHitsAsTheWholeTableDoes) {
+  SimConfig c = test::quiet_sim_config();
+  Model table(kTableFile);
+  const int attacker = static_cast<int>(RodRole::Attacker);  // the robot's: bit 3
+  BallWorld world(c.table, table.m, kTableFile, 1u << attacker);
+  FreeAxes axes(table.m, rod_joints(table.m), kTableFile);
+  const std::uint32_t others = FreeAxes::kEveryAxis & ~(3u << (2 * attacker));
+  mjData* whole = mj_makeData(table.m);
+  mjData* part = mj_makeData(table.m);
+  const int joint = mj_name2id(table.m, mjOBJ_JOINT, "ball");
+  const int q = table.m->jnt_qposadr[joint], v = table.m->jnt_dofadr[joint];
+  const int hinge = table.m->jnt_qposadr[mj_name2id(table.m, mjOBJ_JOINT, "robot_attacker_hinge")];
+  // the ball rolls into the attacker's middle foot, hanging still, and back
+  for (mjData* d : {whole, part}) {
+    d->qpos[q] = 0.13, d->qpos[q + 2] = c.table.ball.radius;
+    const Vec3 w = test::rolling_spin(1.0, 0.0, c.table.ball.radius);
+    d->qvel[v] = 1.0, d->qvel[v + 3] = w.x, d->qvel[v + 4] = w.y;
+    mj_forward(table.m, d);
+  }
+  double worst = 0, swing = 0;
+  for (int step = 0; step < 100; ++step) {  // 0.2 s
+    mj_step(table.m, whole);
+    world.step(part, table.m->opt.timestep);
+    axes.step(part, table.m->opt.timestep, others);
+    for (int i = 0; i < table.m->nq; ++i) worst = std::max(worst, std::abs(whole->qpos[i] - part->qpos[i]));
+    swing = std::max(swing, std::abs(whole->qpos[hinge]));
+  }
+  EXPECT_LT(whole->qvel[v], 0.0) << "the ball came back from the foot";
+  EXPECT_GT(whole->qpos[q], 0.1) << "clear of the opponent's midfield";
+  EXPECT_GT(swing, 1e-4) << "the hit turned the rod";
+  EXPECT_LT(worst, 1e-6);
+  mj_deleteData(whole);
+  mj_deleteData(part);
+}
+
 TEST(BallWorld, RefusesATableModelWhoseWorldIsNotTheConfigs) {
   SimConfig c = test::quiet_sim_config();
   TableConfig other = c.table;
@@ -186,6 +224,37 @@ TEST(SimTable, FreeStepsMoveTheRodsAsWholeStepsDoAndAreCounted) {
     const RodState& y = rb[i];
     EXPECT_NEAR(x.slide, y.slide, 1e-6) << i;
     EXPECT_NEAR(x.angle, y.angle, 1e-6) << i;
+  }
+  EXPECT_NEAR(a.ball().position.x, b.ball().position.x, 1e-6);
+  EXPECT_NEAR(a.ball().position.y, b.ball().position.y, 1e-6);
+}
+
+TEST(SimTable, PartialStepsPlayABallHitByAFigureAsWholeStepsDoAndAreCounted) {
+  // the ball rolled at the robot's attacker, whose rods turn and slide: the
+  // steps near a foot are partial, and the ball and rods end where whole
+  // steps leave them
+  SimConfig on = test::quiet_sim_config(), off = on;
+  off.table.physics.free_steps = false;
+  off.table.physics.partial_steps = false;
+  SimTable a(on), b(off);
+  RodCommands cmd{};
+  for (SimTable* s : {&a, &b}) s->place_ball({0.13, 0.0, on.table.ball.radius}, {1.0, 0.0, 0.0},
+                                             test::rolling_spin(1.0, 0.0, on.table.ball.radius));
+  for (int cycle = 0; cycle < 10; ++cycle) {
+    for (int i = 0; i < kRodsPerTeam; ++i) {
+      cmd[i].slide = 0.01 * std::sin(0.05 * cycle + i);
+      cmd[i].angle = 0.1 * std::sin(0.08 * cycle + i);
+    }
+    a.write(cmd);
+    b.write(cmd);
+  }
+  EXPECT_GT(a.step_counts().partial_steps, 0);
+  EXPECT_EQ(b.step_counts().partial_steps, 0);
+  EXPECT_LT(a.ball().velocity.x, 0.0) << "the ball came back from the foot";
+  const RodStates ra = a.rods(Team::Robot), rb = b.rods(Team::Robot);
+  for (int i = 0; i < kRodsPerTeam; ++i) {
+    EXPECT_NEAR(ra[i].slide, rb[i].slide, 1e-6) << i;
+    EXPECT_NEAR(ra[i].angle, rb[i].angle, 1e-6) << i;
   }
   EXPECT_NEAR(a.ball().position.x, b.ball().position.x, 1e-6);
   EXPECT_NEAR(a.ball().position.y, b.ball().position.y, 1e-6);

@@ -1,8 +1,9 @@
 // The adaptive step schedule plays the same table as fine steps everywhere
-// (0.25 ms), and free steps (the ball and the rods stepped apart while no
-// figure can reach the ball) the same as steps of the whole model: every
-// action game on the defender and the attacker, the ball's height and the
-// goals in full play agree within their statistical noise.
+// (0.25 ms), and free and partial steps (the ball and the rods stepped
+// apart while no figure can reach the ball; the ball with the rods whose
+// figures can, the other rods apart) the same as steps of the whole model:
+// every action game on the defender and the attacker, the ball's height and
+// the goals in full play agree within their statistical noise.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,12 +14,13 @@
 namespace kicker {
 namespace {
 
-FidelityReport measure(TableConfig::Schedule schedule, bool free_steps = true) {
+FidelityReport measure(TableConfig::Schedule schedule, bool free_steps = true, bool partial_steps = true) {
   FidelityInputs in{MdpEnvConfig::load(test::config_path("mdp_env.json")),
                     GameConfig::load(test::config_path("games.json")), AdpConfig::load(test::config_path("adp.json")),
                     FidelityConfig::load(test::config_path("fidelity.json"))};
   in.env.sim.table.physics.schedule = schedule;
   in.env.sim.table.physics.free_steps = free_steps;
+  in.env.sim.table.physics.partial_steps = partial_steps;
   FidelityOptions o;
   o.rods = {RodRole::Defender, RodRole::Attacker};
   o.trials = 60;
@@ -76,9 +78,9 @@ TEST(StepScheduleSlow, AdaptiveStepsPlayTheGamesAndTheBallHeightOfFineSteps) {
                    "fine");
 }
 
-TEST(StepScheduleSlow, FreeStepsPlayTheGamesTheBallHeightAndTheGoalsOfWholeModelSteps) {
-  expect_same_play(measure(TableConfig::Schedule::Adaptive, true), measure(TableConfig::Schedule::Adaptive, false),
-                   "free", "whole");
+TEST(StepScheduleSlow, FreeAndPartialStepsPlayTheGamesTheBallHeightAndTheGoalsOfWholeModelSteps) {
+  expect_same_play(measure(TableConfig::Schedule::Adaptive, true, true),
+                   measure(TableConfig::Schedule::Adaptive, false, false), "free+partial", "whole");
 }
 
 }  // namespace
