@@ -327,12 +327,24 @@ std::string table_mjcf(const TableConfig& t, MjcfPart part, std::uint32_t ball_w
   for (const auto& [name, c] : partners) contact_pair(o, name, c);
   o << "  </contact>\n";
 
-  // actuators: PD servos on the motor model's reference; the force/torque
-  // ranges are the drives' hardware limits
+  // a ball world's arena sized to what it can hold: a sphere touches each
+  // partner at one point at most, a contact takes condim constraint rows (an
+  // elliptic cone; a pyramid 2 (condim − 1)), a rod's slide limit one.
+  // MuJoCo's default, sized for 500 rows, is a 10 MB arena that mj_makeData
+  // zeroes for every world built (up to 55 ms each, most of it page faults)
+  if (!rods) {
+    int rows = 0, limits = 0;
+    for (const auto& partner : partners) rows += 2 * partner.second.condim;  // a pyramid: 2 (condim − 1)
+    for (Team team : {Team::Robot, Team::Opponent})
+      for (int i = 0; i < kRodsPerTeam; ++i) limits += has_rod(team, i);
+    o << "  <size njmax=\"" << rows + limits << "\" nconmax=\"" << partners.size() << "\"/>\n";
+  }
   if (!rods && ball_world_rods == 0) {
     o << "</mujoco>\n";
     return o.str();
   }
+  // actuators: PD servos on the motor model's reference; the force/torque
+  // ranges are the drives' hardware limits
   o << "  <actuator>\n";
   for (Team team : {Team::Robot, Team::Opponent}) {
     const char* tn = team == Team::Robot ? "robot" : "opponent";
