@@ -189,7 +189,8 @@ void BallWorld::step(mjData* d, double dt) {
   m_->opt.timestep = dt;
   live_step(m_, d_, moving_geoms_, {});
   for (const Joint& j : joints_) {
-    const std::size_t q = static_cast<std::size_t>(j.nq) * sizeof(mjtNum), v = static_cast<std::size_t>(j.nv) * sizeof(mjtNum);
+    const std::size_t q = static_cast<std::size_t>(j.nq) * sizeof(mjtNum);
+    const std::size_t v = static_cast<std::size_t>(j.nv) * sizeof(mjtNum);
     std::memcpy(d->qpos + j.table_qpos, d_->qpos + j.qpos, q);
     std::memcpy(d->qvel + j.table_dof, d_->qvel + j.dof, v);
     std::memcpy(d->qacc + j.table_dof, d_->qacc + j.dof, v);

@@ -54,8 +54,8 @@ class BallWorld {
   mjData_* d_ = nullptr;
   std::uint32_t rods_ = 0;
   std::vector<Joint> joints_;
-  std::vector<int> table_actuator_;
-  std::vector<int> moving_geoms_;  // the geoms on the ball and the rods  // this world's actuator a is the table's table_actuator_[a]
+  std::vector<int> table_actuator_;  // this world's actuator a is the table's table_actuator_[a]
+  std::vector<int> moving_geoms_;    // the geoms on the ball and the rods
 };
 
 }  // namespace kicker
