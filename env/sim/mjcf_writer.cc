@@ -114,8 +114,12 @@ ServoGains hinge_gains(const TableConfig& t, RodRole role) {
   return gains(hinge_inertia(t, role), t.servo.hinge_bandwidth_hz, t.servo.damping_ratio);
 }
 
-std::string table_mjcf(const TableConfig& t, MjcfPart part) {
+std::string table_mjcf(const TableConfig& t, MjcfPart part, std::uint32_t ball_world_rods) {
   const bool rods = part == MjcfPart::Table;
+  // the rods written: every one in the table, those of the mask in a ball world
+  auto has_rod = [&](Team team, int i) {
+    return rods || ((ball_world_rods >> (static_cast<int>(team) * kRodsPerTeam + i)) & 1u) != 0;
+  };
   const double L = t.field.length, W = t.field.width, wt = t.field.wall_thickness;
   const double wh = t.field.wall_height, gw = t.field.goal_width, gd = t.field.goal_depth;
   const double gh = t.field.goal_height, r = t.ball.radius;
@@ -260,11 +264,11 @@ std::string table_mjcf(const TableConfig& t, MjcfPart part) {
   // rods: slide along the team's +y, hinge positive towards the team's forward
   Leg lg = leg(t);
   for (Team team : {Team::Robot, Team::Opponent}) {
-    if (!rods) break;
     double m = team == Team::Robot ? 1.0 : -1.0;
     const char* tn = team == Team::Robot ? "robot" : "opponent";
     const char* colour = team == Team::Robot ? "0.15 0.35 0.9 1" : "0.85 0.15 0.12 1";
     for (int i = 0; i < kRodsPerTeam; ++i) {
+      if (!has_rod(team, i)) continue;
       RodRole role = static_cast<RodRole>(i);
       const RodTypeConfig& rc = t.rod_type(role);
       std::string name = std::string(tn) + "_" + rod_role_name(role);
@@ -323,16 +327,29 @@ std::string table_mjcf(const TableConfig& t, MjcfPart part) {
   for (const auto& [name, c] : partners) contact_pair(o, name, c);
   o << "  </contact>\n";
 
-  // actuators: PD servos on the motor model's reference; the force/torque
-  // ranges are the drives' hardware limits
+  // a ball world's arena sized to what it can hold: a sphere touches each
+  // partner at one point at most, a contact takes condim constraint rows (an
+  // elliptic cone; a pyramid 2 (condim − 1)), a rod's slide limit one.
+  // MuJoCo's default, sized for 500 rows, is a 10 MB arena that mj_makeData
+  // zeroes for every world built (up to 55 ms each, most of it page faults)
   if (!rods) {
+    int rows = 0, limits = 0;
+    for (const auto& partner : partners) rows += 2 * partner.second.condim;  // a pyramid: 2 (condim − 1)
+    for (Team team : {Team::Robot, Team::Opponent})
+      for (int i = 0; i < kRodsPerTeam; ++i) limits += has_rod(team, i);
+    o << "  <size njmax=\"" << rows + limits << "\" nconmax=\"" << partners.size() << "\"/>\n";
+  }
+  if (!rods && ball_world_rods == 0) {
     o << "</mujoco>\n";
     return o.str();
   }
+  // actuators: PD servos on the motor model's reference; the force/torque
+  // ranges are the drives' hardware limits
   o << "  <actuator>\n";
   for (Team team : {Team::Robot, Team::Opponent}) {
     const char* tn = team == Team::Robot ? "robot" : "opponent";
     for (int i = 0; i < kRodsPerTeam; ++i) {
+      if (!has_rod(team, i)) continue;
       RodRole role = static_cast<RodRole>(i);
       const RodTypeConfig& rc = t.rod_type(role);
       std::string name = std::string(tn) + "_" + rod_role_name(role);
