@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -50,8 +51,17 @@ void Player::reset() {
   // every atomic action afresh: what an action remembers (LockFast's side,
   // a kick's wind-up, …) belongs to one episode, so that reset() plays as a
   // new Player would (same seed, same episode on a reused env)
-  rods_.clear();
-  for (RodRole r : kRods) rods_.push_back(std::make_unique<RodActions>(r, action_config_));
+  // rebuilt in place: a planner resets a Player for every playout, and the
+  // actions' storage is allocated once, in the first reset
+  if (rods_.empty()) {
+    for (RodRole r : kRods) rods_.push_back(std::make_unique<RodActions>(r, action_config_));
+  } else {
+    for (RodRole r : kRods) {
+      RodActions* a = rods_[static_cast<std::size_t>(r)].get();
+      std::destroy_at(a);
+      std::construct_at(a, r, action_config_);
+    }
+  }
   cur_ = Running{};
   dr_ = Dribbling{};
   dr_.intermediates.reserve(32);
