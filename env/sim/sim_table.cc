@@ -1,10 +1,13 @@
 #include "kicker/env/sim/sim_table.h"
 
+#include <mujoco/mjxmacro.h>
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
+#include <vector>
 #include <string>
 
 #include "kicker/env/world/config_error.h"
@@ -46,8 +49,40 @@ const char* goal_event_name(GoalEvent g) {
   return "?";
 }
 
+namespace {
+// mj_copyData without the stack. MuJoCo's stack is scratch memory that
+// each call takes and gives back (pstack is 0 between steps); nothing
+// reads it before writing it, so the continuation is bit for bit the same.
+// Here the stack is three times the buffer (11 MB against 3.4 MB), and a
+// planner restores a state for every playout.
+void copy_state(mjData* dest, const mjModel* m, const mjData* src) {
+  const mjData keep = *dest;
+  *dest = *src;
+  dest->buffer = keep.buffer;
+  dest->stack = keep.stack;
+#define X(type, name, nr, nc) dest->name = keep.name;
+  MJDATA_POINTERS
+#undef X
+  std::memcpy(dest->buffer, src->buffer, static_cast<std::size_t>(m->nbuffer));
+}
+}  // namespace
+
+// mjData of states saved and released, for the next save(): a new one
+// allocates 14 MB, and every page of its buffer faults in when first copied
+// into. Shared with the states' deleters (a state may outlive its table),
+// which may run on any thread.
+struct SimTable::DataPool {
+  static constexpr std::size_t kKeep = 64;
+  std::mutex mutex;
+  std::vector<mjData*> free;
+  ~DataPool() {
+    for (mjData* d : free) mj_deleteData(d);
+  }
+};
+
 SimTable::SimTable(const SimConfig& config)
     : config_(config), opponent_(std::make_shared<HoldCentered>()), schedule_(config_.table) {
+  saved_ = std::make_shared<DataPool>();
   const std::string file = config_.model_file.string();
   char error[1024] = "";
   m_ = mj_loadXML(file.c_str(), nullptr, error, sizeof error);
@@ -486,8 +521,27 @@ void SimTable::capture_frame() {
 
 SimState SimTable::save() const {
   SimState st = s_;
-  st.mj = std::shared_ptr<const mjData>(mj_copyData(nullptr, m_, d_),
-                                        [](const mjData* d) { mj_deleteData(const_cast<mjData*>(d)); });
+  mjData* d = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(saved_->mutex);
+    if (!saved_->free.empty()) {
+      d = saved_->free.back();
+      saved_->free.pop_back();
+    }
+  }
+  if (!d) d = mj_makeData(m_);
+  copy_state(d, m_, d_);
+  st.mj = std::shared_ptr<const mjData>(d, [pool = saved_](const mjData* released) {
+    mjData* r = const_cast<mjData*>(released);
+    {
+      std::lock_guard<std::mutex> lock(pool->mutex);
+      if (pool->free.size() < DataPool::kKeep) {
+        pool->free.push_back(r);
+        return;
+      }
+    }
+    mj_deleteData(r);
+  });
   return st;
 }
 
@@ -495,9 +549,9 @@ void SimTable::restore(const SimState& st) {
   if (!st.mj) throw std::invalid_argument("SimTable::restore: empty state");
   if (st.mj->nbuffer != d_->nbuffer)
     throw std::invalid_argument("SimTable::restore: state was saved from a different model");
-  // copying the whole mjData (not mj_forward after a partial copy) keeps the
+  // copying the whole mjData but its scratch stack (not mj_forward after a partial copy) keeps the
   // solver's inputs exactly as they were: the continuation is bit for bit
-  mj_copyData(d_, m_, st.mj.get());
+  copy_state(d_, m_, st.mj.get());
   poses_complete_ = false;  // the saved poses may be a step's partial ones
   s_ = st;
   s_.mj.reset();

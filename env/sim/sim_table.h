@@ -91,6 +91,12 @@ class SimTable final : public Body {
   void set_opponent(std::shared_ptr<OpponentPolicy> policy);
   // what the opponent sees, in its own frame: true ball, both teams' rods
   Observation opponent_view() const;
+  // the opponent's last commands (what its policy is given before it acts)
+  RodCommands opponent_commands() const {
+    RodCommands c{};
+    for (int i = 0; i < kRodsPerTeam; ++i) c[i] = s_.commands[kRodsPerTeam + i];
+    return c;
+  }
 
   // ground truth
   BallState ball() const;
@@ -160,6 +166,8 @@ class SimTable final : public Body {
   SimConfig config_;
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
+  struct DataPool;                   // saved states' mjData, recycled (sim_table.cc)
+  std::shared_ptr<DataPool> saved_;
   int substeps_ = 0;
   int ball_qpos_ = 0, ball_dof_ = 0;
   int goal_site_[2] = {0, 0};  // [0] robot's own goal, [1] opponent's goal
