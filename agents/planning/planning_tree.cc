@@ -90,8 +90,10 @@ bool PlanningTree::expand(const std::vector<int>& frontier) {
     const Job& job = jobs[static_cast<std::size_t>(j)];
     Node& node = tree_[static_cast<std::size_t>(job.node)];
     Edge& e = node.edges[job.edge];
-    const std::uint64_t seed = derive_seed(config_.seed, static_cast<std::uint64_t>(job.node) * 4096 + job.edge);
-    e.result = w.play(node.start, e.action, e.reaction, seed);
+    // one seed per (node, reaction): every action meets the same reaction,
+    // and the playouts share their watch and settle cycles
+    const std::uint64_t key = static_cast<std::uint64_t>(job.node) * 4096 + static_cast<std::uint64_t>(e.reaction);
+    e.result = w.play(node.start, e.action, e.reaction, derive_seed(config_.seed, key), key);
     done[static_cast<std::size_t>(j)] = 1;
   };
   const std::int64_t cycles_before = [&] {
@@ -183,6 +185,7 @@ MdpAction PlanningTree::plan(MdpState state, const ActionMask& mask, std::option
   std::optional<PlanningNode> root = workers_[0]->root(*context, state);
   if (!root) return fallback_.choose(state, mask);
   tree_.clear();
+  for (auto& w : workers_) w->forget();
   tree_.push_back(Node{std::move(*root), OwnedMask(mask), 0, 0.0, false, {}});
 
   // layer by layer, to the depth or the deadline

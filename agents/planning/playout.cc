@@ -55,26 +55,71 @@ void PlayoutWorker::leaf_facts(PlayoutResult& r) const {
   r.controller = player_.world().situation().controller;
 }
 
-PlayoutResult PlayoutWorker::play(const PlanningNode& node, MdpAction action, int reaction, std::uint64_t seed) {
-  if (reaction < 0 || reaction >= reactions()) throw std::out_of_range("PlayoutWorker::play: no such reaction");
-  PlayoutResult r;
-  sim_.restore(node.sim);
-  sim_.set_opponent(reactions_[static_cast<std::size_t>(reaction)]);
-  reactions_[static_cast<std::size_t>(reaction)]->reset(seed);
-
-  // the Player watches the ball with the rods held, then reaches its decision
+bool PlayoutWorker::settle(const PlanningNode& node, OpponentPolicy& reaction, std::uint64_t key) {
   player_.reset();
-  for (int i = 0; i < config_.watch_cycles; ++i) {
-    player_.watch(sim_.read());
-    cycle(node.hold);
+  const std::optional<Module> module = module_of(node.state);
+  for (const Settled& s : settled_) {
+    if (s.key != key) continue;
+    // replayed: the Player and the reaction are given what they were given
+    // the first time, and the simulator is where it ended
+    // (the settle's last tick, when the Player waited, had no cycle after it)
+    const std::size_t watch = static_cast<std::size_t>(config_.watch_cycles);
+    RodCommands opponent{};
+    for (std::size_t i = 0; i < s.robot.size(); ++i) {
+      if (i < watch) {
+        player_.watch(s.robot[i]);
+      } else {
+        if (i == watch && module) player_.start_in(module_start_set(*module));
+        player_.tick(s.robot[i], commands_);
+      }
+      if (i < s.view.size()) {
+        opponent = s.incoming[i];
+        reaction.act(s.view[i], opponent);
+      }
+    }
+    if (s.robot.size() <= watch && module) player_.start_in(module_start_set(*module));
+    commands_ = s.commands;
+    sim_.restore(s.end);
+    return s.waiting;
   }
-  if (std::optional<Module> m = module_of(node.state)) player_.start_in(module_start_set(*m));
+  sim_.restore(node.sim);
+  Settled s;
+  s.key = key;
+  auto step = [&](const RodCommands& commands) {
+    s.view.push_back(sim_.opponent_view());
+    s.incoming.push_back(sim_.opponent_commands());
+    cycle(commands);
+  };
+  for (int i = 0; i < config_.watch_cycles; ++i) {
+    s.robot.push_back(sim_.read());
+    player_.watch(s.robot.back());
+    step(node.hold);
+  }
+  if (module) player_.start_in(module_start_set(*module));
   bool waiting = false;
   for (int i = 0; i < config_.settle_cycles && !waiting; ++i) {
-    waiting = player_.tick(sim_.read(), commands_);
-    if (!waiting) cycle(commands_);
+    s.robot.push_back(sim_.read());
+    waiting = player_.tick(s.robot.back(), commands_);
+    if (!waiting) step(commands_);
     if (player_.terminal() || sim_.goal() != GoalEvent::None) break;
   }
+  s.waiting = waiting;
+  s.commands = commands_;
+  s.end = sim_.save();
+  settled_.push_back(std::move(s));
+  return waiting;
+}
+
+PlayoutResult PlayoutWorker::play(const PlanningNode& node, MdpAction action, int reaction, std::uint64_t seed,
+                                  std::uint64_t settle_key) {
+  if (reaction < 0 || reaction >= reactions()) throw std::out_of_range("PlayoutWorker::play: no such reaction");
+  PlayoutResult r;
+  OpponentPolicy& h = *reactions_[static_cast<std::size_t>(reaction)];
+  sim_.set_opponent(reactions_[static_cast<std::size_t>(reaction)]);
+  h.reset(seed);
+
+  // the Player watches the ball with the rods held, then reaches its decision
+  const bool waiting = settle(node, h, settle_key);
   if (!waiting || !player_.mask().test(action)) {
     leaf_facts(r);
     return r;

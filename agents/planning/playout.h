@@ -81,13 +81,34 @@ class PlayoutWorker {
   // the root node: the ball where the robot estimates it, its rods where
   // its encoders read them; nullopt when the robot does not know the ball
   std::optional<PlanningNode> root(const DecisionContext& context, MdpState state);
-  // plays `action` from `node` with reaction hypothesis `reaction`
-  PlayoutResult play(const PlanningNode& node, MdpAction action, int reaction, std::uint64_t seed);
+  // plays `action` from `node` with reaction hypothesis `reaction`.
+  // `settle_key` names (node, reaction, seed) within one decision: the
+  // playouts of one node and reaction share their watch and settle cycles
+  // (played once, then replayed to the Player and the reaction without the
+  // simulator, bit for bit); forget() before a new decision
+  PlayoutResult play(const PlanningNode& node, MdpAction action, int reaction, std::uint64_t seed,
+                     std::uint64_t settle_key);
+  void forget() { settled_.clear(); }
 
   int reactions() const { return static_cast<int>(reactions_.size()); }
   std::int64_t cycles() const { return cycles_; }  // control cycles simulated
 
  private:
+  // the watch and settle cycles of one (node, reaction, seed): what the
+  // Player read and what the reaction saw and was given, each cycle, and
+  // the simulator where they ended
+  struct Settled {
+    std::uint64_t key = 0;
+    std::vector<Observation> robot;    // read() before each of the Player's watch() / tick()
+    std::vector<Observation> view;     // the reaction's view at each cycle
+    std::vector<RodCommands> incoming; // the reaction's commands before its act()
+    bool waiting = false;
+    RodCommands commands{};
+    SimState end;
+  };
+  // brings the Player and the reaction to the end of the watch and settle
+  // cycles, from the record when there is one; true when the Player waits
+  bool settle(const PlanningNode& node, OpponentPolicy& reaction, std::uint64_t key);
   void cycle(const RodCommands& commands);
   void leaf_facts(PlayoutResult& r) const;
 
@@ -98,6 +119,7 @@ class PlayoutWorker {
   std::vector<std::shared_ptr<OpponentPolicy>> reactions_;
   RodCommands commands_{};
   std::int64_t cycles_ = 0;
+  std::vector<Settled> settled_;  // this decision's records
 };
 
 // a reaction hypothesis by name: "hold", or an opponent of the registry

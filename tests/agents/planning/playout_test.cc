@@ -1,0 +1,78 @@
+// PlayoutWorker: the playouts of one node and reaction share their watch
+// and settle cycles (played once, then replayed without the simulator), and
+// a replayed playout ends exactly where a fresh one does.
+#include "kicker/agents/planning/playout.h"
+
+#include <gtest/gtest.h>
+
+#include "kicker/agents/planning/planner_setup.h"
+#include "kicker/env/gym/ball_placement.h"
+#include "kicker/env/gym/mdp_env.h"
+
+namespace kicker {
+namespace {
+
+const std::string kConfigs = std::string(KICKER_SOURCE_DIR) + "/configs/";
+
+void expect_same(const PlayoutResult& a, const PlayoutResult& b) {
+  EXPECT_EQ(a.played, b.played);
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_EQ(a.end_state.has_value(), b.end_state.has_value());
+  if (a.end_state && b.end_state) EXPECT_EQ(a.end_state->id, b.end_state->id);
+  EXPECT_EQ(a.seconds, b.seconds);
+  EXPECT_EQ(a.ball_x, b.ball_x);
+  EXPECT_EQ(a.controller, b.controller);
+}
+
+TEST(PlayoutWorker, AReplayedSettleEndsWhereAFreshOneDoes) {
+  MdpEnvConfig c = MdpEnvConfig::load(kConfigs + "mdp_env.json");
+  c.opponent = "blocked";
+  MdpEnv env(c);
+  std::mt19937_64 rng(5);
+  std::optional<BallPlacement> p =
+      place_ball_for(*state_from_name("RollingAttackerMiddle"), env.sim().table(), BallPlacementConfig{}, rng);
+  ASSERT_TRUE(p);
+  auto [state, info] = env.reset(5, *p);
+  PlannerConfig pc = PlannerConfig::load(kConfigs + "planner.json");
+  PlannerSetup setup = planner_setup(pc, c, ::testing::TempDir());
+  const MdpModel& model = env.model();
+  const std::vector<MdpAction> actions = [&] {
+    std::vector<MdpAction> out;
+    for (MdpAction a : model.actions(MdpState{state}))
+      if (info.action_mask.test(a)) out.push_back(a);
+    return out;
+  }();
+  ASSERT_GE(actions.size(), 2u);
+  const DecisionContext context = decision_context(env.player().world());
+
+  PlayoutWorker shared(setup.model, model, setup.config), fresh(setup.model, model, setup.config);
+  std::optional<PlanningNode> root = shared.root(context, MdpState{state});
+  ASSERT_TRUE(root);
+  int played = 0;
+  for (int h = 0; h < shared.reactions(); ++h) {
+    const std::uint64_t seed = 100 + static_cast<std::uint64_t>(h);
+    for (MdpAction a : actions) {
+      // `shared` settles once per reaction and replays it for the next
+      // actions; `fresh` forgets before every playout
+      const std::int64_t before = shared.cycles();
+      const PlayoutResult r = shared.play(*root, a, h, seed, static_cast<std::uint64_t>(h));
+      const std::int64_t simulated = shared.cycles() - before;
+      fresh.forget();
+      const std::int64_t fresh_before = fresh.cycles();
+      const PlayoutResult f = fresh.play(*root, a, h, seed, static_cast<std::uint64_t>(h));
+      const std::int64_t fresh_simulated = fresh.cycles() - fresh_before;
+      expect_same(r, f);
+      played += r.played;
+      // the replay simulated the watch and settle cycles once only
+      if (a != actions.front()) {
+        EXPECT_LT(simulated, fresh_simulated);
+      } else {
+        EXPECT_EQ(simulated, fresh_simulated);
+      }
+    }
+  }
+  EXPECT_GT(played, 0);
+}
+
+}  // namespace
+}  // namespace kicker
