@@ -2,12 +2,15 @@
 // per second, nodes and playouts per decision, and decision latency
 // (median, p99, and the share within one 20 ms cycle) for depths 1, 2, 3
 // on one core, then depth 3 with a deadline (the deepest complete layer
-// decides) and with playouts spread over worker threads. The decisions are
+// decides), with playouts spread over worker threads, and depth 3 polled
+// once per cycle as the hardware runner asks (AsyncSelector) within an
+// asynchronous deadline (optionally with a longer playout horizon). The decisions are
 // real ones: the robot's knowledge (DecisionContext) at the decision points
 // of games the decision tree plays against a scripted opponent, fixed seeds.
 //
 //   build/benchmarks/bench_planning_tree [--opponent NAME] [--decisions N] [--threads K]
 //                                        [--deadline S] [--planner FILE]
+//                                        [--async-deadline S] [--async-horizon S]
 //
 // Thesis §2.2: on a 2.6 GHz PC of 2005, two layers within one 20 ms cycle.
 // The machine here is shared (2 cores, other jobs): latencies are noisy,
@@ -19,6 +22,7 @@
 #include <cstring>
 #include <ctime>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "kicker/agents/baselines/decision_tree.h"
@@ -105,18 +109,49 @@ void row(const char* label, const PlannerSetup& setup, const MdpModel& model, co
   std::fflush(stdout);
 }
 
+// the planner as the hardware runner asks it: poll() once per 20 ms control
+// cycle while it plans on its own thread, until it answers or its deadline
+// passes; the cycles waited and the layers it completed
+void async_row(const char* label, const PlannerSetup& setup, const MdpModel& model, const std::vector<Decision>& ds) {
+  PlanningTree tree(setup.model, model, setup.config);
+  std::vector<double> waited;
+  std::vector<int> depth;
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    tree.perceive(ds[i].context);
+    int cycles = 0;
+    while (!tree.poll(ds[i].state, ds[i].mask.view())) {
+      ++cycles;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    waited.push_back(cycles);
+    depth.push_back(tree.stats().last_depth);
+    std::fprintf(stderr, "\r  %s: %zu/%zu decisions   ", label, i + 1, ds.size());
+  }
+  std::fprintf(stderr, "\r%60s\r", "");
+  std::vector<int> at(kMaxPlanningDepth + 1, 0);
+  for (int d : depth) ++at[static_cast<std::size_t>(d)];
+  std::string reached;
+  for (int d = 0; d <= kMaxPlanningDepth; ++d)
+    if (at[static_cast<std::size_t>(d)] > 0) reached += " d" + std::to_string(d) + ":" + std::to_string(at[static_cast<std::size_t>(d)]);
+  std::printf("%-26s cycles waited p50 %.0f, p99 %.0f, max %.0f; depth reached%s\n", label, quantile(waited, 0.5),
+              quantile(waited, 0.99), quantile(waited, 1.0), reached.c_str());
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string opponent = "blocked", planner = "configs/planner.json";
   int decisions = 40, threads = 2;
-  double deadline = 0.018;
+  double deadline = 0.018, async_deadline = 0.1, async_horizon = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--opponent")) opponent = argv[i + 1];
     else if (!std::strcmp(argv[i], "--decisions")) decisions = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--deadline")) deadline = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--planner")) planner = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--async-deadline")) async_deadline = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--async-horizon")) async_horizon = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -154,5 +189,12 @@ int main(int argc, char** argv) {
   p.threads = threads;
   std::snprintf(label, sizeof label, "depth 3, %d threads", threads);
   row(label, planner_setup(p, c, scratch), model, ds);
+  // the runner's way: depth 3 across cycles, within the asynchronous deadline
+  p.threads = 1;
+  p.deadline = async_deadline;
+  if (async_horizon > 0) p.horizon = async_horizon;
+  std::snprintf(label, sizeof label, "depth 3, async %.0f ms", 1e3 * async_deadline);
+  if (async_horizon > 0) std::snprintf(label, sizeof label, "d3 async %.0f ms, h %.1f s", 1e3 * async_deadline, async_horizon);
+  async_row(label, planner_setup(p, c, scratch), model, ds);
   return 0;
 }

@@ -18,7 +18,9 @@ void expect_same(const PlayoutResult& a, const PlayoutResult& b) {
   EXPECT_EQ(a.played, b.played);
   EXPECT_EQ(a.outcome, b.outcome);
   EXPECT_EQ(a.end_state.has_value(), b.end_state.has_value());
-  if (a.end_state && b.end_state) EXPECT_EQ(a.end_state->id, b.end_state->id);
+  if (a.end_state && b.end_state) {
+    EXPECT_EQ(a.end_state->id, b.end_state->id);
+  }
   EXPECT_EQ(a.seconds, b.seconds);
   EXPECT_EQ(a.ball_x, b.ball_x);
   EXPECT_EQ(a.controller, b.controller);
