@@ -198,6 +198,17 @@ TEST(BallWorld, RefusesATableModelWhoseWorldIsNotTheConfigs) {
   }
 }
 
+// the robot's rods and the ball where the whole-model steps left them
+void expect_same_rods_and_ball(const SimTable& a, const SimTable& b) {
+  const RodStates ra = a.rods(Team::Robot), rb = b.rods(Team::Robot);
+  for (int i = 0; i < kRodsPerTeam; ++i) {
+    EXPECT_NEAR(ra[i].slide, rb[i].slide, 1e-6) << i;
+    EXPECT_NEAR(ra[i].angle, rb[i].angle, 1e-6) << i;
+  }
+  EXPECT_NEAR(a.ball().position.x, b.ball().position.x, 1e-6);
+  EXPECT_NEAR(a.ball().position.y, b.ball().position.y, 1e-6);
+}
+
 TEST(SimTable, FreeStepsMoveTheRodsAsWholeStepsDoAndAreCounted) {
   // the ball at rest in a corner, out of every figure's reach, while the
   // robot's rods move: free steps, and the rods end where whole steps leave
@@ -218,15 +229,7 @@ TEST(SimTable, FreeStepsMoveTheRodsAsWholeStepsDoAndAreCounted) {
   }
   EXPECT_GT(a.step_counts().free_steps, a.step_counts().steps / 2);
   EXPECT_EQ(b.step_counts().free_steps, 0);
-  const RodStates ra = a.rods(Team::Robot), rb = b.rods(Team::Robot);
-  for (int i = 0; i < kRodsPerTeam; ++i) {
-    const RodState& x = ra[i];
-    const RodState& y = rb[i];
-    EXPECT_NEAR(x.slide, y.slide, 1e-6) << i;
-    EXPECT_NEAR(x.angle, y.angle, 1e-6) << i;
-  }
-  EXPECT_NEAR(a.ball().position.x, b.ball().position.x, 1e-6);
-  EXPECT_NEAR(a.ball().position.y, b.ball().position.y, 1e-6);
+  expect_same_rods_and_ball(a, b);
 }
 
 TEST(SimTable, PartialStepsPlayABallHitByAFigureAsWholeStepsDoAndAreCounted) {
@@ -251,13 +254,7 @@ TEST(SimTable, PartialStepsPlayABallHitByAFigureAsWholeStepsDoAndAreCounted) {
   EXPECT_GT(a.step_counts().partial_steps, 0);
   EXPECT_EQ(b.step_counts().partial_steps, 0);
   EXPECT_LT(a.ball().velocity.x, 0.0) << "the ball came back from the foot";
-  const RodStates ra = a.rods(Team::Robot), rb = b.rods(Team::Robot);
-  for (int i = 0; i < kRodsPerTeam; ++i) {
-    EXPECT_NEAR(ra[i].slide, rb[i].slide, 1e-6) << i;
-    EXPECT_NEAR(ra[i].angle, rb[i].angle, 1e-6) << i;
-  }
-  EXPECT_NEAR(a.ball().position.x, b.ball().position.x, 1e-6);
-  EXPECT_NEAR(a.ball().position.y, b.ball().position.y, 1e-6);
+  expect_same_rods_and_ball(a, b);
 }
 
 }  // namespace
