@@ -19,7 +19,7 @@ std::shared_ptr<OpponentPolicy> make_reaction(const std::string& name, const Pla
 }
 
 PlayoutWorker::PlayoutWorker(const PlanningModel& model, const MdpModel& mdp, const PlannerConfig& config)
-    : model_(model), config_(config), sim_(model.sim),
+    : config_(config), sim_(model.sim),
       player_(sim_.table(), model.world, model.actions, model.player, mdp) {
   for (const std::string& name : config.reactions) reactions_.push_back(make_reaction(name, model));
 }

@@ -112,7 +112,6 @@ class PlayoutWorker {
   void cycle(const RodCommands& commands);
   void leaf_facts(PlayoutResult& r) const;
 
-  const PlanningModel& model_;
   const PlannerConfig& config_;
   SimTable sim_;
   Player player_;
