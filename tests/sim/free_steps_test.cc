@@ -237,6 +237,7 @@ TEST(SimTable, PartialStepsPlayABallHitByAFigureAsWholeStepsDoAndAreCounted) {
   // steps near a foot are partial, and the ball and rods end where whole
   // steps leave them
   SimConfig on = test::quiet_sim_config(), off = on;
+  on.table.physics.partial_steps = true;  // off by default
   off.table.physics.free_steps = false;
   off.table.physics.partial_steps = false;
   SimTable a(on), b(off);
