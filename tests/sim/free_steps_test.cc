@@ -198,6 +198,20 @@ TEST(BallWorld, RefusesATableModelWhoseWorldIsNotTheConfigs) {
   }
 }
 
+// the same slow swings of the robot's rods (slide and angle amplitudes) on
+// both tables, cycle by cycle
+void swing_rods(SimTable& a, SimTable& b, int cycles, double slide, double angle) {
+  RodCommands cmd{};
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    for (int i = 0; i < kRodsPerTeam; ++i) {
+      cmd[i].slide = slide * std::sin(0.05 * cycle + i);
+      cmd[i].angle = angle * std::sin(0.08 * cycle + i);
+    }
+    a.write(cmd);
+    b.write(cmd);
+  }
+}
+
 // the robot's rods and the ball where the whole-model steps left them
 void expect_same_rods_and_ball(const SimTable& a, const SimTable& b) {
   const RodStates ra = a.rods(Team::Robot), rb = b.rods(Team::Robot);
@@ -217,16 +231,8 @@ TEST(SimTable, FreeStepsMoveTheRodsAsWholeStepsDoAndAreCounted) {
   off.table.physics.free_steps = false;
   off.table.physics.partial_steps = false;
   SimTable a(on), b(off);
-  RodCommands cmd{};
   for (SimTable* s : {&a, &b}) s->place_ball({-0.57, 0.31, on.table.ball.radius});
-  for (int cycle = 0; cycle < 150; ++cycle) {
-    for (int i = 0; i < kRodsPerTeam; ++i) {
-      cmd[i].slide = 0.04 * std::sin(0.05 * cycle + i);
-      cmd[i].angle = 0.8 * std::sin(0.08 * cycle + i);
-    }
-    a.write(cmd);
-    b.write(cmd);
-  }
+  swing_rods(a, b, 150, 0.04, 0.8);
   EXPECT_GT(a.step_counts().free_steps, a.step_counts().steps / 2);
   EXPECT_EQ(b.step_counts().free_steps, 0);
   expect_same_rods_and_ball(a, b);
@@ -241,17 +247,9 @@ TEST(SimTable, PartialStepsPlayABallHitByAFigureAsWholeStepsDoAndAreCounted) {
   off.table.physics.free_steps = false;
   off.table.physics.partial_steps = false;
   SimTable a(on), b(off);
-  RodCommands cmd{};
   for (SimTable* s : {&a, &b}) s->place_ball({0.13, 0.0, on.table.ball.radius}, {1.0, 0.0, 0.0},
                                              test::rolling_spin(1.0, 0.0, on.table.ball.radius));
-  for (int cycle = 0; cycle < 10; ++cycle) {
-    for (int i = 0; i < kRodsPerTeam; ++i) {
-      cmd[i].slide = 0.01 * std::sin(0.05 * cycle + i);
-      cmd[i].angle = 0.1 * std::sin(0.08 * cycle + i);
-    }
-    a.write(cmd);
-    b.write(cmd);
-  }
+  swing_rods(a, b, 10, 0.01, 0.1);
   EXPECT_GT(a.step_counts().partial_steps, 0);
   EXPECT_EQ(b.step_counts().partial_steps, 0);
   EXPECT_LT(a.ball().velocity.x, 0.0) << "the ball came back from the foot";
