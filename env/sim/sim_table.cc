@@ -307,12 +307,14 @@ void SimTable::write(const RodCommands& commands) {
       // a rod at a travel limit is a constraint FreeAxes leaves to MuJoCo:
       // it steps with the ball (a whole step; a partial step when the rod's
       // figures can reach the ball anyway)
-      const std::uint32_t limited = free_axes_ ? rods_at_limits() : 0;
-      if (plan.rods == 0 && limited == 0 && ball_world_) {
+      const bool may_free = plan.rods == 0 && ball_world_;
+      const bool may_partial =
+          plan.rods != 0 && plan.rods != StepSchedule::kAllRods && config_.table.physics.partial_steps;
+      const std::uint32_t limited = may_free || may_partial ? rods_at_limits() : 0;
+      if (may_free && limited == 0) {
         free_step(slot / n);
         ++step_counts_.free_steps;
-      } else if (plan.rods != 0 && (limited & ~plan.rods) == 0 && plan.rods != StepSchedule::kAllRods &&
-                 config_.table.physics.partial_steps) {
+      } else if (may_partial && (limited & ~plan.rods) == 0) {
         partial_step(plan.rods, slot / n);
         ++step_counts_.partial_steps;
       } else {
