@@ -38,12 +38,9 @@ TEST(PlayoutWorker, AReplayedSettleEndsWhereAFreshOneDoes) {
   PlannerConfig pc = PlannerConfig::load(kConfigs + "planner.json");
   PlannerSetup setup = planner_setup(pc, c, ::testing::TempDir());
   const MdpModel& model = env.model();
-  const std::vector<MdpAction> actions = [&] {
-    std::vector<MdpAction> out;
-    for (MdpAction a : model.actions(MdpState{state}))
-      if (info.action_mask.test(a)) out.push_back(a);
-    return out;
-  }();
+  std::vector<MdpAction> actions;
+  for (MdpAction a : model.actions(MdpState{state}))
+    if (info.action_mask.test(a)) actions.push_back(a);
   ASSERT_GE(actions.size(), 2u);
   const DecisionContext context = decision_context(env.player().world());
 
