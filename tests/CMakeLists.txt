@@ -48,6 +48,11 @@ if(TARGET kicker_training_mpi AND MPIEXEC_EXECUTABLE)
   if(mpiexec_version MATCHES "Open MPI")
     set(KICKER_MPIEXEC_FLAGS --oversubscribe)
   endif()
+  # sanitized, every allocation is unwound slowly (mpi_test_main.cc): 3-4x the time
+  set(mpi_timeout 300)
+  if(KICKER_SANITIZE)
+    set(mpi_timeout 1200)
+  endif()
   file(GLOB mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/agents/training/mpi/*_test.cc)
   foreach(src ${mpi_tests})
     get_filename_component(name ${src} NAME_WE)
@@ -60,7 +65,7 @@ if(TARGET kicker_training_mpi AND MPIEXEC_EXECUTABLE)
       add_test(NAME ${target}_ranks${k}
         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${k} ${KICKER_MPIEXEC_FLAGS} $<TARGET_FILE:${target}>)
       # (mpirun refuses root unless told; CI containers run as root)
-      set_tests_properties(${target}_ranks${k} PROPERTIES LABELS agents TIMEOUT 300
+      set_tests_properties(${target}_ranks${k} PROPERTIES LABELS agents TIMEOUT ${mpi_timeout}
         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
     endforeach()
   endforeach()

@@ -6,7 +6,10 @@ namespace kicker {
 
 VideoFileSource::VideoFileSource(const std::filesystem::path& file, double fps) {
   if (!std::filesystem::is_regular_file(file)) throw std::runtime_error(file.string() + ": no such video file");
-  if (!capture_.open(file.string(), cv::CAP_ANY) || !capture_.isOpened())
+  // FFmpeg, the back end that reads what VideoWriter and cameras' recorders
+  // write; CAP_ANY would try GStreamer next on a file FFmpeg refuses, and
+  // load its process-wide plugin registry for nothing
+  if (!capture_.open(file.string(), cv::CAP_FFMPEG) || !capture_.isOpened())
     throw std::runtime_error(file.string() + ": OpenCV cannot open this video");
   fps_ = fps > 0 ? fps : capture_.get(cv::CAP_PROP_FPS);
   if (!(fps_ > 0)) fps_ = 50;  // a file that states no rate: the camera's 50 Hz

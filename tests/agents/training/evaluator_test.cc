@@ -38,11 +38,20 @@ TEST(Evaluate, TotalsDoNotDependOnThreads) {
 TEST(Evaluate, ASharedAgentLearnsFromEveryGame) {
   MdpEnvConfig env = env_config();
   MdpModel model(env.dribble);
+  // the agent outlives the evaluation: the evaluator is lent it
+  struct Lent final : Selector {
+    explicit Lent(Selector& s) : agent(s) {}
+    MdpAction choose(MdpState state, const ActionMask& mask) override { return agent.choose(state, mask); }
+    void observe(const Transition& t) override { agent.observe(t); }
+    void perceive(const DecisionContext& c) override { agent.perceive(c); }
+    Selector& agent;
+  };
+  std::unique_ptr<AdpAgent> agent;
   AdpAgent* seen = nullptr;
   SelectorFactory make = [&](int, std::uint64_t seed) {
-    auto a = std::make_unique<AdpAgent>(model, AdpConfig::load(test::config_path("adp.json")), rewards_of(env), seed);
-    seen = a.get();
-    return a;
+    agent = std::make_unique<AdpAgent>(model, AdpConfig::load(test::config_path("adp.json")), rewards_of(env), seed);
+    seen = agent.get();
+    return std::make_unique<Lent>(*agent);
   };
   EvalOptions o;
   o.games = 2;

@@ -12,7 +12,8 @@ namespace {
 
 FidelityConfig targets() { return FidelityConfig::load(test::config_path("fidelity.json")); }
 
-const FidelityRow& row(const std::vector<FidelityRow>& rows, const std::string& key) {
+// a copy: the rows are often a temporary
+FidelityRow row(const std::vector<FidelityRow>& rows, const std::string& key) {
   for (const FidelityRow& r : rows)
     if (r.key == key) return r;
   throw std::runtime_error("no row " + key);

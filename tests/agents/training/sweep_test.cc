@@ -66,17 +66,19 @@ TEST(Sweep, ChoosesOnlyActionsTheMaskAllows) {
 TEST(Sweep, OnASmallBudgetTheTableIsTheSameWithOneThreadOrTwo) {
   const MdpEnvConfig env = env_config();
   const SweepConfig c = short_sweep(env, 0.01);
+  // each sweep kept: its table refers to the sweep's model
   auto run = [&](int threads) {
     SweepOptions o;
     o.envs = 3;
     o.threads = threads;
     o.seed = 5;
-    Sweep sweep(env, adp(), c, o);
-    sweep.run();
-    return std::make_pair(sweep.agent().table(), sweep.report());
+    auto sweep = std::make_unique<Sweep>(env, adp(), c, o);
+    sweep->run();
+    return sweep;
   };
-  auto [one, report_one] = run(1);
-  auto [two, report_two] = run(2);
+  const std::unique_ptr<Sweep> sweep_one = run(1), sweep_two = run(2);
+  const TransitionTable &one = sweep_one->agent().table(), &two = sweep_two->agent().table();
+  const SweepReport &report_one = sweep_one->report(), &report_two = sweep_two->report();
   EXPECT_TRUE(one.same_data(two));
   EXPECT_EQ(report_one.placements, report_two.placements);
   EXPECT_EQ(report_one.decisions, report_two.decisions);

@@ -115,7 +115,11 @@ inline SimDetectionStats run_sim_detection(int frames, std::uint64_t seed, doubl
     for (int team = 0; team < 2; ++team)
       for (int i = 0; i < kRodsPerTeam; ++i) {
         const RodRole role = static_cast<RodRole>(i);
-        sim.place_rod(static_cast<Team>(team), role, u(rng) * t.rod_type(role).travel, u(rng) * std::numbers::pi / 3);
+        // the angle drawn first, then the slide (a call's arguments have no
+        // order: GCC's right-to-left one, which these frames always had)
+        const double angle = u(rng) * std::numbers::pi / 3;
+        const double slide = u(rng) * t.rod_type(role).travel;
+        sim.place_rod(static_cast<Team>(team), role, slide, angle);
       }
     const bool ball = p01(rng) >= 0.1;
     Vec3 truth{u(rng) * hx, u(rng) * hy, t.ball.radius};

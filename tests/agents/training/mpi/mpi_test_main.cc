@@ -5,6 +5,23 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define KICKER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define KICKER_ASAN 1
+#endif
+#endif
+#ifdef KICKER_ASAN
+// Under AddressSanitizer (scripts/test --sanitize): Open MPI's libraries
+// and components have no frame pointers, so the fast unwinder stops at
+// their first frame and what Open MPI keeps at exit could not be matched to
+// them (scripts/lsan.supp); the slow unwinder names them. Options given in
+// ASAN_OPTIONS still override these.
+extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+extern "C" const char* __lsan_default_options() { return "fast_unwind_on_malloc=0"; }
+#endif
+
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   ::testing::InitGoogleTest(&argc, argv);
