@@ -170,6 +170,26 @@ TEST(MdpEnv, ABallFlyingOverTheEndWallIsNoGoalAndPlayGoesOn) {
   EXPECT_LE(into_goal, res.info.goals_for);
 }
 
+// a still ball by the midfield's right wall, beyond its outer figure's
+// reach (moved `dy` along the rod), after reset(3): DoNothing is played
+// until the robot sees it lying there in MidfieldRight1KickableStill (the
+// teleported ball looks rolling for a moment), or four decisions passed
+MdpStepResult still_ball_by_the_midfield_wall(MdpEnv& env, double dy = 0) {
+  const TableConfig& t = env.sim().table();
+  const RodTypeConfig& rod = t.rod_type(RodRole::Midfield);
+  const int start = state_from_name("MidfieldRight1KickableStill")->id;
+  const MdpAction nothing = *env.model().action_from_name("DoNothing");
+  auto [state, info] = env.reset(3);
+  env.sim().place_ball({rod_x(t, Team::Robot, RodRole::Midfield) + 0.01, -2 * rod.spacing - rod.travel - 0.007 + dy,
+                        t.ball.radius},
+                       {0.0, 0.0, 0.0});
+  MdpStepResult r;
+  r.info = info;
+  for (int k = 0; k < 4 && (k == 0 || r.observation != start); ++k)
+    r = env.step(r.info.action_mask.test(nothing) ? nothing.id : first_allowed(env, r.info));
+  return r;
+}
+
 TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetStallsOrLosesTheBallButNeverArrives) {
   // a still ball by the midfield's right wall, beyond its outer figure's
   // reach: no figure gets to its right side, and a dribble to the middle
@@ -186,23 +206,13 @@ TEST(MdpEnv, ACombinedDribbleThatCannotReachItsTargetStallsOrLosesTheBallButNeve
   MdpEnvConfig c = config();
   c.player.possession.enabled = false;
   MdpEnv env(c);
-  const TableConfig& t = env.sim().table();
-  const RodTypeConfig& rod = t.rod_type(RodRole::Midfield);
   const std::optional<MdpState> start = state_from_name("MidfieldRight1KickableStill");
-  const std::optional<MdpAction> nothing = env.model().action_from_name("DoNothing");
   const std::optional<MdpAction> to_middle = env.model().action_from_name("Dribble(StillMidfieldMiddle)");
-  ASSERT_TRUE(start && nothing && to_middle);
+  ASSERT_TRUE(start && to_middle);
   int stalled = 0, lost = 0;
   for (int k = -8; k < 8; ++k) {
     SCOPED_TRACE("start " + std::to_string(k) + " x 0.5 um");
-    const double y = -2 * rod.spacing - rod.travel - 0.007 + k * 0.5e-6;
-    auto [state, info] = env.reset(3);
-    env.sim().place_ball({rod_x(t, Team::Robot, RodRole::Midfield) + 0.01, y, t.ball.radius}, {0.0, 0.0, 0.0});
-    // the teleported ball looks rolling for a moment: nothing done until it lies still
-    MdpStepResult r;
-    r.info = info;
-    for (int i = 0; i < 4 && (i == 0 || r.observation != start->id); ++i)
-      r = env.step(r.info.action_mask.test(*nothing) ? nothing->id : first_allowed(env, r.info));
+    MdpStepResult r = still_ball_by_the_midfield_wall(env, k * 0.5e-6);
     ASSERT_EQ(r.observation, start->id) << state_name(MdpState{r.observation});
     ASSERT_TRUE(r.info.action_mask.test(*to_middle));
     const double t0 = r.info.sim_seconds;
@@ -242,20 +252,11 @@ TEST(MdpEnv, ARobotThatHoldsTheBallTooLongLosesItToTheOpponentAndTheTransitionSa
   // leaves the midfield's zone, and after the five-man rod's 10 s the
   // referee gives it to the opponent's midfield
   MdpEnv env(config());
-  const TableConfig& t = env.sim().table();
-  const RodTypeConfig& rod = t.rod_type(RodRole::Midfield);
-  auto [state, info] = env.reset(3);
-  env.sim().place_ball({rod_x(t, Team::Robot, RodRole::Midfield) + 0.01, -2 * rod.spacing - rod.travel - 0.007,
-                        t.ball.radius},
-                       {0.0, 0.0, 0.0});
   const std::optional<MdpAction> to_middle = env.model().action_from_name("Dribble(StillMidfieldMiddle)");
   const std::optional<MdpAction> nothing = env.model().action_from_name("DoNothing");
   const std::optional<MdpState> start = state_from_name("MidfieldRight1KickableStill");
   ASSERT_TRUE(to_middle && nothing && start);
-  MdpStepResult r;
-  r.info = info;
-  for (int k = 0; k < 4 && (k == 0 || r.observation != start->id); ++k)
-    r = env.step(r.info.action_mask.test(*nothing) ? nothing->id : first_allowed(env, r.info));
+  MdpStepResult r = still_ball_by_the_midfield_wall(env);
   ASSERT_EQ(r.observation, start->id) << state_name(MdpState{r.observation});
   std::optional<Transition> lost;
   for (int k = 0; k < 20 && r.info.possession_lost == 0 && !r.terminated; ++k) {
