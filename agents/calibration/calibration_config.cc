@@ -51,6 +51,7 @@ CalibrationConfig CalibrationConfig::load(const std::filesystem::path& file) {
   c.wall_reference.seconds = wr.number("seconds", 0.1, 10);
   c.wall_reference.step = wr.number("step", 1e-4, 0.5);
   c.wall_reference.bounces = wr.integer("bounces", 1, 1000);
+  c.wall_reference.phases = wr.integer("phases", 1, 64);
   JsonConfig::Node l = root.at("latency");
   const std::string rod = l.string("rod");
   c.latency.rod = -1;

@@ -46,6 +46,7 @@ struct CalibrationConfig {
     double seconds = 0.8;     // s simulated
     double step = 0.05;       // the damping ratio's relative step of the numeric derivative
     int bounces = 24;         // measured bounces simulated at most
+    int phases = 4;           // starts per bounce, spread over one frame's travel
   } wall_reference;
   struct Latency {
     int rod = 0;                       // RodRole of the kicking rod

@@ -23,23 +23,32 @@ SimConfig with_wall_damping(SimConfig c, double damping_ratio) {
 double simulated_wall_restitution(const SimConfig& config, const CalibrationConfig& calibration, double normal_speed,
                                   double tangent_speed) {
   SimTable sim(config);
-  const RodCommands up = lift_figures(sim);
   const TableConfig& t = config.table;
   const double r = t.ball.radius;
-  const double y0 = 0.5 * t.field.width - r - calibration.wall_reference.y0;
+  const int cycles = static_cast<int>(std::lround(calibration.wall_reference.seconds / config.control_period));
+  const int phases = calibration.wall_reference.phases;
   // rolling without slipping towards the +y wall: v = ω × r ẑ
   const Vec3 v{tangent_speed, normal_speed, 0};
-  sim.place_ball({0.0, y0, r}, v, {-v.y / r, v.x / r, 0});
-  std::vector<BallFrame> track;
-  const int cycles = static_cast<int>(std::lround(calibration.wall_reference.seconds / config.control_period));
-  for (int k = 0; k < cycles; ++k) {
-    sim.write(up);
-    const BallState b = sim.ball();
-    track.push_back({sim.time(), b.position.x, b.position.y});
+  double sum = 0;
+  int clean = 0;
+  for (int k = 0; k < phases; ++k) {
+    // the start moved by k/phases of a frame's travel, so the frames meet the wall at another phase
+    const double y0 = 0.5 * t.field.width - r - calibration.wall_reference.y0 -
+                      static_cast<double>(k) / phases * normal_speed * config.control_period;
+    const RodCommands up = lift_figures(sim);
+    sim.place_ball({0.0, y0, r}, v, {-v.y / r, v.x / r, 0});
+    std::vector<BallFrame> track;
+    for (int c = 0; c < cycles; ++c) {
+      sim.write(up);
+      const BallState b = sim.ball();
+      track.push_back({sim.time(), b.position.x, b.position.y});
+    }
+    const std::vector<Bounce> b = side_wall_bounces(track, t, calibration.wall, config.control_period);
+    if (b.empty()) continue;
+    sum += b.front().normal_out / b.front().normal_in;
+    ++clean;
   }
-  const std::vector<Bounce> b = side_wall_bounces(track, t, calibration.wall, config.control_period);
-  if (b.empty()) return std::numeric_limits<double>::quiet_NaN();
-  return b.front().normal_out / b.front().normal_in;
+  return clean ? sum / clean : std::numeric_limits<double>::quiet_NaN();
 }
 
 namespace {

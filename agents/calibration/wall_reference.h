@@ -18,7 +18,10 @@
 namespace kicker {
 
 // the restitution of a simulated bounce at `normal_speed` towards a side
-// wall and `tangent_speed` along it (NaN: no clean bounce)
+// wall and `tangent_speed` along it: the mean over wall_reference.phases
+// starts spread over one frame's travel, of those whose frames cut a clean
+// bounce (a camera meets a bounce at any phase, and whether the frame
+// nearest the wall is within the impact margin depends on it); NaN when none does
 double simulated_wall_restitution(const SimConfig& config, const CalibrationConfig& calibration, double normal_speed,
                                   double tangent_speed);
 // `config` with the walls' damping ratio set (its MJCF generated)

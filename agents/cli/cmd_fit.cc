@@ -5,7 +5,8 @@
 // acceleration limits and the rotary drives' speed; bounces off the side
 // walls give their restitution (→ the walls' damping ratio); kicks of a
 // still ball, timed on the encoders and on the camera, the camera's latency
-// in cycles. With --games, the action games recorded on the table (their
+// in cycles. The walls are fitted last, on the table with every other value
+// fitted. With --games, the action games recorded on the table (their
 // JSON outputs) give the contact parameters (ball–figure and ball–field
 // friction, the figures' restitution, the rotary drives' torque scale):
 // chosen, on top of the values fitted from the recordings, so that the games
@@ -31,6 +32,7 @@
 #include "kicker/agents/calibration/wall_reference.h"
 #include "kicker/env/sim/sim_config.h"
 #include "kicker/env/world/atomic_file.h"
+#include "kicker/env/world/config_overlay.h"
 #include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
@@ -49,6 +51,15 @@ std::string pm(double v, double s, const char* unit) {
   char b[128];
   std::snprintf(b, sizeof b, "%.4g ± %.2g %s", v, s, unit);
   return b;
+}
+
+// the simulator config of `sim_file` with `fitted` on top of the active overlays
+SimConfig with_fitted(const std::filesystem::path& sim_file, const std::vector<FittedParam>& fitted,
+                      const std::filesystem::path& config_dir) {
+  std::vector<ConfigOverlay> overlays = active_overlays();
+  overlays.push_back(ConfigOverlay::parse(fit_overlay(fitted, config_dir).dump(), "the values fitted"));
+  ScopedOverlays scope(std::move(overlays));
+  return SimConfig::load(sim_file);
 }
 
 }  // namespace
@@ -171,26 +182,6 @@ int cmd_fit(int argc, char** argv) {
     if (hinge) add("hinge speed", "rotary.speed", drives.hinge.speed, sim.table.rotary.speed, "rad/s");
   }
 
-  if (wall) {
-    std::vector<Bounce> bounces;
-    for (const Recording& r : recs) {
-      std::vector<Bounce> b = side_wall_bounces(camera_track(r, calibration.wall.up_tolerance), sim.table, calibration.wall, r.period);
-      bounces.insert(bounces.end(), b.begin(), b.end());
-    }
-    const WallFit w = fit_wall_bounces(bounces, calibration.wall);
-    const Estimate zeta = wall_damping_ratio(sim, calibration, w);
-    if (zeta.ok()) {
-      fitted.push_back({"wall restitution", table_name, "contacts.ball_wall.solref", 1, false, zeta.value, zeta.sigma,
-                        sim.table.contacts.ball_wall.solref[1],
-                        pm(w.restitution.value, w.restitution.sigma, "restitution") + " at " +
-                            pm(w.normal_speed, 0, "m/s") + " (the walls' damping ratio)",
-                        zeta.data});
-    } else {
-      missing.push_back("wall restitution: " + std::to_string(w.bounces) + " clean side-wall bounces (of " +
-                        std::to_string(w.candidates) + "), " + std::to_string(calibration.wall.min_bounces) +
-                        " needed" + (w.restitution.ok() ? "; no damping ratio reproduces it" : ""));
-    }
-  }
   if (latency) {
     std::vector<KickTiming> kicks;
     for (const Recording& r : recs) {
@@ -247,6 +238,29 @@ int cmd_fit(int argc, char** argv) {
                  c.mismatch_fitted, c.evaluations, c.stop.c_str());
   }
 
+  // the walls last, on the simulated table with every value fitted above (a
+  // bounce's rebound depends on the field's friction, which the contacts fit)
+  if (wall) {
+    const SimConfig fitted_sim = with_fitted(sim_file, fitted, config_dir);
+    std::vector<Bounce> bounces;
+    for (const Recording& r : recs) {
+      std::vector<Bounce> b = side_wall_bounces(camera_track(r, calibration.wall.up_tolerance), fitted_sim.table, calibration.wall, r.period);
+      bounces.insert(bounces.end(), b.begin(), b.end());
+    }
+    const WallFit w = fit_wall_bounces(bounces, calibration.wall);
+    const Estimate zeta = wall_damping_ratio(fitted_sim, calibration, w);
+    if (zeta.ok()) {
+      fitted.push_back({"wall restitution", table_name, "contacts.ball_wall.solref", 1, false, zeta.value, zeta.sigma,
+                        sim.table.contacts.ball_wall.solref[1],
+                        pm(w.restitution.value, w.restitution.sigma, "restitution") + " at " +
+                            pm(w.normal_speed, 0, "m/s") + " (the walls' damping ratio, with the values fitted above)",
+                        zeta.data});
+    } else {
+      missing.push_back("wall restitution: " + std::to_string(w.bounces) + " clean side-wall bounces (of " +
+                        std::to_string(w.candidates) + "), " + std::to_string(calibration.wall.min_bounces) +
+                        " needed" + (w.restitution.ok() ? "; no damping ratio reproduces it" : ""));
+    }
+  }
   nlohmann::ordered_json overlay = fit_overlay(fitted, config_dir);
   if (contacts) overlay["_action_games"] = action_report;  // a note: the rates behind the contact values
   write_file_atomic(out, overlay.dump(2) + "\n");
