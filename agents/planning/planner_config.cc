@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 
 namespace kicker {
 
@@ -24,6 +25,9 @@ PlannerConfig PlannerConfig::read(const JsonConfig::Node& n) {
   c.depth = n.integer("depth", 1, kMaxPlanningDepth);
   c.actions_per_layer = layer_counts(n, "actions_per_layer");
   c.reactions_per_layer = layer_counts(n, "reactions_per_layer");
+  c.samples_per_layer = layer_counts(n, "samples_per_layer");
+  for (int k : c.samples_per_layer)
+    if (k > kMaxPlanningSamples) n.fail("samples_per_layer", "at most " + std::to_string(kMaxPlanningSamples) + " playouts a pair");
   c.horizon = n.number("horizon", 0.02, 30.0);
   c.watch_cycles = n.integer("watch_cycles", 1, 100);
   c.settle_cycles = n.integer("settle_cycles", 1, 500);
@@ -35,6 +39,8 @@ PlannerConfig PlannerConfig::read(const JsonConfig::Node& n) {
     c.reactions.push_back(names.substr(i, j - i));
     i = j + 1;
   }
+  if (c.reactions.size() > static_cast<std::size_t>(kMaxPlanningReactions))
+    n.fail("reactions", "at most " + std::to_string(kMaxPlanningReactions) + " hypotheses");
   c.prior_count = n.number("prior_count", 1e-6, 1e6);
   c.gamma = n.number("gamma", 0.0, 1.0);
   c.step_reward = n.number("step_reward", -1.0, 1.0);

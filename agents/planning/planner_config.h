@@ -15,6 +15,8 @@
 namespace kicker {
 
 inline constexpr int kMaxPlanningDepth = 4;
+inline constexpr int kMaxPlanningReactions = 64;
+inline constexpr int kMaxPlanningSamples = 64;
 
 enum class LeafHeuristic { Hand, Table };
 const char* leaf_heuristic_name(LeafHeuristic h);  // "hand", "table"
@@ -25,6 +27,11 @@ struct PlannerConfig {
   // actions and of the most probable reactions are branched on
   std::vector<int> actions_per_layer{6, 2, 2, 1};
   std::vector<int> reactions_per_layer{3, 1, 1, 1};
+  // playouts of each (action, reaction) pair, each with its own seed (the
+  // actions of a node meet the same seeds): the play is noisy (camera,
+  // opponent), and one playout a pair lets the maximum over actions pick
+  // the luckiest
+  std::vector<int> samples_per_layer{1, 1, 1, 1};
   double horizon = 0.5;     // s of play after which a playout ends in a leaf
   int watch_cycles = 3;     // a playout's Player watches the placed ball this long (rods held)
   int settle_cycles = 10;   // then plays at most this long to reach the decision

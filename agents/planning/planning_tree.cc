@@ -1,6 +1,7 @@
 #include "kicker/agents/planning/planning_tree.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <mutex>
 #include <numeric>
@@ -78,11 +79,13 @@ bool PlanningTree::expand(const std::vector<int>& frontier) {
     const int s = ReactionCounts::situation(node.start.state);
     double mass = 0;
     for (int h : reactions) mass += counts_.probability(s, h);
+    const int samples = config_.samples_per_layer[static_cast<std::size_t>(node.layer)];
     for (MdpAction a : candidates(node.start.state, node.mask.view(), node.layer))
-      for (int h : reactions) {
-        node.edges.push_back(Edge{a, h, counts_.probability(s, h) / mass, PlayoutResult{}, -1});
-        jobs.push_back(Job{n, node.edges.size() - 1});
-      }
+      for (int h : reactions)
+        for (int k = 0; k < samples; ++k) {
+          node.edges.push_back(Edge{a, h, k, counts_.probability(s, h) / mass / samples, PlayoutResult{}, -1});
+          jobs.push_back(Job{n, node.edges.size() - 1});
+        }
   }
   std::vector<char> done(jobs.size(), 0);
   auto run = [&](int j, PlayoutWorker& w) {
@@ -90,9 +93,11 @@ bool PlanningTree::expand(const std::vector<int>& frontier) {
     const Job& job = jobs[static_cast<std::size_t>(j)];
     Node& node = tree_[static_cast<std::size_t>(job.node)];
     Edge& e = node.edges[job.edge];
-    // one seed per (node, reaction): every action meets the same reaction,
-    // and the playouts share their watch and settle cycles
-    const std::uint64_t key = static_cast<std::uint64_t>(job.node) * 4096 + static_cast<std::uint64_t>(e.reaction);
+    // one seed per (node, reaction, sample): every action meets the same
+    // reactions, and the playouts share their watch and settle cycles
+    const std::uint64_t key = (static_cast<std::uint64_t>(job.node) * kMaxPlanningSamples +
+                               static_cast<std::uint64_t>(e.sample)) * kMaxPlanningReactions +
+                              static_cast<std::uint64_t>(e.reaction);
     e.result = w.play(node.start, e.action, e.reaction, derive_seed(config_.seed, key), key);
     done[static_cast<std::size_t>(j)] = 1;
   };
@@ -219,10 +224,21 @@ MdpAction PlanningTree::plan(MdpState state, const ActionMask& mask, std::option
       best = a;
     }
   }
-  // what each reaction predicted for the chosen action, to count once it ended
-  Pending p{state, *best, std::vector<Outcome>(static_cast<std::size_t>(counts_.hypotheses()), Outcome::Undecided)};
+  // what each reaction predicted for the chosen action (the most frequent
+  // end of its playouts), to count once it ended
+  constexpr int kOutcomes = static_cast<int>(Outcome::Undecided) + 1;
+  std::vector<std::array<int, kOutcomes>> ends(static_cast<std::size_t>(counts_.hypotheses()), std::array<int, kOutcomes>{});
   for (const Edge& e : r.edges)
-    if (e.action == *best) p.predicted[static_cast<std::size_t>(e.reaction)] = e.result.outcome;
+    if (e.action == *best) ++ends[static_cast<std::size_t>(e.reaction)][static_cast<std::size_t>(e.result.outcome)];
+  Pending p{state, *best, std::vector<Outcome>(ends.size(), Outcome::Undecided)};
+  for (std::size_t h = 0; h < ends.size(); ++h) {
+    int most = 0;
+    for (int o = 0; o < kOutcomes; ++o)
+      if (ends[h][static_cast<std::size_t>(o)] > most) {
+        most = ends[h][static_cast<std::size_t>(o)];
+        p.predicted[h] = static_cast<Outcome>(o);
+      }
+  }
   pending_ = std::move(p);
   return *best;
 }

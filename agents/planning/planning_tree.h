@@ -7,7 +7,7 @@
 // planning simulator until the next planning state (playout.h). Layers
 // repeat to `depth`; leaves that are not goals are valued by the leaf
 // heuristic (leaf_value.h), and the tree is backed up as an expectimax:
-//   V(node) = max_a Σ_h P(h | situation) Q(a, h),
+//   V(node) = max_a Σ_h P(h | situation) Q(a, h),   Q(a, h) the mean of the pair's playouts:
 //   Q(a, h) = step_reward + gamma V(child)   the playout reached a planning state that is expanded
 //           = leaf(playout)                   otherwise (goal ±1, opponent control, horizon)
 // Honest information: the tree plans from perceive()'s DecisionContext (the
@@ -74,7 +74,8 @@ class PlanningTree final : public Selector, public AsyncSelector {
   struct Edge {
     MdpAction action;
     int reaction;
-    double p;  // the reaction's probability, normalized over the node's reactions
+    int sample;  // which of the pair's playouts
+    double p;    // the reaction's probability, normalized over the node's reactions, over the samples
     PlayoutResult result;
     int child = -1;  // index of the child node (a planning state reached)
   };

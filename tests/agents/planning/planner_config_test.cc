@@ -48,6 +48,8 @@ TEST(PlannerConfig, RejectsBadValuesNamingTheKey) {
   expect_rejected(with("actions_per_layer", "[6, 2]"), "actions_per_layer");
   expect_rejected(with("model_error", "2.0"), "model_error");
   expect_rejected(with("horizon", "-1"), "horizon");
+  expect_rejected(with("samples_per_layer", "[65, 1, 1, 1]"), "samples_per_layer");
+  expect_rejected(with("samples_per_layer", "[1.5, 1, 1, 1]"), "samples_per_layer");
 }
 
 }  // namespace

@@ -72,6 +72,32 @@ TEST(PlanningTree, KicksAtAnOpenGoalRatherThanWaiting) {
   EXPECT_LT(value_of(tree, wait), value_of(tree, kick) - 0.3);
 }
 
+TEST(PlanningTree, PlaysEachPairAsOftenAsItsSamplesAndValuesItByTheirMean) {
+  // one decision with one playout a pair, then with three: three times the
+  // playouts, and each action's value a mean of goals (±1) and leaves, so
+  // within [-1, 1]
+  const MdpEnvConfig c = env_config("blocked");
+  Placed g(c, "RollingAttackerMiddle", 3);
+  const MdpModel& model = g.env.model();
+  PlannerSetup one = planner_setup(planner_config("blocked,clear", 1), c, ::testing::TempDir());
+  PlannerSetup three = one;
+  three.config.samples_per_layer = {3, 1, 1, 1};
+  PlanningTree a(one.model, model, one.config), b(three.model, model, three.config);
+  const DecisionContext context = decision_context(g.env.player().world());
+  a.perceive(context);
+  b.perceive(context);
+  a.choose(MdpState{g.state}, g.info.action_mask);
+  b.choose(MdpState{g.state}, g.info.action_mask);
+  ASSERT_EQ(a.stats().planned, 1);
+  ASSERT_EQ(b.stats().planned, 1);
+  EXPECT_EQ(b.stats().last_playouts, 3 * a.stats().last_playouts);
+  ASSERT_EQ(a.last_values().size(), b.last_values().size());
+  for (const PlanningTree::ActionValue& v : b.last_values()) {
+    EXPECT_GE(v.value, -1.0);
+    EXPECT_LE(v.value, 1.0);
+  }
+}
+
 TEST(PlanningTree, PlansFromTheRobotsKnowledgeNeverTheTrueTable) {
   // two tables alike but for the opponent's rods (turned up on one,
   // hanging on the other), which the robot cannot see: the robot's
