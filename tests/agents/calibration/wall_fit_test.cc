@@ -1,7 +1,9 @@
 // The wall fit: a bounce in a camera track gives its restitution back; a
 // simulated bounce is the less lively the higher the walls' damping ratio,
 // and the damping ratio found for simulated bounces' restitution is the
-// ratio they were simulated with, within 10 %.
+// ratio they were simulated with, within 10 %; a reference bounce that
+// one phase of the camera's frames does not cut cleanly is still measured
+// at every damping ratio the fit tries.
 #include "kicker/agents/calibration/wall_fit.h"
 
 #include <cmath>
@@ -54,6 +56,23 @@ TEST(WallReference, AHigherDampingRatioBouncesLessAndIsFoundAgain) {
   // bounces pin it no closer; many bounces smooth it
   EXPECT_NEAR(zeta.value, 0.3, 0.03);
   EXPECT_GT(zeta.sigma, 0.0);
+}
+
+TEST(WallReference, ABounceOnePhaseOfTheFramesMissesIsMeasuredAtEveryDampingRatio) {
+  // a bounce of the demo's foreign table (0.68 m/s in, 0.22 m/s along the
+  // wall): from one start its frames cut no clean bounce once the damping
+  // ratio passes about 0.34, and the fit's numeric derivative failed there
+  const SimConfig sim = SimConfig::load(data_path("configs/sim.json"));
+  CalibrationConfig cal = CalibrationConfig::load(data_path("configs/calibration.json"));
+  ASSERT_GT(cal.wall_reference.phases, 1);
+  for (double zeta = 0.2; zeta < 0.451; zeta += 0.05) {
+    const double e = simulated_wall_restitution(with_wall_damping(sim, zeta), cal, 0.678046, 0.216025);
+    EXPECT_TRUE(std::isfinite(e)) << "damping ratio " << zeta;
+    EXPECT_GT(e, 0.1) << "damping ratio " << zeta;
+    EXPECT_LT(e, 0.9) << "damping ratio " << zeta;
+  }
+  cal.wall_reference.phases = 1;
+  EXPECT_FALSE(std::isfinite(simulated_wall_restitution(with_wall_damping(sim, 0.35), cal, 0.678046, 0.216025)));
 }
 
 }  // namespace
