@@ -20,12 +20,12 @@ SimConfig with_wall_damping(SimConfig c, double damping_ratio) {
   return c;
 }
 
-double simulated_wall_restitution(const SimConfig& config, const CalibrationConfig& calibration, double normal_speed,
+double simulated_wall_restitution(SimTable& sim, const CalibrationConfig& calibration, double normal_speed,
                                   double tangent_speed) {
-  SimTable sim(config);
-  const TableConfig& t = config.table;
+  const TableConfig& t = sim.table();
+  const double period = sim.config().control_period;
   const double r = t.ball.radius;
-  const int cycles = static_cast<int>(std::lround(calibration.wall_reference.seconds / config.control_period));
+  const int cycles = static_cast<int>(std::lround(calibration.wall_reference.seconds / period));
   const int phases = calibration.wall_reference.phases;
   // rolling without slipping towards the +y wall: v = ω × r ẑ
   const Vec3 v{tangent_speed, normal_speed, 0};
@@ -34,7 +34,7 @@ double simulated_wall_restitution(const SimConfig& config, const CalibrationConf
   for (int k = 0; k < phases; ++k) {
     // the start moved by k/phases of a frame's travel, so the frames meet the wall at another phase
     const double y0 = 0.5 * t.field.width - r - calibration.wall_reference.y0 -
-                      static_cast<double>(k) / phases * normal_speed * config.control_period;
+                      static_cast<double>(k) / phases * normal_speed * period;
     const RodCommands up = lift_figures(sim);
     sim.place_ball({0.0, y0, r}, v, {-v.y / r, v.x / r, 0});
     std::vector<BallFrame> track;
@@ -43,12 +43,18 @@ double simulated_wall_restitution(const SimConfig& config, const CalibrationConf
       const BallState b = sim.ball();
       track.push_back({sim.time(), b.position.x, b.position.y});
     }
-    const std::vector<Bounce> b = side_wall_bounces(track, t, calibration.wall, config.control_period);
+    const std::vector<Bounce> b = side_wall_bounces(track, t, calibration.wall, period);
     if (b.empty()) continue;
     sum += b.front().normal_out / b.front().normal_in;
     ++clean;
   }
   return clean ? sum / clean : std::numeric_limits<double>::quiet_NaN();
+}
+
+double simulated_wall_restitution(const SimConfig& config, const CalibrationConfig& calibration, double normal_speed,
+                                  double tangent_speed) {
+  SimTable sim(config);
+  return simulated_wall_restitution(sim, calibration, normal_speed, tangent_speed);
 }
 
 namespace {
@@ -59,10 +65,10 @@ struct RestitutionResidual {
   const std::vector<Bounce>& bounces;
   double measured, sigma;
   bool operator()(const double* zeta, double* residual) const {
-    const SimConfig c = with_wall_damping(config, zeta[0]);
+    SimTable sim(with_wall_damping(config, zeta[0]));  // one table for every bounce: each is played from a reset
     double sum = 0;
     for (const Bounce& b : bounces) {
-      const double e = simulated_wall_restitution(c, calibration, b.normal_in, b.tangent);
+      const double e = simulated_wall_restitution(sim, calibration, b.normal_in, b.tangent);
       if (!std::isfinite(e)) return false;
       sum += e;
     }
@@ -79,10 +85,11 @@ Estimate wall_damping_ratio(const SimConfig& config, const CalibrationConfig& ca
   std::vector<Bounce> chosen;
   const std::size_t n = fit.used.size(), m = std::min<std::size_t>(n, static_cast<std::size_t>(calibration.wall_reference.bounces));
   double measured = 0;
+  SimTable start(config);
   for (std::size_t k = 0; k < m; ++k) {
     // one the simulated table can repeat (a clean bounce at the start's damping ratio)
     const Bounce& b = fit.used[k * n / m];
-    if (!std::isfinite(simulated_wall_restitution(config, calibration, b.normal_in, b.tangent))) continue;
+    if (!std::isfinite(simulated_wall_restitution(start, calibration, b.normal_in, b.tangent))) continue;
     chosen.push_back(b);
     measured += b.normal_out / b.normal_in;
   }

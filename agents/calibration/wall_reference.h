@@ -14,6 +14,7 @@
 #include "kicker/agents/calibration/estimate.h"
 #include "kicker/agents/calibration/wall_fit.h"
 #include "kicker/env/sim/sim_config.h"
+#include "kicker/env/sim/sim_table.h"
 
 namespace kicker {
 
@@ -22,6 +23,10 @@ namespace kicker {
 // starts spread over one frame's travel, of those whose frames cut a clean
 // bounce (a camera meets a bounce at any phase, and whether the frame
 // nearest the wall is within the impact margin depends on it); NaN when none does
+// (`sim` is reset for each start, so one table serves any number of bounces)
+double simulated_wall_restitution(SimTable& sim, const CalibrationConfig& calibration, double normal_speed,
+                                  double tangent_speed);
+// the same on a table built from `config`
 double simulated_wall_restitution(const SimConfig& config, const CalibrationConfig& calibration, double normal_speed,
                                   double tangent_speed);
 // `config` with the walls' damping ratio set (its MJCF generated)
