@@ -5,7 +5,7 @@
 //
 //   build/benchmarks/bench_mdp_env [--opponent NAME] [--seconds S] [--envs N] [--threads K]
 //                                  [--model A.xml --model B.xml ...] [--rounds R] [--stages 1]
-//                                  [--digest N] [--mj-step 1]
+//                                  [--digest N] [--mj-step 1] [--overlay F ...]
 //
 // --model compares table models (MJCF files; default: the one sim.json
 // names) in the same run: R rounds, each measuring every model in turn for
@@ -21,6 +21,8 @@
 // --mj-step 1 measures every model twice, the second time with SimTable
 // stepping by MuJoCo's own mj_step (SimTable::use_mj_step, the reference
 // its shortened position stage is held to).
+// --overlay F applies a config overlay (repeatable), as every kicker command
+// does: configs/overlays/fast.json measures the fastest table.
 //
 // Target (issue: MdpEnv): ≥ 500× real time in aggregate, so that the
 // thesis's 40 hours of play replay in ≤ 5 minutes.
@@ -38,6 +40,7 @@
 
 #include "kicker/env/gym/mdp_env.h"
 #include "kicker/env/mdp/selector.h"
+#include "kicker/env/world/config_overlay.h"
 #include "kicker/env/world/paths.h"
 
 using namespace kicker;
@@ -201,9 +204,9 @@ void digest(const Variant& v, long decisions) {
     play.next(std::move(s));
   }
   const SimTable::StepCounts& n = env.sim().step_counts();
-  std::printf("digest after %ld decisions (%ld cycles, %ld mj_steps, %ld free, %ld partial): %016llx\n", decisions,
-              cycles, static_cast<long>(n.steps), static_cast<long>(n.free_steps), static_cast<long>(n.partial_steps),
-              static_cast<unsigned long long>(dg.h));
+  std::printf("digest after %ld decisions (%ld cycles, %ld mj_steps, %ld free of which %ld at rest, %ld partial): %016llx\n",
+              decisions, cycles, static_cast<long>(n.steps), static_cast<long>(n.free_steps),
+              static_cast<long>(n.rest_steps), static_cast<long>(n.partial_steps), static_cast<unsigned long long>(dg.h));
 }
 
 // MuJoCo's clock for mjData.timer, in microseconds
@@ -302,6 +305,7 @@ int main(int argc, char** argv) {
   bool profile = false;
   long digest_decisions = 0;
   bool with_mj_step = false;
+  std::vector<ConfigOverlay> overlays;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--opponent")) opponent = argv[i + 1];
     else if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
@@ -312,11 +316,20 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--stages")) profile = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--digest")) digest_decisions = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--mj-step")) with_mj_step = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--overlay")) {
+      try {
+        overlays.push_back(ConfigOverlay::load(argv[i + 1]));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_mdp_env: %s\n", e.what());
+        return 2;
+      }
+    }
     else {
       std::fprintf(stderr, "bench_mdp_env: unknown option %s\n", argv[i]);
       return 2;
     }
   }
+  set_active_overlays(std::move(overlays));
   if (models.empty()) models.emplace_back();  // the model sim.json names
   std::vector<Variant> variants;
   for (const std::string& m : models) {

@@ -5,7 +5,7 @@
 //
 //   mpirun -n 4 --oversubscribe build/benchmarks/bench_scaling [--ranks 1,2,4] [--envs 8]
 //       [--round-seconds 60] [--rounds 1] [--repeat 2] [--threads 1] [--opponent blocked]
-//       [--dribble combined] [--seed 1]
+//       [--dribble combined] [--seed 1] [--overlay F ...]
 //
 // Every configuration (K ranks: the first K of the run's) trains a fresh
 // Trainer with the same seed and envs, so each plays exactly the same games
@@ -18,7 +18,8 @@
 //   work    the slowest rank's env work (S), and its mean over ranks
 //   comm    E − S: sending actions, receiving and reading reports, and
 //           waiting for a rank to be scheduled (an oversubscribed machine)
-// The projection (docs/performance.md) is computed from these.
+// The projection (docs/performance.md) is computed from these. --overlay F
+// applies a config overlay on every rank (repeatable), as kicker train does.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,7 @@
 #include <vector>
 
 #include "kicker/agents/training/mpi/mpi_round_envs.h"
+#include "kicker/env/world/config_overlay.h"
 #include "kicker/env/world/paths.h"
 
 using namespace kicker;
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
   o.sim_hours = 1e9;
   int rounds = 1, repeat = 2;
   std::string opponent = "blocked", dribble = "combined";
+  std::vector<ConfigOverlay> overlays;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--ranks")) ranks = parse_list(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--envs")) o.envs = std::atoi(argv[i + 1]);
@@ -75,7 +78,15 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--opponent")) opponent = argv[i + 1];
     else if (!std::strcmp(argv[i], "--dribble")) dribble = argv[i + 1];
     else if (!std::strcmp(argv[i], "--seed")) o.seed = std::strtoull(argv[i + 1], nullptr, 10);
-    else {
+    else if (!std::strcmp(argv[i], "--overlay")) {
+      try {
+        overlays.push_back(ConfigOverlay::load(argv[i + 1]));
+      } catch (const std::exception& e) {
+        if (world.rank == 0) std::fprintf(stderr, "bench_scaling: %s\n", e.what());
+        MPI_Finalize();
+        return 2;
+      }
+    } else {
       if (world.rank == 0) std::fprintf(stderr, "bench_scaling: unknown option %s\n", argv[i]);
       MPI_Finalize();
       return 2;
@@ -90,6 +101,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  set_active_overlays(std::move(overlays));
   MdpEnvConfig env = MdpEnvConfig::load(data_path("configs/mdp_env.json"));
   env.opponent = opponent;
   if (std::optional<DribbleForm> f = dribble_form_from_name(dribble)) env.dribble = *f;

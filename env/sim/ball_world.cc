@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -11,6 +12,7 @@
 
 #include "kicker/env/sim/live_step.h"
 #include "kicker/env/sim/mjcf_writer.h"
+#include "kicker/env/sim/near_pairs.h"
 #include "kicker/env/world/config_error.h"
 
 namespace kicker {
@@ -68,9 +70,10 @@ std::shared_ptr<const mjModel> compiled(const std::string& xml, const std::strin
 
 }  // namespace
 
-BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::string& file, std::uint32_t rods)
+BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::string& file, std::uint32_t rods,
+                     bool with_ball)
     : rods_(rods) {
-  const std::string xml = table_mjcf(t, MjcfPart::BallWorld, rods);
+  const std::string xml = table_mjcf(t, with_ball ? MjcfPart::BallWorld : MjcfPart::RodWorld, rods);
   m_ = mj_copyModel(nullptr, compiled(xml, file).get());
   d_ = mj_makeData(m_);
 
@@ -83,7 +86,7 @@ BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::stri
     const char* n = mj_id2name(m_, type, id);
     return n ? mj_name2id(table, type, n) : -1;
   };
-  if (mj_name2id(m_, mjOBJ_JOINT, "ball") < 0) differs("the ball");
+  if ((mj_name2id(m_, mjOBJ_JOINT, "ball") >= 0) != with_ball) differs("the ball");
   // every body of the world is the table's, of the same mass
   std::vector<char> in_world(static_cast<std::size_t>(table->nbody), 0);
   in_world[0] = 1;
@@ -141,7 +144,7 @@ BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::stri
   // stage leaves them)
   mj_forward(m_, d_);
   for (int g = 0; g < m_->ngeom; ++g)
-    if (m_->geom_bodyid[g] != 0) moving_geoms_.push_back(g);
+    if (m_->geom_bodyid[g] != 0 && with_ball) moving_geoms_.push_back(g);  // a rod world tests no pair
   // its pairs are the table's pairs among its bodies
   int world_pairs = 0;
   for (int p = 0; p < table->npair; ++p)
@@ -170,6 +173,23 @@ BallWorld::BallWorld(const TableConfig& t, const mjModel* table, const std::stri
       a.noslip_iterations != b.noslip_iterations || a.disableflags != b.disableflags ||
       a.enableflags != b.enableflags || a.density != b.density || a.viscosity != b.viscosity)
     differs("the physics options");
+  // the ball alone may take another solver of the same problem
+  // (physics.free_solver): one ball's few contacts are cheaper by CG, but
+  // for a slow ball, which only Newton brings to rest (step())
+  if (!with_ball) return;
+  cg_ = rods == 0 && t.physics.free_solver == TableConfig::Physics::Solver::CG;
+  newton_below_ = t.physics.newton_below;
+  radius_ = t.ball.radius;
+  const int ball = mj_name2id(m_, mjOBJ_JOINT, "ball");
+  ball_qpos_ = table->jnt_qposadr[mj_name2id(table, mjOBJ_JOINT, "ball")];
+  ball_dof_ = table->jnt_dofadr[mj_name2id(table, mjOBJ_JOINT, "ball")];
+  if (t.physics.near_pairs) {
+    int ball_geom = -1;
+    for (int g = 0; g < m_->ngeom; ++g)
+      if (m_->geom_bodyid[g] == m_->jnt_bodyid[ball] && m_->geom_type[g] == mjGEOM_SPHERE) ball_geom = g;
+    if (ball_geom < 0) differs("the ball's sphere");
+    near_ = std::make_unique<NearPairs>(m_, d_, ball_geom, t.physics.near_pair_slack);
+  }
 }
 
 BallWorld::~BallWorld() {
@@ -187,6 +207,12 @@ void BallWorld::step(mjData* d, double dt) {
   for (int a = 0; a < m_->nu; ++a) d_->ctrl[a] = d->ctrl[table_actuator_[static_cast<std::size_t>(a)]];
   d_->time = d->time;
   m_->opt.timestep = dt;
+  if (near_) near_->select(m_, d->qpos + ball_qpos_);
+  if (cg_) {
+    const mjtNum* v = d->qvel + ball_dof_;
+    const double speed = std::max(mju_norm3(v), radius_ * mju_norm3(v + 3));
+    m_->opt.solver = speed < newton_below_ ? mjSOL_NEWTON : mjSOL_CG;
+  }
   live_step(m_, d_, moving_geoms_, {});
   for (const Joint& j : joints_) {
     const std::size_t q = static_cast<std::size_t>(j.nq) * sizeof(mjtNum);

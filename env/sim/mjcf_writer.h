@@ -46,8 +46,10 @@ double hinge_inertia(const TableConfig& t, RodRole role);
 // border, walls, goals and the ball with its pairs, a dense Jacobian, and
 // the rods of `ball_world_rods` (bit k: robot rod k, opponent rod k − 4;
 // none by default) with their pairs and actuators; SimTable's free and
-// partial steps, env/sim/ball_world.h)
-enum class MjcfPart { Table, BallWorld };
+// partial steps, env/sim/ball_world.h), or a rod world (the rods of
+// `ball_world_rods` alone with their actuators: no ball and no contact
+// pairs: a rod at a travel limit whose figures cannot reach the ball)
+enum class MjcfPart { Table, BallWorld, RodWorld };
 std::string table_mjcf(const TableConfig& t, MjcfPart part = MjcfPart::Table, std::uint32_t ball_world_rods = 0);
 
 }  // namespace kicker

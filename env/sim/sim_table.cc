@@ -127,7 +127,6 @@ SimTable::SimTable(const SimConfig& config)
 }
 
 void SimTable::index_pairs(const std::string& file) {
-  static_assert(mjNREF == 2 && mjNIMP == 5);
   std::array<int, 2 * kRodsPerTeam> rod_body{};
   for (Team team : {Team::Robot, Team::Opponent})
     for (int i = 0; i < kRodsPerTeam; ++i) {
@@ -135,11 +134,7 @@ void SimTable::index_pairs(const std::string& file) {
       rod_body[axis_index(team, static_cast<RodRole>(i))] = require_id(m_, mjOBJ_BODY, name, file);
     }
   for (int p = 0; p < m_->npair; ++p) {
-    Pair q{m_->pair_dim[p], m_->pair_geom1[p], m_->pair_geom2[p], m_->pair_signature[p], {}, {}, {},
-           m_->pair_margin[p], m_->pair_gap[p]};
-    std::copy_n(m_->pair_friction + 5 * p, 5, q.friction.begin());
-    std::copy_n(m_->pair_solref + mjNREF * p, mjNREF, q.solref.begin());
-    std::copy_n(m_->pair_solimp + mjNIMP * p, mjNIMP, q.solimp.begin());
+    const ContactPair q = ContactPair::read(m_, p);
     int rod = -1;
     for (int k = 0; k < 2 * kRodsPerTeam; ++k)
       if (m_->geom_bodyid[q.geom1] == rod_body[k] || m_->geom_bodyid[q.geom2] == rod_body[k]) rod = k;
@@ -147,8 +142,8 @@ void SimTable::index_pairs(const std::string& file) {
   }
   // the moving geoms each group of pairs tests (the ball's among the
   // table's own), each geom once
-  auto add_live = [&](std::vector<int>& out, const std::vector<Pair>& pairs) {
-    for (const Pair& q : pairs)
+  auto add_live = [&](std::vector<int>& out, const std::vector<ContactPair>& pairs) {
+    for (const ContactPair& q : pairs)
       for (int g : {q.geom1, q.geom2})
         if (m_->geom_bodyid[g] != 0 && std::find(out.begin(), out.end(), g) == out.end() &&
             std::find(static_live_geoms_.begin(), static_live_geoms_.end(), g) == static_live_geoms_.end())
@@ -162,25 +157,14 @@ void SimTable::index_pairs(const std::string& file) {
 
 void SimTable::use_pairs(std::uint32_t rods) {
   if (rods == rods_in_use_) return;
-  auto put = [&](int n, const Pair& q) {
-    m_->pair_dim[n] = q.dim;
-    m_->pair_geom1[n] = q.geom1;
-    m_->pair_geom2[n] = q.geom2;
-    m_->pair_signature[n] = q.signature;
-    std::copy(q.friction.begin(), q.friction.end(), m_->pair_friction + 5 * n);
-    std::copy(q.solref.begin(), q.solref.end(), m_->pair_solref + mjNREF * n);
-    std::copy(q.solimp.begin(), q.solimp.end(), m_->pair_solimp + mjNIMP * n);
-    m_->pair_margin[n] = q.margin;
-    m_->pair_gap[n] = q.gap;
-  };
   // the table's own pairs come first and stay; only the rods' follow
   int n = static_cast<int>(static_pairs_.size());
   if (rods_in_use_ == kNoRodsWritten)
-    for (int p = 0; p < n; ++p) put(p, static_pairs_[static_cast<std::size_t>(p)]);
+    for (int p = 0; p < n; ++p) static_pairs_[static_cast<std::size_t>(p)].write(m_, p);
   live_geoms_ = static_live_geoms_;
   for (int k = 0; k < 2 * kRodsPerTeam; ++k)
     if (rods & (1u << k)) {
-      for (const Pair& q : rod_pairs_[k]) put(n++, q);
+      for (const ContactPair& q : rod_pairs_[k]) q.write(m_, n++);
       live_geoms_.insert(live_geoms_.end(), rod_live_geoms_[k].begin(), rod_live_geoms_[k].end());
     }
   m_->npair = n;
@@ -310,12 +294,14 @@ void SimTable::write(const RodCommands& commands) {
       const bool may_free = plan.rods == 0 && ball_world_;
       const bool may_partial =
           plan.rods != 0 && plan.rods != StepSchedule::kAllRods && config_.table.physics.partial_steps;
+      // (or, with limit_worlds, steps alone in its rod world)
       const std::uint32_t limited = may_free || may_partial ? rods_at_limits() : 0;
-      if (may_free && limited == 0) {
-        free_step(slot / n);
+      const bool apart = config_.table.physics.limit_worlds;
+      if (may_free && (limited == 0 || apart)) {
+        free_step(slot / n, limited);
         ++step_counts_.free_steps;
-      } else if (may_partial && (limited & ~plan.rods) == 0) {
-        partial_step(plan.rods, slot / n);
+      } else if (may_partial && ((limited & ~plan.rods) == 0 || apart)) {
+        partial_step(plan.rods, slot / n, limited & ~plan.rods);
         ++step_counts_.partial_steps;
       } else {
         use_pairs(plan.rods);
@@ -357,29 +343,59 @@ void SimTable::step(double dt) {
   check_goal();
 }
 
-void SimTable::free_step(double dt) {
+void SimTable::free_step(double dt, std::uint32_t limited) {
   drive(dt);
-  ball_world_->step(d_, dt);
-  free_axes_->step(d_, dt);
+  if (config_.table.physics.rest_steps && ball_at_rest()) {
+    ++step_counts_.rest_steps;  // a fixed point of the ball world's step, to within rounding
+  } else {
+    ball_world_->step(d_, dt);
+  }
+  step_apart(0, limited, dt);
   d_->time += dt;
   s_.free = true;
   poses_complete_ = false;
   check_goal();
 }
 
-void SimTable::partial_step(std::uint32_t rods, double dt) {
+bool SimTable::ball_at_rest() const {
+  const TableConfig::Physics& ph = config_.table.physics;
+  for (int i = 0; i < 6; ++i)
+    if (!(std::abs(d_->qvel[ball_dof_ + i]) < ph.rest_speed) || !(std::abs(d_->qacc[ball_dof_ + i]) < ph.rest_acceleration))
+      return false;
+  return true;
+}
+
+void SimTable::step_apart(std::uint32_t rods, std::uint32_t limited, double dt) {
+  std::uint32_t axes = 0;  // FreeAxes's: axis k's slide and hinge are its 2k and 2k + 1
+  for (int k = 0; k < 2 * kRodsPerTeam; ++k) {
+    if ((rods >> k) & 1u) continue;
+    if ((limited >> k) & 1u) {
+      std::unique_ptr<BallWorld>& world = rod_worlds_[static_cast<std::size_t>(k)];
+      if (!world) {
+        const double step = m_->opt.timestep;  // the checks compare every pair and the model's timestep
+        use_pairs(StepSchedule::kAllRods);
+        m_->opt.timestep = config_.table.physics.timestep;
+        world = std::make_unique<BallWorld>(config_.table, m_, config_.model_file.string(), 1u << k, false);
+        m_->opt.timestep = step;
+      }
+      world->step(d_, dt);
+    } else {
+      axes |= 3u << (2 * k);
+    }
+  }
+  free_axes_->step(d_, dt, axes);
+}
+
+void SimTable::partial_step(std::uint32_t rods, double dt, std::uint32_t limited) {
   std::unique_ptr<BallWorld>& world = partial_worlds_[rods];
   if (!world) {
     use_pairs(StepSchedule::kAllRods);  // the checks compare every pair and the model's timestep
     m_->opt.timestep = config_.table.physics.timestep;
     world = std::make_unique<BallWorld>(config_.table, m_, config_.model_file.string(), rods);
   }
-  std::uint32_t axes = 0;  // FreeAxes's: axis k's slide and hinge are its 2k and 2k + 1
-  for (int k = 0; k < 2 * kRodsPerTeam; ++k)
-    if (!((rods >> k) & 1u)) axes |= 3u << (2 * k);
   drive(dt);
   world->step(d_, dt);
-  free_axes_->step(d_, dt, axes);
+  step_apart(rods, limited, dt);
   d_->time += dt;
   s_.free = true;
   poses_complete_ = false;

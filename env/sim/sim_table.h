@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "kicker/env/sim/ball_world.h"
+#include "kicker/env/sim/contact_pair.h"
 #include "kicker/env/sim/free_axes.h"
 #include "kicker/env/sim/motor_model.h"
 #include "kicker/env/sim/sim_config.h"
@@ -124,6 +125,7 @@ class SimTable final : public Body {
     std::int64_t slots = 0, refined_slots = 0, steps = 0;
     std::int64_t free_steps = 0;  // of the steps: free steps (ball and rods apart)
     std::int64_t partial_steps = 0;  // of the steps: partial steps (some rods apart)
+    std::int64_t rest_steps = 0;     // of the free steps: the ball still, not stepped
   };
   const StepCounts& step_counts() const { return step_counts_; }
 
@@ -145,11 +147,18 @@ class SimTable final : public Body {
   void step(double dt);  // drives, then one mj_step of dt
   // drives, then the ball in ball_world_ and the rods by free_axes_: a step
   // in which no figure can reach the ball (physics.free_steps)
-  void free_step(double dt);
+  void free_step(double dt, std::uint32_t limited = 0);
+  // the ball is still: every component of its velocity and of its last
+  // acceleration below physics.rest_speed and rest_acceleration
+  bool ball_at_rest() const;
   // drives, then the ball and the rods of `rods` (bit k: axis k's rod) in
   // their ball world and every other rod by free_axes_: a step in which no
   // figure of another rod can reach the ball (physics.partial_steps)
-  void partial_step(std::uint32_t rods, double dt);
+  void partial_step(std::uint32_t rods, double dt, std::uint32_t limited = 0);
+  // the rods of `limited` (at a travel limit, out of the ball's reach) each
+  // in its rod world (physics.limit_worlds), and every other axis that
+  // `rods` leaves out by FreeAxes
+  void step_apart(std::uint32_t rods, std::uint32_t limited, double dt);
   // the rods with an axis at a travel limit (bit k: axis k's rod)
   std::uint32_t rods_at_limits() const;
   void drive(double dt);  // the motor model and servo commands of one step
@@ -187,17 +196,12 @@ class SimTable final : public Body {
   std::unique_ptr<FreeAxes> free_axes_;
   // partial steps' ball worlds by their rods, built when first needed
   std::map<std::uint32_t, std::unique_ptr<BallWorld>> partial_worlds_;
+  // each rod alone, for a rod at a travel limit (built when first needed)
+  std::array<std::unique_ptr<BallWorld>, 2 * kRodsPerTeam> rod_worlds_;
   // every contact pair as the model has them, the table's own first, then
   // by rod; m_'s pair arrays hold the ones in use (rods_in_use_)
-  struct Pair {
-    int dim, geom1, geom2, signature;
-    std::array<double, 5> friction;
-    std::array<double, 2> solref;
-    std::array<double, 5> solimp;
-    double margin, gap;
-  };
-  std::vector<Pair> static_pairs_;
-  std::array<std::vector<Pair>, 2 * kRodsPerTeam> rod_pairs_{};
+  std::vector<ContactPair> static_pairs_;
+  std::array<std::vector<ContactPair>, 2 * kRodsPerTeam> rod_pairs_{};
   std::uint32_t rods_in_use_ = 0;
   static constexpr std::uint32_t kNoRodsWritten = ~StepSchedule::kAllRods;  // no pair written yet
   // the moving geoms the pairs in use test (the world's never move: their

@@ -162,6 +162,23 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   t.physics.margin = ph.number("margin", 0.0, 0.1);
   t.physics.free_steps = ph.boolean("free_steps");
   t.physics.partial_steps = ph.boolean("partial_steps");
+  t.physics.rest_steps = ph.boolean("rest_steps");
+  t.physics.rest_speed = ph.number("rest_speed", 0.0, 1e-3);
+  t.physics.rest_acceleration = ph.number("rest_acceleration", 0.0, 0.1);
+  {
+    const std::string solver = ph.string("free_solver");
+    if (solver == "Newton") {
+      t.physics.free_solver = Physics::Solver::Newton;
+    } else if (solver == "CG") {
+      t.physics.free_solver = Physics::Solver::CG;
+    } else {
+      ph.fail("free_solver", "must be Newton or CG");
+    }
+  }
+  t.physics.newton_below = ph.number("newton_below", 0.0, 10.0);
+  t.physics.near_pairs = ph.boolean("near_pairs");
+  t.physics.near_pair_slack = ph.number("near_pair_slack", 0.0, 0.1);
+  t.physics.limit_worlds = ph.boolean("limit_worlds");
 
   JsonConfig::Node cam = root.at("cameras");
   t.cameras.below_width = cam.integer("below_width", 16, 4096);

@@ -112,6 +112,27 @@ struct TableConfig {
     // ball, the ball and those rods are stepped as a model of their own and
     // the other rods by their drives' equations (env/sim/ball_world.h)
     bool partial_steps;
+    // rest steps: a free step in which the ball is still (every component of
+    // its velocity below rest_speed, m/s and rad/s, and of its acceleration
+    // below rest_acceleration, m/s² and rad/s²) leaves the ball as it is
+    bool rest_steps;
+    double rest_speed, rest_acceleration;
+    // MuJoCo's solver for free steps' ball world (the ball alone); every
+    // other step keeps the table model's (Newton), and so does a CG ball
+    // world while the ball is slower than newton_below (m/s, its centre's
+    // and its surface's speed about it)
+    enum class Solver { Newton, CG };
+    Solver free_solver;
+    double newton_below;
+    // near pairs: the ball worlds test only the ball's pairs with world
+    // geoms within near_pair_slack (m) of their margin (env/sim/near_pairs.h)
+    bool near_pairs;
+    double near_pair_slack;
+    // limit worlds: in free and partial steps, a rod at a travel limit whose
+    // figures cannot reach the ball steps alone in a model of its own (a
+    // limit is a constraint FreeAxes leaves to MuJoCo) instead of making the
+    // step the whole table's
+    bool limit_worlds;
   } physics{};
   struct Cameras {
     int below_width, below_height;

@@ -116,16 +116,19 @@ TEST(FreeAxes, RefusesAnAxisWhoseMassIsCoupledToAnother) {
   }
 }
 
-TEST(BallWorld, RollsTheBallAsTheWholeTableDoesWhileNoFigureIsNear) {
-  SimConfig c = test::quiet_sim_config();
+// the ball rolled along the table and off the side wall for 1 s, every
+// figure turned up, by mj_step of the whole table and by a ball world of
+// `c`: the largest difference of the ball's position, and how far it rolled
+struct Roll {
+  double worst = 0, bounce_y = 0;
+};
+Roll roll_past_turned_up_figures(const SimConfig& c) {
   Model table(kTableFile);
   BallWorld world(c.table, table.m, kTableFile);
   mjData* whole = mj_makeData(table.m);
   mjData* free = mj_makeData(table.m);
   const int joint = mj_name2id(table.m, mjOBJ_JOINT, "ball");
   const int q = table.m->jnt_qposadr[joint], v = table.m->jnt_dofadr[joint];
-  // every figure turned up: the ball rolls under them, along the table and
-  // off the side wall
   for (mjData* d : {whole, free}) {
     for (int j = 0; j < table.m->njnt; ++j)
       if (table.m->jnt_type[j] == mjJNT_HINGE) d->qpos[table.m->jnt_qposadr[j]] = std::numbers::pi / 2;
@@ -136,17 +139,33 @@ TEST(BallWorld, RollsTheBallAsTheWholeTableDoesWhileNoFigureIsNear) {
       d->ctrl[a] = table.m->jnt_type[table.m->actuator_trnid[2 * a]] == mjJNT_HINGE ? std::numbers::pi / 2 : 0;
     mj_forward(table.m, d);
   }
-  double worst = 0, bounce_y = 0;
+  Roll r;
   for (int step = 0; step < 500; ++step) {  // 1 s
     mj_step(table.m, whole);
     world.step(free, table.m->opt.timestep);
-    for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(whole->qpos[q + i] - free->qpos[q + i]));
-    bounce_y = std::max(bounce_y, whole->qpos[q + 1]);
+    for (int i = 0; i < 3; ++i) r.worst = std::max(r.worst, std::abs(whole->qpos[q + i] - free->qpos[q + i]));
+    r.bounce_y = std::max(r.bounce_y, whole->qpos[q + 1]);
   }
-  EXPECT_GT(bounce_y, 0.3) << "the ball reached the side wall";
-  EXPECT_LT(worst, 1e-6);
   mj_deleteData(whole);
   mj_deleteData(free);
+  return r;
+}
+
+TEST(BallWorld, RollsTheBallAsTheWholeTableDoesWhileNoFigureIsNear) {
+  const Roll r = roll_past_turned_up_figures(test::quiet_sim_config());
+  EXPECT_GT(r.bounce_y, 0.3) << "the ball reached the side wall";
+  EXPECT_LT(r.worst, 1e-6);
+}
+
+TEST(BallWorld, RollsTheBallAsTheWholeTableDoesWithTheConjugateGradientSolver) {
+  // physics.free_solver CG: the same contact problem solved by another
+  // method to its tolerance; the wall bounce makes the difference 1.0e-5 m
+  // (Newton's tolerance against itself on the whole table: below 1e-6)
+  SimConfig c = test::quiet_sim_config();
+  c.table.physics.free_solver = TableConfig::Physics::Solver::CG;
+  const Roll r = roll_past_turned_up_figures(c);
+  EXPECT_GT(r.bounce_y, 0.3) << "the ball reached the side wall";
+  EXPECT_LT(r.worst, 5e-5);
 }
 
 TEST(BallWorld, StepsTheBallAndARodThatItHitsAsTheWholeTableDoes) {
@@ -198,6 +217,14 @@ TEST(BallWorld, RefusesATableModelWhoseWorldIsNotTheConfigs) {
   }
 }
 
+// the table of `c` stepped whole throughout: the reference every shortcut
+// is held to
+SimConfig whole_steps(SimConfig c) {
+  c.table.physics.free_steps = false;
+  c.table.physics.partial_steps = false;
+  return c;
+}
+
 // the same slow swings of the robot's rods (slide and angle amplitudes) on
 // both tables, cycle by cycle
 void swing_rods(SimTable& a, SimTable& b, int cycles, double slide, double angle) {
@@ -227,10 +254,8 @@ TEST(SimTable, FreeStepsMoveTheRodsAsWholeStepsDoAndAreCounted) {
   // the ball at rest in a corner, out of every figure's reach, while the
   // robot's rods move: free steps, and the rods end where whole steps leave
   // them
-  SimConfig on = test::quiet_sim_config(), off = on;
-  off.table.physics.free_steps = false;
-  off.table.physics.partial_steps = false;
-  SimTable a(on), b(off);
+  SimConfig on = test::quiet_sim_config();
+  SimTable a(on), b(whole_steps(on));
   for (SimTable* s : {&a, &b}) s->place_ball({-0.57, 0.31, on.table.ball.radius});
   swing_rods(a, b, 150, 0.04, 0.8);
   EXPECT_GT(a.step_counts().free_steps, a.step_counts().steps / 2);
@@ -242,17 +267,100 @@ TEST(SimTable, PartialStepsPlayABallHitByAFigureAsWholeStepsDoAndAreCounted) {
   // the ball rolled at the robot's attacker, whose rods turn and slide: the
   // steps near a foot are partial, and the ball and rods end where whole
   // steps leave them
-  SimConfig on = test::quiet_sim_config(), off = on;
+  SimConfig on = test::quiet_sim_config();
   on.table.physics.partial_steps = true;  // off by default
-  off.table.physics.free_steps = false;
-  off.table.physics.partial_steps = false;
-  SimTable a(on), b(off);
+  SimTable a(on), b(whole_steps(on));
   for (SimTable* s : {&a, &b}) s->place_ball({0.13, 0.0, on.table.ball.radius}, {1.0, 0.0, 0.0},
                                              test::rolling_spin(1.0, 0.0, on.table.ball.radius));
   swing_rods(a, b, 10, 0.01, 0.1);
   EXPECT_GT(a.step_counts().partial_steps, 0);
   EXPECT_EQ(b.step_counts().partial_steps, 0);
   EXPECT_LT(a.ball().velocity.x, 0.0) << "the ball came back from the foot";
+  expect_same_rods_and_ball(a, b);
+}
+
+TEST(SimTable, RestStepsLeaveAStillBallWhereWholeStepsDoAndAreCounted) {
+  // the ball put down between the goalkeeper and the side wall, out of
+  // every figure's reach, while the robot's rods move: it settles on the
+  // field in stepped free steps, then rests in rest steps, and ends where
+  // whole steps leave it
+  SimConfig on = test::quiet_sim_config();
+  on.table.physics.rest_steps = true;  // off by default
+  SimTable a(on), b(whole_steps(on));
+  for (SimTable* s : {&a, &b}) s->place_ball({-0.48, 0.15, on.table.ball.radius});
+  swing_rods(a, b, 150, 0.04, 0.8);
+  EXPECT_GT(a.step_counts().rest_steps, a.step_counts().free_steps / 2);
+  EXPECT_LT(a.step_counts().rest_steps, a.step_counts().free_steps) << "the ball settled in stepped free steps";
+  EXPECT_EQ(b.step_counts().rest_steps, 0);
+  expect_same_rods_and_ball(a, b);
+  EXPECT_NEAR(a.ball().position.z, b.ball().position.z, 1e-9);
+}
+
+TEST(SimTable, RestStepsStepABallThatIsStillButAccelerating) {
+  // the ball let go above the field, still: its acceleration is gravity's,
+  // so it falls, bounces and settles as whole steps have it
+  SimConfig on = test::quiet_sim_config();
+  on.table.physics.rest_steps = true;
+  SimTable a(on), b(whole_steps(on));
+  for (SimTable* s : {&a, &b}) s->place_ball({-0.48, 0.15, 0.05});
+  RodCommands still{};
+  double lowest = 1;
+  for (int cycle = 0; cycle < 150; ++cycle) {
+    a.write(still);
+    b.write(still);
+    lowest = std::min(lowest, a.ball().position.z);
+    EXPECT_NEAR(a.ball().position.z, b.ball().position.z, 1e-6) << "cycle " << cycle;
+  }
+  EXPECT_LT(lowest, 1.001 * on.table.ball.radius) << "the ball reached the field";
+  EXPECT_GT(a.step_counts().rest_steps, 0) << "and came to rest";
+}
+
+TEST(SimTable, RestStepsFindABallSettledByTheConjugateGradientSolver) {
+  // with free_solver CG a slow ball is solved by Newton (newton_below),
+  // which brings it to rest (CG leaves a ball that rolled to a stop
+  // trembling): the ball rolled slowly towards the side wall stops, rests
+  // in rest steps, and lies where whole steps leave it
+  SimConfig on = test::quiet_sim_config();
+  on.table.physics.rest_steps = true;
+  on.table.physics.free_solver = TableConfig::Physics::Solver::CG;
+  SimTable a(on), b(whole_steps(on));
+  const double r = on.table.ball.radius;
+  for (SimTable* s : {&a, &b}) s->place_ball({-0.48, 0.15, r}, {0, 0.06, 0}, test::rolling_spin(0, 0.06, r));
+  RodCommands still{};
+  for (int cycle = 0; cycle < 150; ++cycle) {
+    a.write(still);
+    b.write(still);
+  }
+  EXPECT_GT(a.ball().position.y, 0.155) << "the ball rolled";
+  EXPECT_GT(a.step_counts().rest_steps, a.step_counts().free_steps / 2);
+  EXPECT_NEAR(a.ball().position.x, b.ball().position.x, 1e-6);
+  EXPECT_NEAR(a.ball().position.y, b.ball().position.y, 1e-6);
+  EXPECT_NEAR(a.ball().position.z, b.ball().position.z, 1e-9);
+}
+
+TEST(SimTable, LimitWorldsStepRodsAtTheirTravelLimitsAsWholeStepsDo) {
+  // the ball at rest out of every figure's reach while the robot's rods are
+  // driven end to end, into their travel limits: with limit_worlds no step
+  // is the whole table's, and the rods end where whole steps leave them
+  SimConfig on = test::quiet_sim_config(), plain = on;
+  on.table.physics.limit_worlds = true;  // off by default
+  SimTable a(on), b(whole_steps(on)), c(plain);
+  for (SimTable* s : {&a, &b, &c}) s->place_ball({-0.48, 0.15, on.table.ball.radius});
+  swing_rods(a, b, 200, 0.3, 0.8);
+  RodCommands cmd{};
+  for (int cycle = 0; cycle < 200; ++cycle) {  // the same swings on the table without limit worlds
+    for (int i = 0; i < kRodsPerTeam; ++i) {
+      cmd[i].slide = 0.3 * std::sin(0.05 * cycle + i);
+      cmd[i].angle = 0.8 * std::sin(0.08 * cycle + i);
+    }
+    c.write(cmd);
+  }
+  auto whole = [](const SimTable& s) {
+    const SimTable::StepCounts& n = s.step_counts();
+    return n.steps - n.free_steps - n.partial_steps;
+  };
+  EXPECT_GT(whole(c), c.step_counts().steps / 10) << "the limits make whole steps without limit worlds";
+  EXPECT_EQ(whole(a), 0);
   expect_same_rods_and_ball(a, b);
 }
 

@@ -3,24 +3,36 @@
 // apart while no figure can reach the ball; the ball with the rods whose
 // figures can, the other rods apart) the same as steps of the whole model:
 // every action game on the defender and the attacker, the ball's height and
-// the goals in full play agree within their statistical noise.
+// the goals in full play agree within their statistical noise. So does the
+// fastest table, configs/overlays/fast.json (partial steps, rest steps, the
+// conjugate-gradient solver for the ball alone and rods at their travel
+// limits in worlds of their own).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "kicker/agents/training/fidelity.h"
+#include "kicker/env/world/config_overlay.h"
 #include "../../world/world_test_util.h"
 
 namespace kicker {
 namespace {
 
-FidelityReport measure(TableConfig::Schedule schedule, bool free_steps = true, bool partial_steps = true) {
+struct Shortcuts {
+  bool free_steps = true, partial_steps = true;
+};
+
+// `s` the shortcuts, or (nullopt) as the configs and active overlays have them
+FidelityReport measure(TableConfig::Schedule schedule, std::optional<Shortcuts> s = Shortcuts{}) {
   FidelityInputs in{MdpEnvConfig::load(test::config_path("mdp_env.json")),
                     GameConfig::load(test::config_path("games.json")), AdpConfig::load(test::config_path("adp.json")),
                     FidelityConfig::load(test::config_path("fidelity.json"))};
   in.env.sim.table.physics.schedule = schedule;
-  in.env.sim.table.physics.free_steps = free_steps;
-  in.env.sim.table.physics.partial_steps = partial_steps;
+  if (s) {
+    in.env.sim.table.physics.free_steps = s->free_steps;
+    in.env.sim.table.physics.partial_steps = s->partial_steps;
+  }
   FidelityOptions o;
   o.rods = {RodRole::Defender, RodRole::Attacker};
   o.trials = 60;
@@ -79,8 +91,20 @@ TEST(StepScheduleSlow, AdaptiveStepsPlayTheGamesAndTheBallHeightOfFineSteps) {
 }
 
 TEST(StepScheduleSlow, FreeAndPartialStepsPlayTheGamesTheBallHeightAndTheGoalsOfWholeModelSteps) {
-  expect_same_play(measure(TableConfig::Schedule::Adaptive, true, true),
-                   measure(TableConfig::Schedule::Adaptive, false, false), "free+partial", "whole");
+  expect_same_play(measure(TableConfig::Schedule::Adaptive, Shortcuts{true, true}),
+                   measure(TableConfig::Schedule::Adaptive, Shortcuts{false, false}), "free+partial", "whole");
+}
+
+TEST(StepScheduleSlow, TheFastOverlayPlaysTheGamesTheBallHeightAndTheGoalsOfWholeModelSteps) {
+  FidelityReport fast;
+  {
+    const ScopedOverlays overlays({ConfigOverlay::load(test::config_path("overlays/fast.json"))});
+    const TableConfig::Physics ph = MdpEnvConfig::load(test::config_path("mdp_env.json")).sim.table.physics;
+    ASSERT_TRUE(ph.free_steps && ph.partial_steps && ph.rest_steps && ph.limit_worlds);
+    ASSERT_EQ(ph.free_solver, TableConfig::Physics::Solver::CG);
+    fast = measure(TableConfig::Schedule::Adaptive, std::nullopt);
+  }
+  expect_same_play(fast, measure(TableConfig::Schedule::Adaptive, Shortcuts{false, false}), "fast", "whole");
 }
 
 }  // namespace
