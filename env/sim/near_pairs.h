@@ -16,7 +16,6 @@
 #pragma once
 
 #include <array>
-#include <cstdint>
 #include <vector>
 
 #include "kicker/env/sim/contact_pair.h"
