@@ -39,8 +39,15 @@ TEST(Latest, PublishSkipsRatherThanWaitsWhileAReaderHoldsIt) {
   for (int i = 1; i <= 200000; ++i) published += l.publish({i, 2 * i});
   done = true;
   reader.join();
+  // how many got through depends on the scheduler (on a loaded machine the
+  // reader can hold the lock at every one); none was lost or counted twice
   EXPECT_EQ(static_cast<std::uint64_t>(published) + l.skipped(), 200000u);
-  EXPECT_GT(published, 0);
+  EXPECT_EQ(l.version(), static_cast<std::uint64_t>(published));
+  // with no reader holding it, a publish goes through
+  EXPECT_TRUE(l.publish({7, 14}));
+  Value v;
+  EXPECT_EQ(l.read(v), static_cast<std::uint64_t>(published) + 1);
+  EXPECT_EQ(v.a, 7);
 }
 
 }  // namespace
