@@ -288,20 +288,26 @@ void SimTable::write(const RodCommands& commands) {
     const StepSchedule::Slot plan = schedule_.plan({bp[0], bp[1], bp[2]}, {bv[0], bv[1], bv[2]}, axis_kinematics());
     const int n = plan.steps;
     for (int j = 0; j < n; ++j) {
+      // the rods that step with the ball: those that can reach it, or of
+      // them (contact_steps) those touching it now
+      const std::uint32_t coupled =
+          config_.table.physics.contact_steps && plan.rods != StepSchedule::kAllRods && free_axes_
+              ? touching_rods(plan.rods)
+              : plan.rods;
       // a rod at a travel limit is a constraint FreeAxes leaves to MuJoCo:
       // it steps with the ball (a whole step; a partial step when the rod's
       // figures can reach the ball anyway)
-      const bool may_free = plan.rods == 0 && ball_world_;
+      const bool may_free = coupled == 0 && ball_world_;
       const bool may_partial =
-          plan.rods != 0 && plan.rods != StepSchedule::kAllRods && config_.table.physics.partial_steps;
+          coupled != 0 && coupled != StepSchedule::kAllRods && config_.table.physics.partial_steps;
       // (or, with limit_worlds, steps alone in its rod world)
       const std::uint32_t limited = may_free || may_partial ? rods_at_limits() : 0;
       const bool apart = config_.table.physics.limit_worlds;
       if (may_free && (limited == 0 || apart)) {
         free_step(slot / n, limited);
         ++step_counts_.free_steps;
-      } else if (may_partial && ((limited & ~plan.rods) == 0 || apart)) {
-        partial_step(plan.rods, slot / n, limited & ~plan.rods);
+      } else if (may_partial && ((limited & ~coupled) == 0 || apart)) {
+        partial_step(coupled, slot / n, limited & ~coupled);
         ++step_counts_.partial_steps;
       } else {
         use_pairs(plan.rods);
@@ -400,6 +406,56 @@ void SimTable::partial_step(std::uint32_t rods, double dt, std::uint32_t limited
   s_.free = true;
   poses_complete_ = false;
   check_goal();
+}
+
+std::uint32_t SimTable::touching_rods(std::uint32_t rods) const {
+  const mjtNum* c = d_->qpos + ball_qpos_;
+  const double reach = config_.table.ball.radius + config_.table.physics.contact_slack;
+  std::uint32_t out = 0;
+  for (int k = 0; k < 2 * kRodsPerTeam; ++k) {
+    if (!((rods >> k) & 1u)) continue;
+    // the rod body's pose from its slide and hinge, as mj_kinematics has it
+    // for a body of the world (tests/sim/free_steps_test.cc holds it to that)
+    const AxisIds& a = ids_[static_cast<std::size_t>(k)];
+    const int body = m_->jnt_bodyid[m_->dof_jntid[a.slide_dof]];
+    const int hinge = m_->dof_jntid[a.hinge_dof], slide = m_->dof_jntid[a.slide_dof];
+    mjtNum pos[3], quat[4], mat[9], axis[3], anchor[3], turn[4], offset[3], moved[3];
+    mju_copy3(pos, m_->body_pos + 3 * body);
+    mju_copy4(quat, m_->body_quat + 4 * body);
+    mju_quat2Mat(mat, quat);
+    mju_rotVecMat(axis, m_->jnt_axis + 3 * slide, mat);
+    mju_addToScl3(pos, axis, d_->qpos[a.slide_qpos] - m_->qpos0[a.slide_qpos]);
+    mju_rotVecMat(axis, m_->jnt_axis + 3 * hinge, mat);
+    mju_rotVecMat(anchor, m_->jnt_pos + 3 * hinge, mat);
+    mju_addTo3(anchor, pos);
+    mju_axisAngle2Quat(turn, axis, d_->qpos[a.hinge_qpos] - m_->qpos0[a.hinge_qpos]);
+    mju_mulQuat(quat, turn, quat);
+    mju_sub3(offset, pos, anchor);
+    mju_rotVecQuat(moved, offset, turn);
+    mju_add3(pos, anchor, moved);
+    mju_quat2Mat(mat, quat);
+    for (int g : rod_live_geoms_[static_cast<std::size_t>(k)]) {
+      // a capsule: its centre, its axis (the geom's z) and half length
+      mjtNum centre[3], gmat[9], local[9], dir[3];
+      mju_rotVecMat(centre, m_->geom_pos + 3 * g, mat);
+      mju_addTo3(centre, pos);
+      mju_quat2Mat(local, m_->geom_quat + 4 * g);
+      mju_mulMatMat(gmat, mat, local, 3, 3, 3);
+      dir[0] = gmat[2], dir[1] = gmat[5], dir[2] = gmat[8];
+      const mjtNum half = m_->geom_type[g] == mjGEOM_CAPSULE ? m_->geom_size[3 * g + 1] : 0;
+      mjtNum rel[3];
+      mju_sub3(rel, c, centre);
+      const mjtNum along = std::clamp(mju_dot3(rel, dir), -half, half);
+      mju_addToScl3(rel, dir, -along);
+      // a geom of another shape: its bounding sphere
+      const mjtNum size = m_->geom_type[g] == mjGEOM_CAPSULE ? m_->geom_size[3 * g] : m_->geom_rbound[g];
+      if (mju_norm3(rel) < reach + size) {
+        out |= 1u << k;
+        break;
+      }
+    }
+  }
+  return out;
 }
 
 std::uint32_t SimTable::rods_at_limits() const {

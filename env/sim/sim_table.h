@@ -161,6 +161,11 @@ class SimTable final : public Body {
   void step_apart(std::uint32_t rods, std::uint32_t limited, double dt);
   // the rods with an axis at a travel limit (bit k: axis k's rod)
   std::uint32_t rods_at_limits() const;
+  // of `rods`, those with a figure within physics.contact_slack of the ball
+  // now (bit k: axis k's rod): MuJoCo makes a step's contacts at its start,
+  // so a rod none of whose figures touches the ball then does not interact
+  // with it in the step (physics.contact_steps)
+  std::uint32_t touching_rods(std::uint32_t rods) const;
   void drive(double dt);  // the motor model and servo commands of one step
   // mj_step with a position stage that poses only the geoms the ball's
   // contact pairs in use test (live_geoms_); every other result is

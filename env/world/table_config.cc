@@ -179,6 +179,8 @@ TableConfig TableConfig::load(const std::filesystem::path& file) {
   t.physics.near_pairs = ph.boolean("near_pairs");
   t.physics.near_pair_slack = ph.number("near_pair_slack", 0.0, 0.1);
   t.physics.limit_worlds = ph.boolean("limit_worlds");
+  t.physics.contact_steps = ph.boolean("contact_steps");
+  t.physics.contact_slack = ph.number("contact_slack", 0.0, 0.1);
 
   JsonConfig::Node cam = root.at("cameras");
   t.cameras.below_width = cam.integer("below_width", 16, 4096);

@@ -133,6 +133,11 @@ struct TableConfig {
     // limit is a constraint FreeAxes leaves to MuJoCo) instead of making the
     // step the whole table's
     bool limit_worlds;
+    // contact steps: of the rods whose figures can reach the ball in a
+    // step, only those with a figure within contact_slack (m) of it at the
+    // step's start step with the ball (MuJoCo makes a step's contacts then)
+    bool contact_steps;
+    double contact_slack;
   } physics{};
   struct Cameras {
     int below_width, below_height;

@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "kicker/env/sim/free_axes.h"
 #include "kicker/env/sim/mjcf_writer.h"
 #include "kicker/env/world/config_error.h"
+#include "kicker/env/world/geometry.h"
 #include "sim_fixture.h"
 
 namespace kicker {
@@ -226,16 +228,15 @@ SimConfig whole_steps(SimConfig c) {
 }
 
 // the same slow swings of the robot's rods (slide and angle amplitudes) on
-// both tables, cycle by cycle
-void swing_rods(SimTable& a, SimTable& b, int cycles, double slide, double angle) {
+// every table, cycle by cycle
+void swing_rods(std::initializer_list<SimTable*> tables, int cycles, double slide, double angle) {
   RodCommands cmd{};
   for (int cycle = 0; cycle < cycles; ++cycle) {
     for (int i = 0; i < kRodsPerTeam; ++i) {
       cmd[i].slide = slide * std::sin(0.05 * cycle + i);
       cmd[i].angle = angle * std::sin(0.08 * cycle + i);
     }
-    a.write(cmd);
-    b.write(cmd);
+    for (SimTable* t : tables) t->write(cmd);
   }
 }
 
@@ -257,7 +258,7 @@ TEST(SimTable, FreeStepsMoveTheRodsAsWholeStepsDoAndAreCounted) {
   SimConfig on = test::quiet_sim_config();
   SimTable a(on), b(whole_steps(on));
   for (SimTable* s : {&a, &b}) s->place_ball({-0.57, 0.31, on.table.ball.radius});
-  swing_rods(a, b, 150, 0.04, 0.8);
+  swing_rods({&a, &b}, 150, 0.04, 0.8);
   EXPECT_GT(a.step_counts().free_steps, a.step_counts().steps / 2);
   EXPECT_EQ(b.step_counts().free_steps, 0);
   expect_same_rods_and_ball(a, b);
@@ -272,7 +273,7 @@ TEST(SimTable, PartialStepsPlayABallHitByAFigureAsWholeStepsDoAndAreCounted) {
   SimTable a(on), b(whole_steps(on));
   for (SimTable* s : {&a, &b}) s->place_ball({0.13, 0.0, on.table.ball.radius}, {1.0, 0.0, 0.0},
                                              test::rolling_spin(1.0, 0.0, on.table.ball.radius));
-  swing_rods(a, b, 10, 0.01, 0.1);
+  swing_rods({&a, &b}, 10, 0.01, 0.1);
   EXPECT_GT(a.step_counts().partial_steps, 0);
   EXPECT_EQ(b.step_counts().partial_steps, 0);
   EXPECT_LT(a.ball().velocity.x, 0.0) << "the ball came back from the foot";
@@ -288,7 +289,7 @@ TEST(SimTable, RestStepsLeaveAStillBallWhereWholeStepsDoAndAreCounted) {
   on.table.physics.rest_steps = true;  // off by default
   SimTable a(on), b(whole_steps(on));
   for (SimTable* s : {&a, &b}) s->place_ball({-0.48, 0.15, on.table.ball.radius});
-  swing_rods(a, b, 150, 0.04, 0.8);
+  swing_rods({&a, &b}, 150, 0.04, 0.8);
   EXPECT_GT(a.step_counts().rest_steps, a.step_counts().free_steps / 2);
   EXPECT_LT(a.step_counts().rest_steps, a.step_counts().free_steps) << "the ball settled in stepped free steps";
   EXPECT_EQ(b.step_counts().rest_steps, 0);
@@ -346,21 +347,49 @@ TEST(SimTable, LimitWorldsStepRodsAtTheirTravelLimitsAsWholeStepsDo) {
   on.table.physics.limit_worlds = true;  // off by default
   SimTable a(on), b(whole_steps(on)), c(plain);
   for (SimTable* s : {&a, &b, &c}) s->place_ball({-0.48, 0.15, on.table.ball.radius});
-  swing_rods(a, b, 200, 0.3, 0.8);
-  RodCommands cmd{};
-  for (int cycle = 0; cycle < 200; ++cycle) {  // the same swings on the table without limit worlds
-    for (int i = 0; i < kRodsPerTeam; ++i) {
-      cmd[i].slide = 0.3 * std::sin(0.05 * cycle + i);
-      cmd[i].angle = 0.8 * std::sin(0.08 * cycle + i);
-    }
-    c.write(cmd);
-  }
+  swing_rods({&a, &b, &c}, 200, 0.3, 0.8);
   auto whole = [](const SimTable& s) {
     const SimTable::StepCounts& n = s.step_counts();
     return n.steps - n.free_steps - n.partial_steps;
   };
   EXPECT_GT(whole(c), c.step_counts().steps / 10) << "the limits make whole steps without limit worlds";
   EXPECT_EQ(whole(a), 0);
+  expect_same_rods_and_ball(a, b);
+}
+
+TEST(SimTable, ContactStepsPlayABallHitByAFigureAsWholeStepsDo) {
+  // the ball rolled at the robot's attacker, whose rods turn and slide:
+  // with contact_steps only the steps that start with a figure touching the
+  // ball are partial, and the ball and rods end where whole steps leave them
+  SimConfig on = test::quiet_sim_config(), reach = on;
+  on.table.physics.partial_steps = reach.table.physics.partial_steps = true;
+  on.table.physics.contact_steps = true;  // off by default
+  SimTable a(on), b(whole_steps(on)), c(reach);
+  for (SimTable* s : {&a, &b, &c}) s->place_ball({0.13, 0.0, on.table.ball.radius}, {1.0, 0.0, 0.0},
+                                                 test::rolling_spin(1.0, 0.0, on.table.ball.radius));
+  swing_rods({&a, &b, &c}, 10, 0.01, 0.1);
+  EXPECT_GT(a.step_counts().partial_steps, 0) << "the foot's hit";
+  EXPECT_LT(a.step_counts().partial_steps, c.step_counts().partial_steps);
+  EXPECT_LT(a.ball().velocity.x, 0.0) << "the ball came back from the foot";
+  expect_same_rods_and_ball(a, b);
+}
+
+TEST(SimTable, ContactStepsHoldABallPressedAgainstAFootAsWholeStepsDo) {
+  // the ball at rest against the front of the robot's defender's foot, the
+  // rod holding still: every step starts with the foot touching the ball,
+  // so every step is partial, and the ball stays where whole steps keep it
+  SimConfig on = test::quiet_sim_config();
+  on.table.physics.partial_steps = on.table.physics.contact_steps = true;
+  SimTable a(on), b(whole_steps(on));
+  const double r = on.table.ball.radius;
+  const double x = rod_x(on.table, Team::Robot, RodRole::Defender) + on.table.foot_radius() + r;
+  for (SimTable* s : {&a, &b}) s->place_ball({x, figure_y(on.table, RodRole::Defender, 0, 0.0), r});
+  RodCommands still{};
+  for (int cycle = 0; cycle < 50; ++cycle) {
+    a.write(still);
+    b.write(still);
+  }
+  EXPECT_EQ(a.step_counts().free_steps, 0);
   expect_same_rods_and_ball(a, b);
 }
 
