@@ -10,9 +10,7 @@ namespace kicker {
 NearPairs::NearPairs(const mjModel* m, const mjData* d, int ball_geom, double slack)
     : radius_(m->geom_size[3 * ball_geom]),
       // a sphere off its body's origin: its centre within that distance
-      slack_(slack + std::sqrt(m->geom_pos[3 * ball_geom] * m->geom_pos[3 * ball_geom] +
-                               m->geom_pos[3 * ball_geom + 1] * m->geom_pos[3 * ball_geom + 1] +
-                               m->geom_pos[3 * ball_geom + 2] * m->geom_pos[3 * ball_geom + 2])) {
+      slack_(slack + mju_norm3(m->geom_pos + 3 * ball_geom)) {
   for (int p = 0; p < m->npair; ++p) {
     Pair q;
     q.pair = ContactPair::read(m, p);

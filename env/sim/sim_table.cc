@@ -371,20 +371,23 @@ bool SimTable::ball_at_rest() const {
   return true;
 }
 
+BallWorld& SimTable::world(std::unique_ptr<BallWorld>& slot, std::uint32_t rods, bool with_ball) {
+  if (!slot) {
+    const double step = m_->opt.timestep;  // the checks compare every pair and the model's timestep
+    use_pairs(StepSchedule::kAllRods);
+    m_->opt.timestep = config_.table.physics.timestep;
+    slot = std::make_unique<BallWorld>(config_.table, m_, config_.model_file.string(), rods, with_ball);
+    m_->opt.timestep = step;
+  }
+  return *slot;
+}
+
 void SimTable::step_apart(std::uint32_t rods, std::uint32_t limited, double dt) {
   std::uint32_t axes = 0;  // FreeAxes's: axis k's slide and hinge are its 2k and 2k + 1
   for (int k = 0; k < 2 * kRodsPerTeam; ++k) {
     if ((rods >> k) & 1u) continue;
     if ((limited >> k) & 1u) {
-      std::unique_ptr<BallWorld>& world = rod_worlds_[static_cast<std::size_t>(k)];
-      if (!world) {
-        const double step = m_->opt.timestep;  // the checks compare every pair and the model's timestep
-        use_pairs(StepSchedule::kAllRods);
-        m_->opt.timestep = config_.table.physics.timestep;
-        world = std::make_unique<BallWorld>(config_.table, m_, config_.model_file.string(), 1u << k, false);
-        m_->opt.timestep = step;
-      }
-      world->step(d_, dt);
+      world(rod_worlds_[static_cast<std::size_t>(k)], 1u << k, false).step(d_, dt);
     } else {
       axes |= 3u << (2 * k);
     }
@@ -393,14 +396,9 @@ void SimTable::step_apart(std::uint32_t rods, std::uint32_t limited, double dt) 
 }
 
 void SimTable::partial_step(std::uint32_t rods, double dt, std::uint32_t limited) {
-  std::unique_ptr<BallWorld>& world = partial_worlds_[rods];
-  if (!world) {
-    use_pairs(StepSchedule::kAllRods);  // the checks compare every pair and the model's timestep
-    m_->opt.timestep = config_.table.physics.timestep;
-    world = std::make_unique<BallWorld>(config_.table, m_, config_.model_file.string(), rods);
-  }
+  BallWorld& w = world(partial_worlds_[rods], rods, true);
   drive(dt);
-  world->step(d_, dt);
+  w.step(d_, dt);
   step_apart(rods, limited, dt);
   d_->time += dt;
   s_.free = true;
@@ -415,7 +413,8 @@ std::uint32_t SimTable::touching_rods(std::uint32_t rods) const {
   for (int k = 0; k < 2 * kRodsPerTeam; ++k) {
     if (!((rods >> k) & 1u)) continue;
     // the rod body's pose from its slide and hinge, as mj_kinematics has it
-    // for a body of the world (tests/sim/free_steps_test.cc holds it to that)
+    // for a body of the world (the contact-step tests of
+    // tests/sim/free_steps_test.cc fail when it misses a touching figure)
     const AxisIds& a = ids_[static_cast<std::size_t>(k)];
     const int body = m_->jnt_bodyid[m_->dof_jntid[a.slide_dof]];
     const int hinge = m_->dof_jntid[a.hinge_dof], slide = m_->dof_jntid[a.slide_dof];

@@ -159,6 +159,9 @@ class SimTable final : public Body {
   // in its rod world (physics.limit_worlds), and every other axis that
   // `rods` leaves out by FreeAxes
   void step_apart(std::uint32_t rods, std::uint32_t limited, double dt);
+  // the ball or rod world in `slot`, built when first needed (BallWorld's
+  // `rods` and `with_ball`)
+  BallWorld& world(std::unique_ptr<BallWorld>& slot, std::uint32_t rods, bool with_ball);
   // the rods with an axis at a travel limit (bit k: axis k's rod)
   std::uint32_t rods_at_limits() const;
   // of `rods`, those with a figure within physics.contact_slack of the ball
