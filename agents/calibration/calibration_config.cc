@@ -69,6 +69,11 @@ CalibrationConfig CalibrationConfig::load(const std::filesystem::path& file) {
   c.latency.max_latency = l.positive("max_latency");
   c.latency.min_kicks = l.integer("min_kicks", 2, 100000);
   JsonConfig::Node z = root.at("randomize");
+  try {
+    c.randomize.across = parse_randomize_across(z.string("across"));
+  } catch (const std::invalid_argument& e) {
+    z.fail("across", e.what());
+  }
   c.randomize.cut_sigmas = z.number("cut_sigmas", 0.1, 10);
   c.randomize.floor = z.number("floor", 0, 1);
   JsonConfig::Node k = root.at("contacts");

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "kicker/agents/calibration/randomize.h"
+
 namespace kicker {
 
 struct CalibrationConfig {
@@ -59,6 +61,7 @@ struct CalibrationConfig {
     int min_kicks = 3;
   } latency;
   struct Randomize {
+    RandomizeAcross across = RandomizeAcross::Tables;  // how wide each value is drawn (randomize.h)
     double cut_sigmas = 2.0;  // draws cut at this many σ
     double floor = 0.1;       // a positive value stays at least this fraction of itself
   } randomize;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "kicker/env/world/config_error.h"
 
@@ -36,7 +37,13 @@ nlohmann::json* locate(nlohmann::json& overlay, const RandomizedParam& p) {
 
 }  // namespace
 
-std::vector<RandomizedParam> randomized_params(const ConfigOverlay& fit) {
+RandomizeAcross parse_randomize_across(const std::string& name) {
+  if (name == "fit") return RandomizeAcross::Fit;
+  if (name == "tables") return RandomizeAcross::Tables;
+  throw std::invalid_argument("'" + name + "' is neither \"fit\" nor \"tables\"");
+}
+
+std::vector<RandomizedParam> randomized_params(const ConfigOverlay& fit, RandomizeAcross across) {
   const nlohmann::json& j = fit.json();
   const std::string where = fit.file().string() + ": key '_fit";
   if (!j.contains("_fit") || !j["_fit"].is_object())
@@ -63,6 +70,11 @@ std::vector<RandomizedParam> randomized_params(const ConfigOverlay& fit) {
       p.integer = n.contains("integer") && n["integer"].is_boolean() && n["integer"].get<bool>();
       if (!std::isfinite(p.value) || !std::isfinite(p.sigma) || p.sigma < 0)
         throw ConfigError(at + ": value and sigma must be finite, sigma ≥ 0");
+      if (across == RandomizeAcross::Tables) {
+        if (!n.contains("default") || !n["default"].is_number() || !std::isfinite(n["default"].get<double>()))
+          throw ConfigError(at + ": no finite \"default\" (drawing across tables needs the value the fit started from)");
+        p.sigma = std::hypot(p.sigma, p.value - n["default"].get<double>());
+      }
       if (!locate(copy, p)) throw ConfigError(at + ": the overlay sets no such number");
       out.push_back(p);
     }

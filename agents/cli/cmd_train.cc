@@ -103,7 +103,7 @@ int cmd_train(int argc, char** argv) {
                 {"adp", "FILE", "ADP agent config (not with --resume: the checkpoint's own)", "configs/adp.json"},
                 {"sweep", "", "first place the ball in every start state until every reachable pair is well learned", ""},
                 {"sweep-config", "FILE", "the sweep's config", "configs/sweep.json"},
-                {"randomize", "FILE", "an overlay of kicker fit: each env plays its own table drawn from the fitted values' uncertainty (the Trainer's rounds; not the sweep)", ""},
+                {"randomize", "FILE", "an overlay of kicker fit: each env plays its own table drawn from the fitted values' uncertainty, and from another table's difference unless calibration.json randomize.across is \"fit\" (the Trainer's rounds; not the sweep)", ""},
                 {"calibration", "FILE", "the calibration config (the draws' cut)", "configs/calibration.json"},
                 {"json", "", "print the final totals as JSON", ""},
                 console_option()});
@@ -128,8 +128,8 @@ int cmd_train(int argc, char** argv) {
   if (std::string f = args.optional_str("randomize"); !f.empty()) {
     // one table per env, drawn once, loaded here (the overlays are global)
     const ConfigOverlay fit = ConfigOverlay::load(f);
-    const std::vector<RandomizedParam> params = randomized_params(fit);
     const CalibrationConfig calibration = CalibrationConfig::load(data_path(args.str("calibration")));
+    const std::vector<RandomizedParam> params = randomized_params(fit, calibration.randomize.across);
     std::mt19937_64 rng(o.seed);
     for (int k = 0; k < o.envs; ++k) {
       std::vector<ConfigOverlay> layers = active_overlays();
