@@ -50,6 +50,11 @@ if(TARGET kicker_planning)
   target_link_libraries(bench_planning_tree PRIVATE kicker_planning)
 endif()
 
+#   build/benchmarks/bench_round_schedule (about 15 s; kicker train's rounds replayed under ways of placing decisions on K ranks)
+add_executable(bench_round_schedule bench_round_schedule.cc)
+target_compile_options(bench_round_schedule PRIVATE ${KICKER_WARNINGS})
+target_link_libraries(bench_round_schedule PRIVATE kicker_training)
+
 #   mpirun -n 4 --oversubscribe build/benchmarks/bench_scaling (about a minute; kicker train's rounds over 1, 2, 4 MPI ranks)
 if(TARGET kicker_training_mpi)
   add_executable(bench_scaling bench_scaling.cc)
