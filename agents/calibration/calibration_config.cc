@@ -76,6 +76,7 @@ CalibrationConfig CalibrationConfig::load(const std::filesystem::path& file) {
   }
   c.randomize.cut_sigmas = z.number("cut_sigmas", 0.1, 10);
   c.randomize.floor = z.number("floor", 0, 1);
+  c.randomize.attempts = z.integer("attempts", 1, 100000);
   JsonConfig::Node k = root.at("contacts");
   {
     std::stringstream names(k.string("games"));

@@ -64,6 +64,7 @@ struct CalibrationConfig {
     RandomizeAcross across = RandomizeAcross::Tables;  // how wide each value is drawn (randomize.h)
     double cut_sigmas = 2.0;  // draws cut at this many σ
     double floor = 0.1;       // a positive value stays at least this fraction of itself
+    int attempts = 100;       // tables drawn for one env before a refused draw is an error
   } randomize;
   // the action-level fit (kicker fit --games): contact parameters matched to
   // the action games' recorded rates

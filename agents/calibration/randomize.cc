@@ -99,4 +99,18 @@ ConfigOverlay draw_overlay(const ConfigOverlay& fit, const std::vector<Randomize
   return ConfigOverlay::parse(j.dump(), fit.file());
 }
 
+void draw_accepted(const ConfigOverlay& fit, const std::vector<RandomizedParam>& params, std::mt19937_64& rng,
+                   double cut, double floor, int attempts, const std::function<void(const ConfigOverlay&)>& accept) {
+  for (int k = 1;; ++k) {
+    try {
+      accept(draw_overlay(fit, params, rng, cut, floor));
+      return;
+    } catch (const ConfigError& e) {
+      if (k >= attempts)
+        throw ConfigError(std::string(e.what()) + " (in each of " + std::to_string(attempts) + " tables drawn from " +
+                          fit.file().string() + ")");
+    }
+  }
+}
+
 }  // namespace kicker

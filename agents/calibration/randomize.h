@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -46,5 +47,11 @@ std::vector<RandomizedParam> randomized_params(const ConfigOverlay& fit, Randomi
 // one draw: the fit's overlay with every parameter drawn
 ConfigOverlay draw_overlay(const ConfigOverlay& fit, const std::vector<RandomizedParam>& params, std::mt19937_64& rng,
                            double cut, double floor);
+// draws until `accept` takes a draw: it throws ConfigError for a table the
+// configs refuse (a value drawn below a key's range), so the draws follow
+// the normal distributions cut to the tables the configs accept. After
+// `attempts` refusals the last ConfigError is thrown, saying how many.
+void draw_accepted(const ConfigOverlay& fit, const std::vector<RandomizedParam>& params, std::mt19937_64& rng,
+                   double cut, double floor, int attempts, const std::function<void(const ConfigOverlay&)>& accept);
 
 }  // namespace kicker

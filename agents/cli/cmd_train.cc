@@ -131,14 +131,18 @@ int cmd_train(int argc, char** argv) {
     const CalibrationConfig calibration = CalibrationConfig::load(data_path(args.str("calibration")));
     const std::vector<RandomizedParam> params = randomized_params(fit, calibration.randomize.across);
     std::mt19937_64 rng(o.seed);
-    for (int k = 0; k < o.envs; ++k) {
-      std::vector<ConfigOverlay> layers = active_overlays();
-      layers.push_back(draw_overlay(fit, params, rng, calibration.randomize.cut_sigmas, calibration.randomize.floor));
-      ScopedOverlays scope(layers);
-      o.env_configs.push_back(mdp_env_from_args(args, "train", false));
-    }
+    int drawn_tables = 0;
+    for (int k = 0; k < o.envs; ++k)
+      draw_accepted(fit, params, rng, calibration.randomize.cut_sigmas, calibration.randomize.floor,
+                    calibration.randomize.attempts, [&](const ConfigOverlay& drawn) {
+                      ++drawn_tables;
+                      std::vector<ConfigOverlay> layers = active_overlays();
+                      layers.push_back(drawn);
+                      ScopedOverlays scope(layers);
+                      o.env_configs.push_back(mdp_env_from_args(args, "train", false));
+                    });
     std::cerr << "kicker train: " << o.envs << " envs, each its own table drawn from " << params.size()
-              << " fitted values of " << f << "\n";
+              << " fitted values of " << f << " (" << drawn_tables - o.envs << " drawn tables refused by the configs)\n";
   }
   std::string out = args.optional_str("out"), resume = args.optional_str("resume");
   if (out.empty()) out = resume;

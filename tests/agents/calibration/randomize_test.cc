@@ -103,6 +103,37 @@ TEST(Randomize, AcrossTablesANoteWithoutItsDefaultIsRefusedNamingIt) {
   }
 }
 
+TEST(Randomize, ADrawTheConfigsRefuseIsDrawnAgainUntilOneIsAccepted) {
+  const ConfigOverlay fit = fitted_overlay();
+  const std::vector<RandomizedParam> params = randomized_params(fit, RandomizeAcross::Tables);
+  std::mt19937_64 rng(3);
+  int tried = 0;
+  double taken = 0;
+  // a table accepting only defender accelerations above the fitted 3.1: about every second draw
+  draw_accepted(fit, params, rng, 2.0, 0.1, 100, [&](const ConfigOverlay& drawn) {
+    ++tried;
+    ScopedOverlays scope({drawn});
+    const double a = TableConfig::load(data_path("configs/table.json")).rods[static_cast<int>(RodRole::Defender)].slide_accel;
+    if (a <= 3.1) throw ConfigError("table.json: key 'rods.defender.slide_accel': refused");
+    taken = a;
+  });
+  EXPECT_GT(taken, 3.1);
+  EXPECT_GE(tried, 1);
+  // a table the configs never accept: the last refusal, after the attempts
+  tried = 0;
+  try {
+    draw_accepted(fit, params, rng, 2.0, 0.1, 7, [&](const ConfigOverlay&) {
+      ++tried;
+      throw ConfigError("table.json: key 'rotary.torque_scale': out of range");
+    });
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(tried, 7);
+    EXPECT_NE(std::string(e.what()).find("rotary.torque_scale"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("7 tables"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Randomize, TheCalibrationConfigSaysHowWideAndRefusesAnythingElse) {
   EXPECT_EQ(parse_randomize_across("fit"), RandomizeAcross::Fit);
   EXPECT_EQ(parse_randomize_across("tables"), RandomizeAcross::Tables);
