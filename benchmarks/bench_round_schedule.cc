@@ -23,16 +23,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
-#include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "kicker/agents/training/trainer.h"
-#include "kicker/env/world/config_overlay.h"
-#include "kicker/env/world/paths.h"
+#include "train_bench_args.h"
 
 using namespace kicker;
 
@@ -135,58 +131,43 @@ double stale_time(const std::vector<Exchange>& trace, int ranks, int depth) {
   return t;
 }
 
-std::vector<int> parse_list(const char* s) {
-  std::vector<int> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');) out.push_back(std::atoi(item.c_str()));
-  return out;
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  TrainOptions o;
+  bench::TrainBenchArgs a;
+  a.ranks = {2, 4};
+  a.rounds = 2;
+  TrainOptions& o = a.options;
   o.envs = 16;
   o.threads = 1;
   o.round_seconds = 120;
   o.sim_hours = 1e9;
-  int rounds = 2;
-  std::vector<int> ranks = {2, 4};
-  std::string opponent = "blocked", dribble = "combined";
-  std::vector<ConfigOverlay> overlays;
   for (int i = 1; i < argc; i += 2) {
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "bench_round_schedule: %s needs a value\n", argv[i]);
-      return 2;
-    }
-    if (!std::strcmp(argv[i], "--envs")) o.envs = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--round-seconds")) o.round_seconds = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--ranks")) ranks = parse_list(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--opponent")) opponent = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--dribble")) dribble = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--seed")) o.seed = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (!std::strcmp(argv[i], "--overlay")) {
-      try {
-        overlays.push_back(ConfigOverlay::load(argv[i + 1]));
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "bench_round_schedule: %s\n", e.what());
+    try {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_round_schedule: %s needs a value\n", argv[i]);
         return 2;
       }
-    } else {
-      std::fprintf(stderr, "bench_round_schedule: unknown option %s\n", argv[i]);
+      if (!bench::take_train_option(argv[i], argv[i + 1], a)) {
+        std::fprintf(stderr, "bench_round_schedule: unknown option %s\n", argv[i]);
+        return 2;
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_round_schedule: %s\n", e.what());
       return 2;
     }
   }
+  const int rounds = a.rounds;
+  const std::vector<int> ranks = a.ranks;
   if (o.envs < 1 || rounds < 1 || !(o.round_seconds > 0) || ranks.empty() ||
       std::any_of(ranks.begin(), ranks.end(), [](int k) { return k < 1; })) {
     std::fprintf(stderr, "bench_round_schedule: envs, rounds, round seconds and ranks must be positive\n");
     return 2;
   }
-  set_active_overlays(std::move(overlays));
-  MdpEnvConfig env = MdpEnvConfig::load(data_path("configs/mdp_env.json"));
-  env.opponent = opponent;
-  if (std::optional<DribbleForm> f = dribble_form_from_name(dribble)) env.dribble = *f;
+  o.threads = 1;  // the decisions are timed one after another
+  const std::string opponent = a.opponent, dribble = a.dribble;
+  const MdpEnvConfig env = bench::train_bench_env(a);
   const AdpConfig adp = AdpConfig::load(data_path("configs/adp.json"));
 
   auto envs = std::make_unique<TimedRoundEnvs>(env, round_spec(o));

@@ -24,13 +24,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "kicker/agents/training/mpi/mpi_round_envs.h"
-#include "kicker/env/world/config_overlay.h"
-#include "kicker/env/world/paths.h"
+#include "train_bench_args.h"
 
 using namespace kicker;
 
@@ -46,54 +44,37 @@ struct Row {
   double path() const { return agent + slowest_cpu + (exchange - slowest); }
 };
 
-std::vector<int> parse_list(const char* s) {
-  std::vector<int> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(std::atoi(item.c_str()));
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   const MpiComm world = MpiComm::of(MPI_COMM_WORLD);
-  std::vector<int> ranks = {1, 2, 4};
-  TrainOptions o;
+  bench::TrainBenchArgs a;
+  a.ranks = {1, 2, 4};
+  TrainOptions& o = a.options;
   o.envs = 8;
   o.threads = 1;
   o.round_seconds = 60;
   o.sim_hours = 1e9;
-  int rounds = 1, repeat = 2;
-  std::string opponent = "blocked", dribble = "combined";
-  std::vector<ConfigOverlay> overlays;
+  int repeat = 2;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--ranks")) ranks = parse_list(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--envs")) o.envs = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--round-seconds")) o.round_seconds = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) o.threads = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--opponent")) opponent = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--dribble")) dribble = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--seed")) o.seed = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (!std::strcmp(argv[i], "--overlay")) {
-      try {
-        overlays.push_back(ConfigOverlay::load(argv[i + 1]));
-      } catch (const std::exception& e) {
-        if (world.rank == 0) std::fprintf(stderr, "bench_scaling: %s\n", e.what());
+    try {
+      if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
+      else if (!bench::take_train_option(argv[i], argv[i + 1], a)) {
+        if (world.rank == 0) std::fprintf(stderr, "bench_scaling: unknown option %s\n", argv[i]);
         MPI_Finalize();
         return 2;
       }
-    } else {
-      if (world.rank == 0) std::fprintf(stderr, "bench_scaling: unknown option %s\n", argv[i]);
+    } catch (const std::exception& e) {
+      if (world.rank == 0) std::fprintf(stderr, "bench_scaling: %s\n", e.what());
       MPI_Finalize();
       return 2;
     }
   }
+  const int rounds = a.rounds;
+  const std::string opponent = a.opponent, dribble = a.dribble;
   std::vector<int> used;
-  for (int k : ranks)
+  for (int k : a.ranks)
     if (k >= 1 && k <= world.size) used.push_back(k);
   if (used.empty() || o.envs < 1 || rounds < 1 || repeat < 1) {
     if (world.rank == 0) std::fprintf(stderr, "bench_scaling: nothing to measure (ranks within the run's %d?)\n", world.size);
@@ -101,10 +82,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  set_active_overlays(std::move(overlays));
-  MdpEnvConfig env = MdpEnvConfig::load(data_path("configs/mdp_env.json"));
-  env.opponent = opponent;
-  if (std::optional<DribbleForm> f = dribble_form_from_name(dribble)) env.dribble = *f;
+  const MdpEnvConfig env = bench::train_bench_env(a);
   const AdpConfig adp = AdpConfig::load(data_path("configs/adp.json"));
 
   // one communicator per configuration: the run's first K ranks
