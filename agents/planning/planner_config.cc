@@ -31,6 +31,7 @@ PlannerConfig PlannerConfig::read(const JsonConfig::Node& n) {
   c.horizon = n.number("horizon", 0.02, 30.0);
   c.watch_cycles = n.integer("watch_cycles", 1, 100);
   c.settle_cycles = n.integer("settle_cycles", 1, 500);
+  c.opponent_settle_cycles = n.integer("opponent_settle_cycles", 0, 500);
   c.reactions.clear();
   const std::string names = n.string("reactions");
   for (std::size_t i = 0; i <= names.size();) {

@@ -24,6 +24,12 @@ PlayoutWorker::PlayoutWorker(const PlanningModel& model, const MdpModel& mdp, co
   for (const std::string& name : config.reactions) reactions_.push_back(make_reaction(name, model));
 }
 
+void PlayoutWorker::place_root_ball(const PlanningNode& n) {
+  const double r = sim_.table().ball.radius;
+  // rolling without slip, as estimated
+  sim_.place_ball(n.ball_position, n.ball_velocity, {-n.ball_velocity.y / r, n.ball_velocity.x / r, 0});
+}
+
 std::optional<PlanningNode> PlayoutWorker::root(const DecisionContext& c, MdpState state) {
   if (!c.ball_known) return std::nullopt;
   const TableConfig& t = sim_.table();
@@ -39,8 +45,11 @@ std::optional<PlanningNode> PlayoutWorker::root(const DecisionContext& c, MdpSta
   // the ball where the robot estimates it, rolling (no slip) as estimated
   const double wall_x = 0.5 * t.field.length - t.ball.radius, wall_y = 0.5 * t.field.width - t.ball.radius;
   const double x = std::clamp(c.ball.x, -wall_x, wall_x), y = std::clamp(c.ball.y, -wall_y, wall_y);
-  const double r = t.ball.radius, vx = c.ball_velocity.x, vy = c.ball_velocity.y;
-  sim_.place_ball({x, y, t.rest_height(x, y)}, {vx, vy, 0}, {-vy / r, vx / r, 0});
+  const double vx = c.ball_velocity.x, vy = c.ball_velocity.y;
+  n.root = true;
+  n.ball_position = {x, y, t.rest_height(x, y)};
+  n.ball_velocity = {vx, vy, 0};
+  place_root_ball(n);
   n.sim = sim_.save();
   return n;
 }
@@ -63,8 +72,12 @@ bool PlayoutWorker::settle(const PlanningNode& node, OpponentPolicy& reaction, s
     // replayed: the Player and the reaction are given what they were given
     // the first time, and the simulator is where it ended
     // (the settle's last tick, when the Player waited, had no cycle after it)
-    const std::size_t watch = static_cast<std::size_t>(config_.watch_cycles);
+    const std::size_t watch = static_cast<std::size_t>(config_.watch_cycles), pre = s.opponent_settle;
     RodCommands opponent{};
+    for (std::size_t i = 0; i < pre; ++i) {
+      opponent = s.incoming[i];
+      reaction.act(s.view[i], opponent);
+    }
     for (std::size_t i = 0; i < s.robot.size(); ++i) {
       if (i < watch) {
         player_.watch(s.robot[i]);
@@ -72,9 +85,9 @@ bool PlayoutWorker::settle(const PlanningNode& node, OpponentPolicy& reaction, s
         if (i == watch && module) player_.start_in(module_start_set(*module));
         player_.tick(s.robot[i], commands_);
       }
-      if (i < s.view.size()) {
-        opponent = s.incoming[i];
-        reaction.act(s.view[i], opponent);
+      if (pre + i < s.view.size()) {
+        opponent = s.incoming[pre + i];
+        reaction.act(s.view[pre + i], opponent);
       }
     }
     if (s.robot.size() <= watch && module) player_.start_in(module_start_set(*module));
@@ -90,6 +103,15 @@ bool PlayoutWorker::settle(const PlanningNode& node, OpponentPolicy& reaction, s
     s.incoming.push_back(sim_.opponent_commands());
     cycle(commands);
   };
+  if (node.root && config_.opponent_settle_cycles > 0) {
+    // the reaction settles the rods the robot cannot see, the ball held as estimated
+    for (int i = 0; i < config_.opponent_settle_cycles; ++i) {
+      place_root_ball(node);
+      step(node.hold);
+    }
+    place_root_ball(node);
+    s.opponent_settle = static_cast<std::size_t>(config_.opponent_settle_cycles);
+  }
   for (int i = 0; i < config_.watch_cycles; ++i) {
     s.robot.push_back(sim_.read());
     player_.watch(s.robot.back());

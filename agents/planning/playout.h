@@ -7,10 +7,11 @@
 // state (SimTable::save) and the rods the robot holds while it waits. The
 // root node is built from what the robot knows (DecisionContext: its ball
 // estimate and encoders); the opponent's rods, which it cannot see, start
-// centred and are played by the reaction hypothesis. A playout restores the
-// node, lets a fresh Player watch the ball for a few cycles with the rods
-// held (as a waiting Player holds them), lets it reach its decision, and
-// decides the action.
+// centred and are played by the reaction hypothesis (which may first settle
+// them, the ball held: PlannerConfig::opponent_settle_cycles). A playout
+// restores the node, lets a fresh Player watch the ball for a few cycles
+// with the rods held (as a waiting Player holds them), lets it reach its
+// decision, and decides the action.
 #pragma once
 
 #include <filesystem>
@@ -56,6 +57,10 @@ struct PlanningNode {
   SimState sim;
   RodCommands hold{};  // the robot's rods while it waits
   MdpState state{};    // the robot's decision state there
+  // the root: the opponent's rods are not known (and its ball, placed as
+  // estimated, is held there while the reaction settles them)
+  bool root = false;
+  Vec3 ball_position{}, ball_velocity{};
 };
 
 struct PlayoutResult {
@@ -99,6 +104,7 @@ class PlayoutWorker {
   // the simulator where they ended
   struct Settled {
     std::uint64_t key = 0;
+    std::size_t opponent_settle = 0;   // leading view / incoming entries: the reaction settling alone
     std::vector<Observation> robot;    // read() before each of the Player's watch() / tick()
     std::vector<Observation> view;     // the reaction's view at each cycle
     std::vector<RodCommands> incoming; // the reaction's commands before its act()
@@ -110,6 +116,8 @@ class PlayoutWorker {
   // cycles, from the record when there is one; true when the Player waits
   bool settle(const PlanningNode& node, OpponentPolicy& reaction, std::uint64_t key);
   void cycle(const RodCommands& commands);
+  // the root's ball, where and as the robot estimates it
+  void place_root_ball(const PlanningNode& n);
   void leaf_facts(PlayoutResult& r) const;
 
   const PlannerConfig& config_;
