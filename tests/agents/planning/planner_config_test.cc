@@ -50,6 +50,7 @@ TEST(PlannerConfig, RejectsBadValuesNamingTheKey) {
   expect_rejected(with("horizon", "-1"), "horizon");
   expect_rejected(with("samples_per_layer", "[65, 1, 1, 1]"), "samples_per_layer");
   expect_rejected(with("samples_per_layer", "[1.5, 1, 1, 1]"), "samples_per_layer");
+  expect_rejected(with("opponent_settle_cycles", "-1"), "opponent_settle_cycles");
 }
 
 }  // namespace
