@@ -37,8 +37,9 @@ struct PlannerConfig {
   int settle_cycles = 10;   // then plays at most this long to reach the decision
   // at the root, before the Player watches, the reaction hypothesis plays
   // this long with the ball held where the robot estimates it (the robot's
-  // rods held), so that the opponent's rods, which the robot cannot see,
-  // stand where that hypothesis would have them; 0: they start centred
+  // rods held), and the root starts again with the opponent's rods, which
+  // the robot cannot see, where that hypothesis put them; 0: they start
+  // centred
   int opponent_settle_cycles = 0;
   // reaction hypotheses: opponent policies by name ("hold": rods still and
   // centred; otherwise env/opponents' registry, e.g. tracker, clear); in

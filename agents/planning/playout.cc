@@ -104,12 +104,18 @@ bool PlayoutWorker::settle(const PlanningNode& node, OpponentPolicy& reaction, s
     cycle(commands);
   };
   if (node.root && config_.opponent_settle_cycles > 0) {
-    // the reaction settles the rods the robot cannot see, the ball held as estimated
+    // the reaction settles the rods the robot cannot see, the ball held as
+    // estimated; then the root again (its ball, time and camera, which saw
+    // none of this) with the opponent's rods where they settled
     for (int i = 0; i < config_.opponent_settle_cycles; ++i) {
       place_root_ball(node);
       step(node.hold);
     }
-    place_root_ball(node);
+    const RodStates settled = sim_.rods(Team::Opponent);
+    sim_.restore(node.sim);
+    for (int i = 0; i < kRodsPerTeam; ++i)
+      sim_.place_rod(Team::Opponent, static_cast<RodRole>(i), settled[static_cast<std::size_t>(i)].slide,
+                     settled[static_cast<std::size_t>(i)].angle);
     s.opponent_settle = static_cast<std::size_t>(config_.opponent_settle_cycles);
   }
   for (int i = 0; i < config_.watch_cycles; ++i) {
