@@ -88,11 +88,17 @@ double first_free(const std::vector<double>& lengths, int ranks) {
   return *std::max_element(load.begin(), load.end());
 }
 
+// each rank's share of an exchange, env k on rank k mod K
+std::vector<double> rank_loads(const Exchange& x, int ranks) {
+  std::vector<double> load(static_cast<std::size_t>(ranks), 0.0);
+  for (const auto& [k, w] : x.decisions) load[static_cast<std::size_t>(k % ranks)] += w;
+  return load;
+}
+
 double static_time(const std::vector<Exchange>& trace, int ranks) {
   double t = 0;
   for (const Exchange& x : trace) {
-    std::vector<double> load(static_cast<std::size_t>(ranks), 0.0);
-    for (const auto& [k, w] : x.decisions) load[static_cast<std::size_t>(k % ranks)] += w;
+    const std::vector<double> load = rank_loads(x, ranks);
     t += *std::max_element(load.begin(), load.end());
   }
   return t;
@@ -119,8 +125,7 @@ double stale_time(const std::vector<Exchange>& trace, int ranks, int depth) {
     const int round = trace[i].round;
     std::vector<double> finished(static_cast<std::size_t>(ranks), 0.0), all;  // all[n]: every rank done with n
     for (int n = 0; i < trace.size() && trace[i].round == round; ++i, ++n) {
-      std::vector<double> load(static_cast<std::size_t>(ranks), 0.0);
-      for (const auto& [k, w] : trace[i].decisions) load[static_cast<std::size_t>(k % ranks)] += w;
+      const std::vector<double> load = rank_loads(trace[i], ranks);
       const double counted = n - 1 - depth >= 0 ? all[static_cast<std::size_t>(n - 1 - depth)] : 0.0;
       for (int r = 0; r < ranks; ++r)
         finished[static_cast<std::size_t>(r)] = std::max(finished[static_cast<std::size_t>(r)], counted) + load[static_cast<std::size_t>(r)];

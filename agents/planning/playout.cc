@@ -24,12 +24,6 @@ PlayoutWorker::PlayoutWorker(const PlanningModel& model, const MdpModel& mdp, co
   for (const std::string& name : config.reactions) reactions_.push_back(make_reaction(name, model));
 }
 
-void PlayoutWorker::place_root_ball(const PlanningNode& n) {
-  const double r = sim_.table().ball.radius;
-  // rolling without slip, as estimated
-  sim_.place_ball(n.ball_position, n.ball_velocity, {-n.ball_velocity.y / r, n.ball_velocity.x / r, 0});
-}
-
 std::optional<PlanningNode> PlayoutWorker::root(const DecisionContext& c, MdpState state) {
   if (!c.ball_known) return std::nullopt;
   const TableConfig& t = sim_.table();
@@ -45,11 +39,9 @@ std::optional<PlanningNode> PlayoutWorker::root(const DecisionContext& c, MdpSta
   // the ball where the robot estimates it, rolling (no slip) as estimated
   const double wall_x = 0.5 * t.field.length - t.ball.radius, wall_y = 0.5 * t.field.width - t.ball.radius;
   const double x = std::clamp(c.ball.x, -wall_x, wall_x), y = std::clamp(c.ball.y, -wall_y, wall_y);
-  const double vx = c.ball_velocity.x, vy = c.ball_velocity.y;
+  const double r = t.ball.radius, vx = c.ball_velocity.x, vy = c.ball_velocity.y;
+  sim_.place_ball({x, y, t.rest_height(x, y)}, {vx, vy, 0}, {-vy / r, vx / r, 0});
   n.root = true;
-  n.ball_position = {x, y, t.rest_height(x, y)};
-  n.ball_velocity = {vx, vy, 0};
-  place_root_ball(n);
   n.sim = sim_.save();
   return n;
 }
@@ -107,8 +99,9 @@ bool PlayoutWorker::settle(const PlanningNode& node, OpponentPolicy& reaction, s
     // the reaction settles the rods the robot cannot see, the ball held as
     // estimated; then the root again (its ball, time and camera, which saw
     // none of this) with the opponent's rods where they settled
+    const BallState ball = sim_.ball();
     for (int i = 0; i < config_.opponent_settle_cycles; ++i) {
-      place_root_ball(node);
+      sim_.place_ball(ball.position, ball.velocity, ball.angular_velocity);
       step(node.hold);
     }
     const RodStates settled = sim_.rods(Team::Opponent);

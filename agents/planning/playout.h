@@ -60,7 +60,6 @@ struct PlanningNode {
   // the root: the opponent's rods are not known (and its ball, placed as
   // estimated, is held there while the reaction settles them)
   bool root = false;
-  Vec3 ball_position{}, ball_velocity{};
 };
 
 struct PlayoutResult {
@@ -116,8 +115,6 @@ class PlayoutWorker {
   // cycles, from the record when there is one; true when the Player waits
   bool settle(const PlanningNode& node, OpponentPolicy& reaction, std::uint64_t key);
   void cycle(const RodCommands& commands);
-  // the root's ball, where and as the robot estimates it
-  void place_root_ball(const PlanningNode& n);
   void leaf_facts(PlayoutResult& r) const;
 
   const PlannerConfig& config_;
