@@ -22,7 +22,6 @@
 #include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
-
 int cmd_eval(int argc, char** argv) {
   std::vector<CliArgs::Option> options = {
                 {"table", "FILE", "a table written by kicker train", ""},
@@ -31,7 +30,7 @@ int cmd_eval(int argc, char** argv) {
                 {"dribble", "combined|single|targetlist", "the Dribble form (a table has its own)", "combined"},
                 {"games", "N", "games to play", "10"},
                 {"players", "K", "game g meets scripted player g mod K (0: the nominal player)", "0"},
-                {"learn", "", "the table goes on learning (one agent, games in order; with --players, new_player per game)", ""},
+                {"learn", "", "the table goes on learning (one agent, games in order; with --players, new_player per game); the planner keeps its reaction counts from game to game (games in order, each against a fresh opponent)", ""},
                 {"weighting", "blocked|dynamic", "override the table's opponent model (Dynamic: recent transitions weigh more)", ""},
                 {"threads", "K", "threads (independent games; per rank under mpirun)", "2"},
                 {"seconds", "T", "time limit per game (s of play)", ""},
@@ -92,7 +91,12 @@ int cmd_eval(int argc, char** argv) {
   // the planning tree plans on the evaluation's own simulator (mismatched by --model-error)
   std::optional<PlannerSetup> planner;
   if (selector == "planner") planner = planner_setup(planner_config_from_args(args, "eval"), env, planner_scratch_dir());
-  if (o.shared && !trained) throw UsageError("kicker eval: --learn needs --table or --selector untrained");
+  if (o.shared && !trained && !planner)
+    throw UsageError("kicker eval: --learn needs --table, --selector untrained or --selector planner");
+  // the planner learns which reactions the opponent plays; the opponent is
+  // the same in every game, as in the games without --learn
+  o.fresh_envs = o.shared && planner;
+  std::unique_ptr<PlanningTree> learning_planner = o.fresh_envs ? make_planning_tree(*planner, model) : nullptr;
   SelectorFactory make = [&](int, std::uint64_t seed) -> std::unique_ptr<Selector> {
     if (trained) {
       auto a = std::make_unique<AdpAgent>(*trained);
@@ -100,11 +104,12 @@ int cmd_eval(int argc, char** argv) {
       return a;
     }
     if (selector == "decision-tree") return std::make_unique<DecisionTreeSelector>(model);
+    if (learning_planner) return std::make_unique<LentSelector>(*learning_planner);
     if (planner) return make_planning_tree(*planner, model);
     if (selector == "clear-model") return std::make_unique<ClearModelSelector>(model);
     return std::make_unique<RandomSelector>(seed);
   };
-  if (o.shared && o.players > 0)
+  if (o.shared && o.players > 0 && trained)
     o.before_game = [&](Selector& s, int g) {
       if (g == 0 || o.players > 1) static_cast<AdpAgent&>(s).new_player();
     };
@@ -130,7 +135,17 @@ int cmd_eval(int argc, char** argv) {
     j["seed"] = o.seed;
     if (planner) {
       j["planner"] = {{"depth", planner->config.depth}, {"model_error", planner->config.model_error},
-                      {"leaf", leaf_heuristic_name(planner->config.leaf)}, {"deadline", planner->config.deadline}};
+                      {"leaf", leaf_heuristic_name(planner->config.leaf)}, {"deadline", planner->config.deadline},
+                      {"learn", o.shared}};
+      if (learning_planner) {
+        // what the reaction counts learned over the games: each hypothesis's
+        // share of the ends counted
+        const ReactionCounts& c = learning_planner->counts();
+        nlohmann::json shares = nlohmann::json::object();
+        for (int h = 0; h < c.hypotheses(); ++h)
+          shares[planner->config.reactions[static_cast<std::size_t>(h)]] = c.counted_share(h);
+        j["planner"]["reactions_counted"] = shares;
+      }
     }
     std::cout << j.dump(2) << "\n";
     return 0;

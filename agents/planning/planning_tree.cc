@@ -225,18 +225,27 @@ MdpAction PlanningTree::plan(MdpState state, const ActionMask& mask, std::option
     }
   }
   // what each reaction predicted for the chosen action (the most frequent
-  // end of its playouts), to count once it ended
+  // end of its playouts; none where one did not play it), to count once it ended
   constexpr int kOutcomes = static_cast<int>(Outcome::Undecided) + 1;
   std::vector<std::array<int, kOutcomes>> ends(static_cast<std::size_t>(counts_.hypotheses()), std::array<int, kOutcomes>{});
-  for (const Edge& e : r.edges)
-    if (e.action == *best) ++ends[static_cast<std::size_t>(e.reaction)][static_cast<std::size_t>(e.result.outcome)];
-  Pending p{state, *best, std::vector<Outcome>(ends.size(), Outcome::Undecided)};
+  std::vector<std::array<double, kOutcomes>> seconds(ends.size(), std::array<double, kOutcomes>{});
+  std::vector<char> unplayed(ends.size(), 0);
+  for (const Edge& e : r.edges) {
+    if (e.action != *best) continue;
+    const auto h = static_cast<std::size_t>(e.reaction);
+    const auto o = static_cast<std::size_t>(e.result.outcome);
+    if (!e.result.played) unplayed[h] = 1;
+    ++ends[h][o];
+    seconds[h][o] = std::max(seconds[h][o], e.result.seconds);
+  }
+  Pending p{state, *best, std::vector<std::optional<Prediction>>(ends.size())};
   for (std::size_t h = 0; h < ends.size(); ++h) {
+    if (unplayed[h]) continue;
     int most = 0;
     for (int o = 0; o < kOutcomes; ++o)
       if (ends[h][static_cast<std::size_t>(o)] > most) {
         most = ends[h][static_cast<std::size_t>(o)];
-        p.predicted[h] = static_cast<Outcome>(o);
+        p.predicted[h] = Prediction{static_cast<Outcome>(o), seconds[h][static_cast<std::size_t>(o)]};
       }
   }
   pending_ = std::move(p);
@@ -249,7 +258,7 @@ void PlanningTree::observe(const Transition& t) {
     return;
   }
   if (!pending_ || t.credited || t.state != pending_->state || t.action != pending_->action) return;
-  counts_.count(ReactionCounts::situation(t.state), pending_->predicted, outcome_of(t.next));
+  counts_.count(ReactionCounts::situation(t.state), pending_->predicted, outcome_of(t.next), t.duration);
   pending_.reset();
 }
 

@@ -113,7 +113,7 @@ class PlanningTree final : public Selector, public AsyncSelector {
   struct Pending {
     MdpState state;
     MdpAction action;
-    std::vector<Outcome> predicted;
+    std::vector<std::optional<Prediction>> predicted;
   };
   std::optional<Pending> pending_;
   // poll(): the plan running on its own thread, its mask's bits, and the

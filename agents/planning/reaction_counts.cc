@@ -1,5 +1,6 @@
 #include "kicker/agents/planning/reaction_counts.h"
 
+#include <optional>
 #include <stdexcept>
 
 namespace kicker {
@@ -23,7 +24,7 @@ Outcome outcome_of(MdpState next) {
 }
 
 ReactionCounts::ReactionCounts(int hypotheses, double prior_count)
-    : hypotheses_(hypotheses), counts_(static_cast<std::size_t>(kSituations * hypotheses), prior_count) {
+    : hypotheses_(hypotheses), prior_(prior_count), counts_(static_cast<std::size_t>(kSituations * hypotheses), prior_count) {
   if (hypotheses < 1) throw std::invalid_argument("ReactionCounts: needs at least one hypothesis");
   if (!(prior_count > 0)) throw std::invalid_argument("ReactionCounts: the prior count must be positive");
 }
@@ -46,15 +47,43 @@ double ReactionCounts::probability(int s, int h) const {
   return counts_[static_cast<std::size_t>(s * hypotheses_ + h)] / total(s);
 }
 
-void ReactionCounts::count(int s, const std::vector<Outcome>& predicted, Outcome seen) {
+double ReactionCounts::counted_share(int h) const {
+  double mine = 0, all = 0;
+  for (int s = 0; s < kSituations; ++s)
+    for (int j = 0; j < hypotheses_; ++j) {
+      const double c = counts_[static_cast<std::size_t>(s * hypotheses_ + j)] - prior_;
+      all += c;
+      if (j == h) mine += c;
+    }
+  return all > 0 ? mine / all : 0;
+}
+
+bool predicts(const Prediction& p, Outcome seen, double seconds) {
+  if (p.outcome == Outcome::Undecided) return seconds >= p.seconds;
+  return p.outcome == seen;
+}
+
+void ReactionCounts::count(int s, const std::vector<std::optional<Prediction>>& predicted, Outcome seen,
+                           double seconds) {
   if (static_cast<int>(predicted.size()) != hypotheses_)
     throw std::invalid_argument("ReactionCounts::count: one prediction per hypothesis expected");
-  int matching = 0;
-  for (Outcome o : predicted) matching += o == seen;
-  if (matching == 0) return;
+  std::vector<char> match(predicted.size(), 0);
+  int with_prediction = 0, matching = 0;
+  double mass = 0;
+  for (int h = 0; h < hypotheses_; ++h) {
+    const std::optional<Prediction>& p = predicted[static_cast<std::size_t>(h)];
+    if (!p) continue;
+    ++with_prediction;
+    if (!predicts(*p, seen, seconds)) continue;
+    match[static_cast<std::size_t>(h)] = 1;
+    ++matching;
+    mass += probability(s, h);
+  }
+  if (matching == 0 || matching == with_prediction) return;
+  std::vector<double> add(predicted.size(), 0.0);
   for (int h = 0; h < hypotheses_; ++h)
-    if (predicted[static_cast<std::size_t>(h)] == seen)
-      counts_[static_cast<std::size_t>(s * hypotheses_ + h)] += 1.0 / matching;
+    if (match[static_cast<std::size_t>(h)]) add[static_cast<std::size_t>(h)] = probability(s, h) / mass;
+  for (int h = 0; h < hypotheses_; ++h) counts_[static_cast<std::size_t>(s * hypotheses_ + h)] += add[static_cast<std::size_t>(h)];
 }
 
 }  // namespace kicker

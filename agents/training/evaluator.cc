@@ -34,12 +34,14 @@ PlayStats evaluate(const MdpEnvConfig& env, const SelectorFactory& make, const E
   PlayStats total;
   if (o.shared) {
     // one selector and one env for all games, in order: the selector learns
-    // and a scripted opponent remembers from game to game
-    MdpEnv e(env);
+    // and a scripted opponent remembers from game to game (fresh_envs: the
+    // selector alone)
+    std::unique_ptr<MdpEnv> e = std::make_unique<MdpEnv>(env);
     std::unique_ptr<Selector> shared = make(0, derive_seed(o.seed, 0, 1));
     for (int g = 0; g < o.games; ++g) {
+      if (o.fresh_envs && g > 0) e = std::make_unique<MdpEnv>(env);
       if (o.before_game) o.before_game(*shared, g);
-      play_game(e, *shared, game_seed(g), player(g), total);
+      play_game(*e, *shared, game_seed(g), player(g), total);
       if (on_game) on_game(g + 1);
     }
     return total;

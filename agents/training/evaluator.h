@@ -6,7 +6,9 @@
 // timing (each game has a fresh env: an opponent's memory never leaks
 // between independent games). A learning selector that carries over from
 // game to game (shared) plays all games in order on one env, so a scripted
-// opponent remembers too, as one player over a match of several goals.
+// opponent remembers too, as one player over a match of several goals
+// (unless `fresh_envs`: the selector alone carries over, each game meeting
+// the opponent as an independent game does).
 #pragma once
 
 #include <cstdint>
@@ -26,6 +28,7 @@ struct EvalOptions {
   int threads = 2;
   int players = 0;     // scripted opponent: game g meets player g mod players (0: nominal)
   bool shared = false; // one selector for all games, played in order (learning); threads ignored
+  bool fresh_envs = false;  // shared: a fresh env per game all the same (the opponent remembers nothing)
   // called before game g with its selector (a learning agent meets a new player)
   std::function<void(Selector&, int game)> before_game;
 };

@@ -25,6 +25,20 @@ class Selector {
   virtual void perceive(const DecisionContext&) {}
 };
 
+// a selector lent to whoever owns a LentSelector: every call goes on to
+// it, and it outlives the borrower (an evaluation's one learning selector,
+// read after the games)
+class LentSelector final : public Selector {
+ public:
+  explicit LentSelector(Selector& s) : s_(s) {}
+  MdpAction choose(MdpState state, const ActionMask& mask) override { return s_.choose(state, mask); }
+  void observe(const Transition& t) override { s_.observe(t); }
+  void perceive(const DecisionContext& c) override { s_.perceive(c); }
+
+ private:
+  Selector& s_;
+};
+
 // uniformly random among the applicable actions (seeded)
 class RandomSelector final : public Selector {
  public:

@@ -150,23 +150,32 @@ TEST(PlanningTree, DecidesAcrossCyclesAsItDoesAtOnce) {
 }
 
 TEST(PlanningTree, CountsTheReactionThatExplainsWhatHappened) {
+  // the real opponent has its figures up (Clear); the hypotheses are hold
+  // (rods still and centred) and clear. After each decision the count goes
+  // to the hypotheses that predicted how the action really ended, and only
+  // when they are not all of them (a kick both score with, or one still
+  // running when every playout stopped, tells them apart no better)
   const MdpEnvConfig c = env_config("clear");
-  Placed g(c, "StillAttackerMiddle", 5);
   PlannerSetup setup = planner_setup(planner_config("hold,clear", 1), c, ::testing::TempDir());
-  PlanningTree tree(setup.model, g.env.model(), setup.config);
-  tree.perceive(decision_context(g.env.player().world()));
-  const MdpAction a = tree.choose(MdpState{g.state}, g.info.action_mask);
-  const int s = ReactionCounts::situation(MdpState{g.state});
-  const double before = tree.counts().total(s);
-  // the real table's answer
-  MdpStepResult r = g.env.step(a.id);
-  for (const Transition& t : r.info.transitions) tree.observe(t);
-  ASSERT_FALSE(r.info.transitions.empty());
-  // with figures up the kick scores: the clear hypothesis predicted it and
-  // gains the count (hold may share it if its goalkeeper missed too)
-  ASSERT_EQ(r.info.transitions.front().next, kOpponentGoal);
-  EXPECT_DOUBLE_EQ(tree.counts().total(s), before + 1);
-  EXPECT_GE(tree.counts().probability(s, 1), tree.counts().probability(s, 0));
+  int counted = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Placed g(c, "StillAttackerMiddle", seed);
+    PlanningTree tree(setup.model, g.env.model(), setup.config);
+    tree.perceive(decision_context(g.env.player().world()));
+    const MdpAction a = tree.choose(MdpState{g.state}, g.info.action_mask);
+    const int s = ReactionCounts::situation(MdpState{g.state});
+    const double before = tree.counts().total(s);
+    MdpStepResult r = g.env.step(a.id);  // the real table's answer
+    for (const Transition& t : r.info.transitions) tree.observe(t);
+    ASSERT_FALSE(r.info.transitions.empty());
+    const double added = tree.counts().total(s) - before;
+    EXPECT_TRUE(added == 0 || added == 1) << "seed " << seed << ": " << added;
+    if (added == 0) continue;
+    ++counted;
+    // one hypothesis alone explained it: here, with figures up, clear
+    EXPECT_DOUBLE_EQ(tree.counts().probability(s, 1), 2.0 / 3) << "seed " << seed;
+  }
+  EXPECT_GT(counted, 0);
 }
 
 // one game of MdpEnv with the planner deciding (perceive, choose, observe)

@@ -39,19 +39,12 @@ TEST(Evaluate, ASharedAgentLearnsFromEveryGame) {
   MdpEnvConfig env = env_config();
   MdpModel model(env.dribble);
   // the agent outlives the evaluation: the evaluator is lent it
-  struct Lent final : Selector {
-    explicit Lent(Selector& s) : agent(s) {}
-    MdpAction choose(MdpState state, const ActionMask& mask) override { return agent.choose(state, mask); }
-    void observe(const Transition& t) override { agent.observe(t); }
-    void perceive(const DecisionContext& c) override { agent.perceive(c); }
-    Selector& agent;
-  };
   std::unique_ptr<AdpAgent> agent;
   AdpAgent* seen = nullptr;
   SelectorFactory make = [&](int, std::uint64_t seed) {
     agent = std::make_unique<AdpAgent>(model, AdpConfig::load(test::config_path("adp.json")), rewards_of(env), seed);
     seen = agent.get();
-    return std::make_unique<Lent>(*agent);
+    return std::make_unique<LentSelector>(*agent);
   };
   EvalOptions o;
   o.games = 2;
@@ -64,6 +57,25 @@ TEST(Evaluate, ASharedAgentLearnsFromEveryGame) {
   std::int64_t counted = 0;
   for (int m = 0; m < kNumModules; ++m) counted += seen->table().module_total(static_cast<Module>(m));
   EXPECT_EQ(counted, s.total_transitions());
+}
+
+TEST(Evaluate, ASharedSelectorOnFreshEnvsMeetsTheOpponentsOfIndependentGames) {
+  // the decision tree learns nothing: one of it for all games, each on a
+  // fresh env, plays the independent games exactly
+  MdpEnvConfig env = env_config();
+  MdpModel model(env.dribble);
+  SelectorFactory tree = [&](int, std::uint64_t) { return std::make_unique<DecisionTreeSelector>(model); };
+  EvalOptions o;
+  o.games = 3;
+  o.seed = 5;
+  o.threads = 1;
+  const PlayStats independent = evaluate(env, tree, o);
+  o.shared = true;
+  o.fresh_envs = true;
+  int made = 0;
+  SelectorFactory counted = [&](int g, std::uint64_t seed) { ++made; return tree(g, seed); };
+  EXPECT_EQ(evaluate(env, counted, o).to_json(), independent.to_json());
+  EXPECT_EQ(made, 1);
 }
 
 TEST(PlayStats, TimeAndKicksToScore10CountLivePlayOnly) {
