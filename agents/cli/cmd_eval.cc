@@ -22,6 +22,7 @@
 #include "kicker/env/world/paths.h"
 
 namespace kicker::cli {
+
 int cmd_eval(int argc, char** argv) {
   std::vector<CliArgs::Option> options = {
                 {"table", "FILE", "a table written by kicker train", ""},

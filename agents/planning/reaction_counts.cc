@@ -67,23 +67,25 @@ void ReactionCounts::count(int s, const std::vector<std::optional<Prediction>>& 
                            double seconds) {
   if (static_cast<int>(predicted.size()) != hypotheses_)
     throw std::invalid_argument("ReactionCounts::count: one prediction per hypothesis expected");
-  std::vector<char> match(predicted.size(), 0);
-  int with_prediction = 0, matching = 0;
-  double mass = 0;
-  for (int h = 0; h < hypotheses_; ++h) {
+  double* c = &counts_[static_cast<std::size_t>(s * hypotheses_)];
+  auto matches = [&](int h) {
     const std::optional<Prediction>& p = predicted[static_cast<std::size_t>(h)];
-    if (!p) continue;
-    ++with_prediction;
-    if (!predicts(*p, seen, seconds)) continue;
-    match[static_cast<std::size_t>(h)] = 1;
+    return p && predicts(*p, seen, seconds);
+  };
+  const double all = total(s);
+  int with_prediction = 0, matching = 0;
+  double mass = 0;  // the matching hypotheses' probability
+  for (int h = 0; h < hypotheses_; ++h) {
+    with_prediction += predicted[static_cast<std::size_t>(h)].has_value();
+    if (!matches(h)) continue;
     ++matching;
-    mass += probability(s, h);
+    mass += c[h] / all;
   }
   if (matching == 0 || matching == with_prediction) return;
-  std::vector<double> add(predicted.size(), 0.0);
+  // each matching hypothesis's share: its probability among them (from the
+  // counts before this one)
   for (int h = 0; h < hypotheses_; ++h)
-    if (match[static_cast<std::size_t>(h)]) add[static_cast<std::size_t>(h)] = probability(s, h) / mass;
-  for (int h = 0; h < hypotheses_; ++h) counts_[static_cast<std::size_t>(s * hypotheses_ + h)] += add[static_cast<std::size_t>(h)];
+    if (matches(h)) c[h] += c[h] / all / mass;
 }
 
 }  // namespace kicker
